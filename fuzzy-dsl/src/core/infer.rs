@@ -1,0 +1,128 @@
+//! The inference steps between membership evaluation and type reduction.
+
+use super::{Interval, TNorm};
+
+/// A rule's firing interval from two membership intervals: `[T(a̲, b̲), T(ā, b̄)]`.
+/// Rules with more antecedents fold this left to right.
+///
+/// ```
+/// use fuzzy_dsl::core::{firing, Interval, TNorm};
+/// let f = firing(TNorm::Min, Interval::new(0.2, 0.5), Interval::new(0.4, 0.9));
+/// assert_eq!(f, Interval::new(0.2, 0.5));
+/// ```
+#[inline(always)]
+pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
+    Interval { lo: t.apply(a.lo, b.lo), hi: t.apply(a.hi, b.hi) }
+}
+
+/// Centre-of-sets merging: rules with the same consequent term have the same
+/// centroid, so their firing intervals add (exact: `Σ x w` over equal `x` is
+/// `x Σ w`).
+#[inline(always)]
+pub fn accumulate_sum(acc: &mut Interval, f: Interval) {
+    acc.lo += f.lo;
+    acc.hi += f.hi;
+}
+
+/// Centroid merging: `max_i T(μ(y), f_i) = T(μ(y), max_i f_i)` for a
+/// monotone t-norm, so rules with the same consequent term merge by the
+/// maximum of their firing intervals (exact).
+#[inline(always)]
+pub fn accumulate_max(acc: &mut Interval, f: Interval) {
+    if f.lo > acc.lo {
+        acc.lo = f.lo;
+    }
+    if f.hi > acc.hi {
+        acc.hi = f.hi;
+    }
+}
+
+/// Centroid type reduction, aggregation step: on each sample `y_k` of the
+/// output universe, `L(y_k) = max_t T(LMF_t(y_k), f̲_t)` and
+/// `U(y_k) = max_t T(UMF_t(y_k), f̄_t)` over the output's terms `t`
+/// (implication = the t-norm, aggregation = max).
+///
+/// `lower[t * n + k]` / `upper[t * n + k]` hold `LMF_t(y_k)` / `UMF_t(y_k)`
+/// (sampled ahead of time); `term_firing[t]` the merged firing of term `t`;
+/// `out_lo`, `out_up` receive `L` and `U` (length `n`).
+///
+/// ```
+/// use fuzzy_dsl::core::{aggregate, Interval, TNorm};
+/// // One term sampled at 3 points, fired at [0.25, 0.5].
+/// let lower = [0.0, 0.8, 0.0];
+/// let upper = [0.5, 1.0, 0.5];
+/// let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
+/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &mut lo, &mut up);
+/// assert_eq!(lo, [0.0, 0.25, 0.0]);
+/// assert_eq!(up, [0.5, 0.5, 0.5]);
+/// ```
+#[inline]
+pub fn aggregate(
+    t: TNorm,
+    term_firing: &[Interval],
+    lower: &[f64],
+    upper: &[f64],
+    out_lo: &mut [f64],
+    out_up: &mut [f64],
+) {
+    let n = out_lo.len();
+    for v in out_lo.iter_mut() {
+        *v = 0.0;
+    }
+    for v in out_up.iter_mut() {
+        *v = 0.0;
+    }
+    for (ti, f) in term_firing.iter().enumerate() {
+        if !(f.hi > 0.0) {
+            continue;
+        }
+        let lo_row = &lower[ti * n..ti * n + n];
+        let up_row = &upper[ti * n..ti * n + n];
+        for k in 0..n {
+            let l = t.apply(lo_row[k], f.lo);
+            if l > out_lo[k] {
+                out_lo[k] = l;
+            }
+            let u = t.apply(up_row[k], f.hi);
+            if u > out_up[k] {
+                out_up[k] = u;
+            }
+        }
+    }
+}
+
+/// The type-reduced interval, or `[default, default]` when no rule fired
+/// (the reduction returned NaN).
+#[inline(always)]
+pub fn finish(y: Interval, default: f64) -> Interval {
+    if y.lo.is_nan() || y.hi.is_nan() { Interval::point(default) } else { y }
+}
+
+/// Both ends of the type-reduced interval: `y_l` over the left points `xl`
+/// (ascending) with weights `lo_l`, `up_l`; `y_r` over the right points `xr`
+/// (ascending) with `lo_r`, `up_r`. Centre of sets passes the term centroids
+/// `c_l`, `c_r` (each with the merged firing intervals permuted into its
+/// order); centroid passes the output samples twice.
+///
+/// ```
+/// use fuzzy_dsl::core::{reduce_interval, Interval, TrAlgorithm};
+/// let x = [0.0, 1.0];
+/// let (lo, up) = ([0.5, 0.5], [1.0, 1.0]);
+/// let y = reduce_interval(TrAlgorithm::Eiasc, &x, &lo, &up, &x, &lo, &up);
+/// assert!((y.lo - 1.0 / 3.0).abs() < 1e-15 && (y.hi - 2.0 / 3.0).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn reduce_interval(
+    alg: super::TrAlgorithm,
+    xl: &[f64],
+    lo_l: &[f64],
+    up_l: &[f64],
+    xr: &[f64],
+    lo_r: &[f64],
+    up_r: &[f64],
+) -> Interval {
+    Interval {
+        lo: super::tr::reduce(alg, super::Side::Left, xl, lo_l, up_l),
+        hi: super::tr::reduce(alg, super::Side::Right, xr, lo_r, up_r),
+    }
+}

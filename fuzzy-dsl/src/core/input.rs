@@ -1,0 +1,63 @@
+//! Crisp inputs: universes of discourse and the handling of out-of-range,
+//! infinite and NaN values.
+
+/// A universe of discourse `[lo, hi]` of an input or output variable.
+///
+/// ```
+/// use fuzzy_dsl::core::Universe;
+/// let u = Universe::new(0.0, 5.0);
+/// assert_eq!(u.clamp(7.0), Some(5.0));
+/// assert_eq!(u.clamp(f64::NEG_INFINITY), Some(0.0));
+/// assert_eq!(u.clamp(f64::NAN), None);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Universe {
+    /// Smallest value.
+    pub lo: f64,
+    /// Largest value.
+    pub hi: f64,
+}
+
+impl Universe {
+    /// `[lo, hi]`.
+    pub const fn new(lo: f64, hi: f64) -> Self {
+        Universe { lo, hi }
+    }
+
+    /// The input as the controller sees it: values outside the universe
+    /// (±∞ included) are clamped to its nearest end; NaN gives `None`, which
+    /// the inference treats as "no information": every membership of that
+    /// input is `[0, 0]`, so the rules that use it do not fire.
+    #[inline]
+    pub fn clamp(self, x: f64) -> Option<f64> {
+        if x.is_nan() {
+            None
+        } else if x < self.lo {
+            Some(self.lo)
+        } else if x > self.hi {
+            Some(self.hi)
+        } else {
+            Some(x)
+        }
+    }
+
+    /// The midpoint of the universe (the default output when no rule fires,
+    /// unless the spec gives one; MATLAB's convention).
+    pub fn midpoint(self) -> f64 {
+        (self.lo + self.hi) / 2.0
+    }
+
+    /// `N` evenly spaced points from `lo` to `hi`, both included
+    /// (`numpy.linspace`): point `k` is `lo + k · (hi − lo) / (N − 1)`.
+    #[inline]
+    pub fn sample(self, k: usize, n: usize) -> f64 {
+        if n <= 1 {
+            return self.lo;
+        }
+        if k + 1 == n {
+            return self.hi;
+        }
+        let step = (self.hi - self.lo) / (n - 1) as f64;
+        self.lo + k as f64 * step
+    }
+}

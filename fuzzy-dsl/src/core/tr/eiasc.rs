@@ -1,0 +1,52 @@
+//! The enhanced iterative algorithm with stop condition (Wu & Nie,
+//! "Comparison and practical implementation of type-reduction algorithms for
+//! type-2 fuzzy sets and systems", FUZZ-IEEE 2011).
+
+use super::Side;
+
+/// One end of the type-reduced interval by EIASC.
+///
+/// Left end: start from all-lower weights and move the switch point right one
+/// point at a time, giving that point its upper weight, until the mean is at
+/// most the next point. Right end: the mirror image from the right. Exact.
+pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let n = x.len();
+    let mut a = 0.0;
+    let mut b = 0.0;
+    for i in 0..n {
+        a += x[i] * lo[i];
+        b += lo[i];
+    }
+    match side {
+        Side::Left => {
+            for l in 0..n - 1 {
+                let d = up[l] - lo[l];
+                a += x[l] * d;
+                b += d;
+                if b > 0.0 {
+                    let y = a / b;
+                    if y <= x[l + 1] {
+                        return y;
+                    }
+                }
+            }
+            let d = up[n - 1] - lo[n - 1];
+            (a + x[n - 1] * d) / (b + d)
+        }
+        Side::Right => {
+            for r in (1..n).rev() {
+                let d = up[r] - lo[r];
+                a += x[r] * d;
+                b += d;
+                if b > 0.0 {
+                    let y = a / b;
+                    if y >= x[r - 1] {
+                        return y;
+                    }
+                }
+            }
+            let d = up[0] - lo[0];
+            (a + x[0] * d) / (b + d)
+        }
+    }
+}

@@ -1,0 +1,160 @@
+//! Type reduction: the interval `[y_l, y_r]` of a set of points `x_i` with
+//! weight intervals `[lo_i, up_i]`.
+//!
+//! Every algorithm here works on one end at a time ([`Side`]) over points
+//! sorted ascending (`x_0 ≤ x_1 ≤ …`): sorting is done once, ahead of time, by
+//! whoever builds the inputs (the interpreter's plan or the generated code),
+//! never here. Nothing allocates; all functions are `no_std`.
+//!
+//! The exact ends are
+//!
+//! ```text
+//! y_l = min_k (Σ_{i<k} x_i up_i + Σ_{i≥k} x_i lo_i) / (Σ_{i<k} up_i + Σ_{i≥k} lo_i)
+//! y_r = max_k (Σ_{i<k} x_i lo_i + Σ_{i≥k} x_i up_i) / (Σ_{i<k} lo_i + Σ_{i≥k} up_i)
+//! ```
+//!
+//! [`km`], [`ekm`] and [`eiasc`] compute them exactly (up to rounding);
+//! [`wu_mendel`] approximates them by the midpoints of its uncertainty bounds;
+//! [`nie_tan`] is a closed-form replacement whose crisp midpoint is the
+//! Nie–Tan output.
+//!
+//! Callers guarantee `Σ up_i > 0` (some rule fires); [`reduce`] returns NaN
+//! otherwise so that the caller can substitute its default.
+
+pub mod eiasc;
+pub mod ekm;
+pub mod km;
+pub mod nie_tan;
+pub mod wu_mendel;
+
+/// Which end of the type-reduced interval to compute.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// `y_l`: upper weights on the points left of the switch point.
+    Left,
+    /// `y_r`: upper weights on the points right of the switch point.
+    Right,
+}
+
+/// The type-reduction algorithm (`algorithm = …` in a `.fzl` spec).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum TrAlgorithm {
+    /// Karnik–Mendel iterations (exact).
+    Km,
+    /// Enhanced Karnik–Mendel (Wu & Mendel 2009; exact, same result as KM).
+    Ekm,
+    /// Enhanced iterative algorithm with stop condition (Wu & Nie 2011; exact).
+    Eiasc,
+    /// Wu–Mendel uncertainty bounds (2002): each end is the midpoint of its
+    /// inner and outer bound (approximate, closed form).
+    WuMendel,
+    /// Nie–Tan (2008): closed form, see [`nie_tan`].
+    NieTan,
+}
+
+impl TrAlgorithm {
+    /// The spelling used in `.fzl` files.
+    pub const fn keyword(self) -> &'static str {
+        match self {
+            TrAlgorithm::Km => "km",
+            TrAlgorithm::Ekm => "ekm",
+            TrAlgorithm::Eiasc => "eiasc",
+            TrAlgorithm::WuMendel => "wu_mendel",
+            TrAlgorithm::NieTan => "nie_tan",
+        }
+    }
+
+    /// All algorithms, in declaration order.
+    pub const ALL: [TrAlgorithm; 5] = [
+        TrAlgorithm::Km,
+        TrAlgorithm::Ekm,
+        TrAlgorithm::Eiasc,
+        TrAlgorithm::WuMendel,
+        TrAlgorithm::NieTan,
+    ];
+}
+
+/// One end of the type-reduced interval with the chosen algorithm.
+///
+/// `x` ascending; `lo`, `up` the same length with `0 ≤ lo_i ≤ up_i`.
+/// Returns NaN when `Σ up_i = 0` or the slices are empty.
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
+/// // Two points, 0 and 1, with weights [0.5, 1] each:
+/// // y_l = (0·1 + 1·0.5) / 1.5 = 1/3 and y_r = 2/3.
+/// let x = [0.0, 1.0];
+/// let lo = [0.5, 0.5];
+/// let up = [1.0, 1.0];
+/// let yl = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
+/// let yr = reduce(TrAlgorithm::Km, Side::Right, &x, &lo, &up);
+/// assert!((yl - 1.0 / 3.0).abs() < 1e-15 && (yr - 2.0 / 3.0).abs() < 1e-15);
+/// ```
+#[inline]
+pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let n = x.len();
+    if n == 0 || lo.len() != n || up.len() != n || !(sum(up) > 0.0) {
+        return f64::NAN;
+    }
+    match alg {
+        TrAlgorithm::Km => km::km(side, x, lo, up),
+        TrAlgorithm::Ekm => ekm::ekm(side, x, lo, up),
+        TrAlgorithm::Eiasc => eiasc::eiasc(side, x, lo, up),
+        TrAlgorithm::WuMendel => wu_mendel::wu_mendel(side, x, lo, up),
+        TrAlgorithm::NieTan => nie_tan::nie_tan(x, lo, up),
+    }
+}
+
+/// `Σ v_i`, left to right.
+#[inline]
+pub(crate) fn sum(v: &[f64]) -> f64 {
+    let mut s = 0.0;
+    for &a in v {
+        s += a;
+    }
+    s
+}
+
+/// The number of points `x_i ≤ y` (x ascending): the switch point for `y`.
+#[inline]
+pub(crate) fn switch_count(x: &[f64], y: f64) -> usize {
+    // partition_point is a binary search: O(log n), no allocation.
+    x.partition_point(|&xi| xi <= y)
+}
+
+/// The weighted mean for switch point `k`: on [`Side::Left`] the first `k`
+/// points take `up` and the rest `lo`; on [`Side::Right`] the reverse.
+/// Returns `(Σ x w, Σ w)`.
+#[inline]
+pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: usize) -> (f64, f64) {
+    let (first, rest) = match side {
+        Side::Left => (up, lo),
+        Side::Right => (lo, up),
+    };
+    let mut num = 0.0;
+    let mut den = 0.0;
+    for i in 0..x.len() {
+        let w = if i < k { first[i] } else { rest[i] };
+        num += x[i] * w;
+        den += w;
+    }
+    (num, den)
+}
+
+/// The exact end by enumerating every switch point `k = 0..=n` (O(n²)).
+/// Slow; for tests and for checking the iterative algorithms.
+pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let mut best = f64::NAN;
+    for k in 0..=x.len() {
+        let (num, den) = switched_sums(side, x, lo, up, k);
+        if den > 0.0 {
+            let y = num / den;
+            best = match side {
+                Side::Left if !(best <= y) => y,
+                Side::Right if !(best >= y) => y,
+                _ => best,
+            };
+        }
+    }
+    best
+}

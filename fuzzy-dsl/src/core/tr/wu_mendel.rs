@@ -1,0 +1,66 @@
+//! Wu–Mendel uncertainty bounds (Wu & Mendel, "Uncertainty bounds and their
+//! use in the design of interval type-2 fuzzy logic systems", IEEE TFS 10(5),
+//! 2002).
+
+use super::{Side, km::km};
+
+/// One end of the type-reduced interval as the midpoint of its Wu–Mendel
+/// inner and outer bounds (the approximation PyIT2FLS's `WM_algorithm`
+/// returns).
+///
+/// With `y⁰ = Σ x lo / Σ lo`, `yᴺ = Σ x up / Σ up` and
+/// `c = Σ (up − lo) / (Σ lo · Σ up)`:
+///
+/// ```text
+/// left:  ȳ_l = min(y⁰, yᴺ),  y̲_l = ȳ_l − c · A·B / (A + B),
+///        A = Σ lo (x − x_0),  B = Σ up (x_{n−1} − x)
+/// right: y̲_r = max(y⁰, yᴺ),  ȳ_r = y̲_r + c · A·B / (A + B),
+///        A = Σ up (x − x_0),  B = Σ lo (x_{n−1} − x)
+/// ```
+///
+/// and the end is the midpoint of its two bounds. Where `A + B = 0` (all the
+/// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
+/// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
+/// is returned instead.
+pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let n = x.len();
+    let (mut s_lo, mut s_up, mut xl, mut xu) = (0.0, 0.0, 0.0, 0.0);
+    for i in 0..n {
+        s_lo += lo[i];
+        s_up += up[i];
+        xl += x[i] * lo[i];
+        xu += x[i] * up[i];
+    }
+    if !(s_lo > 0.0) {
+        return km(side, x, lo, up);
+    }
+    let y0 = xl / s_lo;
+    let yn = xu / s_up;
+    let mut s_d = 0.0;
+    for i in 0..n {
+        s_d += up[i] - lo[i];
+    }
+    let c = s_d / (s_lo * s_up);
+    let (first, last) = (x[0], x[n - 1]);
+    let (wa, wb) = match side {
+        Side::Left => (lo, up),
+        Side::Right => (up, lo),
+    };
+    let mut a = 0.0;
+    let mut b = 0.0;
+    for i in 0..n {
+        a += wa[i] * (x[i] - first);
+        b += wb[i] * (last - x[i]);
+    }
+    let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
+    match side {
+        Side::Left => {
+            let outer = if y0 < yn { y0 } else { yn };
+            (outer + (outer - corr)) / 2.0
+        }
+        Side::Right => {
+            let inner = if y0 > yn { y0 } else { yn };
+            (inner + (inner + corr)) / 2.0
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! The evaluation plan: everything about a [`Model`] that does not depend on
+//! the inputs, computed once at load time (the interpreter) or at compile
+//! time (the code generator, which embeds it as constants).
+//!
+//! - centre of sets: each output term's centroid interval `[c_l, c_r]` (by
+//!   the spec's type-reduction algorithm on the sampled universe, as
+//!   PyIT2FLS does), and the term orders that sort `c_l` and `c_r`;
+//! - centroid: the output samples `linspace(lo, hi, N)` and every term's
+//!   LMF/UMF on them.
+
+use crate::core::{Interval, TNorm, TrAlgorithm, Universe, reduce_interval};
+use crate::model::{Model, TypeReduction};
+
+/// The precomputed data of one output variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OutputPlan {
+    /// The output's universe.
+    pub universe: Universe,
+    /// The value when no rule fires.
+    pub default: f64,
+    /// Number of terms.
+    pub n_terms: usize,
+    /// Centroid interval `[c_l, c_r]` of each term's IT2 set (centre of sets).
+    pub centroids: Vec<Interval>,
+    /// Term indices sorted by `c_l` ascending (ties: declaration order).
+    pub order_l: Vec<usize>,
+    /// Term indices sorted by `c_r` ascending (ties: declaration order).
+    pub order_r: Vec<usize>,
+    /// `c_l` in `order_l` order.
+    pub cl_sorted: Vec<f64>,
+    /// `c_r` in `order_r` order.
+    pub cr_sorted: Vec<f64>,
+    /// `linspace(lo, hi, resolution)`.
+    pub samples: Vec<f64>,
+    /// `LMF_t(y_k)` at `t * resolution + k`.
+    pub lower: Vec<f64>,
+    /// `UMF_t(y_k)` at `t * resolution + k`.
+    pub upper: Vec<f64>,
+}
+
+/// The precomputed data of a whole controller.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// AND / implication.
+    pub t_norm: TNorm,
+    /// Type-reduction method.
+    pub type_reduction: TypeReduction,
+    /// Type-reduction algorithm.
+    pub algorithm: TrAlgorithm,
+    /// Per output, in declaration order.
+    pub outputs: Vec<OutputPlan>,
+}
+
+impl Plan {
+    /// Precompute the plan of a validated model.
+    ///
+    /// ```
+    /// use fuzzy_dsl::{plan::Plan, Spec};
+    /// let spec = Spec::from_source("t.fzl", "controller t {
+    ///     input x [0, 1] { A = tri(0, 0, 1); B = tri(0, 1, 1); }
+    ///     output y [0, 1] { L = tri(0, 0, 0.5); H = tri(0.5, 1, 1); }
+    ///     rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
+    /// let plan = Plan::new(spec.model());
+    /// // The centroid of the type-1 triangle (0, 0, 0.5) sampled at 101
+    /// // points: Σ y μ(y) / Σ μ(y) over y = 0, 0.01, …, 0.5 = 1/6 (to 1e-12).
+    /// let c = plan.outputs[0].centroids[0];
+    /// assert!((c.lo - 1.0 / 6.0).abs() < 1e-12 && c.lo == c.hi);
+    /// ```
+    pub fn new(model: &Model) -> Plan {
+        let s = model.settings;
+        let n = s.resolution.max(2);
+        let outputs = model
+            .outputs
+            .iter()
+            .map(|out| {
+                let u = out.universe;
+                let samples: Vec<f64> = (0..n).map(|k| u.sample(k, n)).collect();
+                let mut lower = Vec::with_capacity(n * out.terms.len());
+                let mut upper = Vec::with_capacity(n * out.terms.len());
+                let mut centroids = Vec::with_capacity(out.terms.len());
+                for term in &out.terms {
+                    let lo: Vec<f64> = samples.iter().map(|&y| term.set.lower.eval(y)).collect();
+                    let up: Vec<f64> = samples.iter().map(|&y| term.set.upper.eval(y)).collect();
+                    let c = reduce_interval(s.algorithm, &samples, &lo, &up, &samples, &lo, &up);
+                    // A term whose sampled UMF is 0 everywhere cannot occur
+                    // in a validated spec; fall back to the universe midpoint.
+                    centroids.push(crate::core::finish(c, u.midpoint()));
+                    lower.extend_from_slice(&lo);
+                    upper.extend_from_slice(&up);
+                }
+                let order_l = sorted_order(&centroids, |c| c.lo);
+                let order_r = sorted_order(&centroids, |c| c.hi);
+                OutputPlan {
+                    universe: u,
+                    default: out.default.unwrap_or_else(|| u.midpoint()),
+                    n_terms: out.terms.len(),
+                    cl_sorted: order_l.iter().map(|&t| centroids[t].lo).collect(),
+                    cr_sorted: order_r.iter().map(|&t| centroids[t].hi).collect(),
+                    centroids,
+                    order_l,
+                    order_r,
+                    samples,
+                    lower,
+                    upper,
+                }
+            })
+            .collect();
+        Plan {
+            t_norm: s.t_norm,
+            type_reduction: s.type_reduction,
+            algorithm: s.algorithm,
+            outputs,
+        }
+    }
+}
+
+/// Indices sorted by `key` ascending; a stable sort, so ties keep
+/// declaration order.
+fn sorted_order(c: &[Interval], key: impl Fn(&Interval) -> f64) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..c.len()).collect();
+    idx.sort_by(|&a, &b| key(&c[a]).total_cmp(&key(&c[b])));
+    idx
+}

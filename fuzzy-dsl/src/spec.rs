@@ -1,0 +1,245 @@
+//! The interpreter: a `.fzl` spec loaded and evaluated at run time.
+
+use std::path::{Path, PathBuf};
+
+use crate::core::{
+    Interval, accumulate_max, accumulate_sum, aggregate, finish, firing, reduce_interval,
+};
+use crate::diagnostic::Diagnostics;
+use crate::model::{Model, TypeReduction};
+use crate::plan::Plan;
+
+/// Why a spec could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The file could not be read.
+    #[error("cannot read `{}`: {source}", path.display())]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// The spec has errors; the diagnostics render with file:line:col.
+    #[error("{0}")]
+    Invalid(Diagnostics),
+}
+
+/// Why an evaluation was refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum EvalError {
+    /// The number of inputs does not match the spec.
+    #[error("controller `{controller}` takes {expected} inputs ({names}), got {got}")]
+    InputCount {
+        /// The controller's name.
+        controller: String,
+        /// How many inputs it declares.
+        expected: usize,
+        /// Their names, comma-separated.
+        names: String,
+        /// How many were given.
+        got: usize,
+    },
+}
+
+/// A validated spec with its evaluation plan: an interval type-2 Mamdani
+/// controller evaluated at run time.
+///
+/// Inputs outside their universe (±∞ included) are clamped to it. A NaN input
+/// has no membership in any term (`[0, 0]`), so the rules that use it do not
+/// fire; an output none of whose rules fires takes its default (`default x`
+/// in the spec, else the midpoint of its universe). The result is never NaN.
+///
+/// ```
+/// use fuzzy_dsl::Spec;
+/// let spec = Spec::from_source("demo.fzl", "controller demo {
+///     input e [-1, 1] { N = tri(-1, -1, 1); P = tri(-1, 1, 1); }
+///     output u [-1, 1] default 0 { N = tri(-1, -1, 0); P = tri(0, 1, 1); }
+///     rules { if e is N then u is P; if e is P then u is N; } }").unwrap();
+/// // At e = 0 both rules fire equally: the output is 0 by symmetry.
+/// assert!(spec.eval(&[0.0]).unwrap()[0].abs() < 1e-12);
+/// // NaN fires nothing: the default.
+/// assert_eq!(spec.eval(&[f64::NAN]).unwrap()[0], 0.0);
+/// ```
+#[derive(Debug, Clone)]
+pub struct Spec {
+    model: Model,
+    plan: Plan,
+    warnings: Diagnostics,
+    /// Terms per input (for sizing the membership table).
+    term_offsets: Vec<usize>,
+}
+
+/// Reusable buffers for [`Spec::eval_with`]: evaluation without allocation.
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    memberships: Vec<Interval>,
+    term_firing: Vec<Interval>,
+    lo_l: Vec<f64>,
+    up_l: Vec<f64>,
+    lo_r: Vec<f64>,
+    up_r: Vec<f64>,
+}
+
+impl Spec {
+    /// Read, parse and validate a `.fzl` file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Spec, LoadError> {
+        let path = path.as_ref();
+        let source = std::fs::read_to_string(path)
+            .map_err(|source| LoadError::Io { path: path.to_path_buf(), source })?;
+        Spec::from_source(&path.display().to_string(), &source)
+    }
+
+    /// Parse and validate `.fzl` text; `name` is used in diagnostics.
+    pub fn from_source(name: &str, source: &str) -> Result<Spec, LoadError> {
+        let checked = crate::validate::check(name, source).map_err(LoadError::Invalid)?;
+        Ok(Spec::from_model(checked.model, checked.warnings))
+    }
+
+    /// Build the interpreter for an already validated model.
+    pub fn from_model(model: Model, warnings: Diagnostics) -> Spec {
+        let plan = Plan::new(&model);
+        let mut term_offsets = Vec::with_capacity(model.inputs.len() + 1);
+        let mut off = 0;
+        for v in &model.inputs {
+            term_offsets.push(off);
+            off += v.terms.len();
+        }
+        term_offsets.push(off);
+        Spec { model, plan, warnings, term_offsets }
+    }
+
+    /// The validated model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The precomputed plan.
+    pub fn plan(&self) -> &Plan {
+        &self.plan
+    }
+
+    /// Warnings found while validating (e.g. unused terms).
+    pub fn warnings(&self) -> &Diagnostics {
+        &self.warnings
+    }
+
+    /// Crisp outputs, in declaration order, for `inputs` in declaration order.
+    pub fn eval(&self, inputs: &[f64]) -> Result<Vec<f64>, EvalError> {
+        Ok(self.eval_interval(inputs)?.into_iter().map(Interval::midpoint).collect())
+    }
+
+    /// Type-reduced intervals `[y_l, y_r]` per output.
+    pub fn eval_interval(&self, inputs: &[f64]) -> Result<Vec<Interval>, EvalError> {
+        let mut out = vec![Interval::ZERO; self.model.outputs.len()];
+        self.eval_with(&mut Scratch::default(), inputs, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Spec::eval_interval`] into `out` (one per output), reusing `scratch`:
+    /// after the first call with a given scratch, nothing allocates.
+    pub fn eval_with(
+        &self,
+        scratch: &mut Scratch,
+        inputs: &[f64],
+        out: &mut [Interval],
+    ) -> Result<(), EvalError> {
+        let m = &self.model;
+        if inputs.len() != m.inputs.len() || out.len() != m.outputs.len() {
+            return Err(EvalError::InputCount {
+                controller: m.name.clone(),
+                expected: m.inputs.len(),
+                names: m.inputs.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", "),
+                got: inputs.len(),
+            });
+        }
+        // 1. Memberships of every input term (NaN: [0, 0]).
+        let mu = &mut scratch.memberships;
+        mu.clear();
+        for (v, &x) in m.inputs.iter().zip(inputs) {
+            match v.universe.clamp(x) {
+                Some(x) => mu.extend(v.terms.iter().map(|t| t.set.eval(x))),
+                None => mu.extend(v.terms.iter().map(|_| Interval::ZERO)),
+            }
+        }
+        for (o, (op, y)) in self.plan.outputs.iter().zip(out.iter_mut()).enumerate() {
+            // 2–3. Rule firing, merged per consequent term, in rule order.
+            let acc = &mut scratch.term_firing;
+            acc.clear();
+            acc.resize(op.n_terms, Interval::ZERO);
+            for rule in &m.rules {
+                let Some(&(_, term)) = rule.consequents.iter().find(|(out, _)| *out == o) else {
+                    continue;
+                };
+                let f = self.rule_firing(mu, &rule.antecedents).scale(rule.weight);
+                match self.plan.type_reduction {
+                    TypeReduction::CentreOfSets => accumulate_sum(&mut acc[term], f),
+                    TypeReduction::Centroid => accumulate_max(&mut acc[term], f),
+                }
+            }
+            // 4. Type reduction.
+            let alg = self.plan.algorithm;
+            let r = match self.plan.type_reduction {
+                TypeReduction::CentreOfSets => {
+                    let s = &mut *scratch;
+                    gather(&mut s.lo_l, &mut s.up_l, &s.term_firing, &op.order_l);
+                    gather(&mut s.lo_r, &mut s.up_r, &s.term_firing, &op.order_r);
+                    reduce_interval(
+                        alg,
+                        &op.cl_sorted,
+                        &s.lo_l,
+                        &s.up_l,
+                        &op.cr_sorted,
+                        &s.lo_r,
+                        &s.up_r,
+                    )
+                }
+                TypeReduction::Centroid => {
+                    let s = &mut *scratch;
+                    let n = op.samples.len();
+                    s.lo_l.clear();
+                    s.lo_l.resize(n, 0.0);
+                    s.up_l.clear();
+                    s.up_l.resize(n, 0.0);
+                    aggregate(
+                        self.plan.t_norm,
+                        &s.term_firing,
+                        &op.lower,
+                        &op.upper,
+                        &mut s.lo_l,
+                        &mut s.up_l,
+                    );
+                    reduce_interval(
+                        alg,
+                        &op.samples,
+                        &s.lo_l,
+                        &s.up_l,
+                        &op.samples,
+                        &s.lo_l,
+                        &s.up_l,
+                    )
+                }
+            };
+            // 5. Default when nothing fired.
+            *y = finish(r, op.default);
+        }
+        Ok(())
+    }
+
+    /// T-norm of the antecedents' memberships, left to right.
+    fn rule_firing(&self, mu: &[Interval], antecedents: &[(usize, usize)]) -> Interval {
+        let mut it = antecedents.iter().map(|&(i, t)| mu[self.term_offsets[i] + t]);
+        let Some(first) = it.next() else {
+            return Interval::ZERO;
+        };
+        it.fold(first, |acc, m| firing(self.plan.t_norm, acc, m))
+    }
+}
+
+/// The merged firing intervals permuted into a centroid order.
+fn gather(lo: &mut Vec<f64>, up: &mut Vec<f64>, f: &[Interval], order: &[usize]) {
+    lo.clear();
+    up.clear();
+    lo.extend(order.iter().map(|&t| f[t].lo));
+    up.extend(order.iter().map(|&t| f[t].hi));
+}
