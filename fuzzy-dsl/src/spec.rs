@@ -109,6 +109,27 @@ impl Spec {
         Spec { model, plan, warnings, term_offsets }
     }
 
+    /// The same controller with other inference settings (t-norm, type
+    /// reduction, algorithm, resolution); the plan is recomputed.
+    ///
+    /// ```
+    /// use fuzzy_dsl::{Spec, core::TrAlgorithm};
+    /// let spec = Spec::from_source("t.fzl", "controller t {
+    ///     input x [0, 1] { A = tri(0, 0, 1); B = tri(0, 1, 1); }
+    ///     output y [0, 1] { L = tri(0, 0, 0.5); H = tri(0.5, 1, 1); }
+    ///     rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
+    /// let mut s = spec.model().settings;
+    /// s.algorithm = TrAlgorithm::Eiasc;
+    /// let eiasc = spec.clone().with_settings(s);
+    /// let (a, b) = (spec.eval(&[0.3]).unwrap()[0], eiasc.eval(&[0.3]).unwrap()[0]);
+    /// assert!((a - b).abs() < 1e-12);
+    /// ```
+    pub fn with_settings(mut self, settings: crate::model::Settings) -> Spec {
+        self.model.settings = settings;
+        self.plan = Plan::new(&self.model);
+        self
+    }
+
     /// The validated model.
     pub fn model(&self) -> &Model {
         &self.model
