@@ -3,6 +3,7 @@
 //! 2002).
 
 use super::{Side, km::km};
+use crate::core::Interval;
 
 /// One end of the type-reduced interval as the midpoint of its Wu–Mendel
 /// inner and outer bounds (the approximation PyIT2FLS's `WM_algorithm`
@@ -23,23 +24,38 @@ use super::{Side, km::km};
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
 /// is returned instead.
 pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    match bounds(side, x, lo, up) {
+        Some(b) => b.midpoint(),
+        None => km(side, x, lo, up),
+    }
+}
+
+/// The Wu–Mendel inner and outer bounds of one end: `[y̲_l, ȳ_l]` for
+/// [`Side::Left`], `[y̲_r, ȳ_r]` for [`Side::Right`]. The exact end lies
+/// inside (Wu & Mendel 2002, Theorem 1). `None` when `Σ lo = 0`.
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{wu_mendel::bounds, km::km, Side};
+/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// let b = bounds(Side::Left, &x, &lo, &up).unwrap();
+/// let y = km(Side::Left, &x, &lo, &up);
+/// assert!(b.lo <= y && y <= b.hi);
+/// ```
+pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval> {
     let n = x.len();
-    let (mut s_lo, mut s_up, mut xl, mut xu) = (0.0, 0.0, 0.0, 0.0);
+    let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for i in 0..n {
         s_lo += lo[i];
         s_up += up[i];
         xl += x[i] * lo[i];
         xu += x[i] * up[i];
+        s_d += up[i] - lo[i];
     }
-    if !(s_lo > 0.0) {
-        return km(side, x, lo, up);
+    if !(s_lo > 0.0 && s_up > 0.0) {
+        return None;
     }
     let y0 = xl / s_lo;
     let yn = xu / s_up;
-    let mut s_d = 0.0;
-    for i in 0..n {
-        s_d += up[i] - lo[i];
-    }
     let c = s_d / (s_lo * s_up);
     let (first, last) = (x[0], x[n - 1]);
     let (wa, wb) = match side {
@@ -53,14 +69,14 @@ pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
         b += wb[i] * (last - x[i]);
     }
     let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
-    match side {
+    Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
-            (outer + (outer - corr)) / 2.0
+            Interval::new(outer - corr, outer)
         }
         Side::Right => {
             let inner = if y0 > yn { y0 } else { yn };
-            (inner + (inner + corr)) / 2.0
+            Interval::new(inner, inner + corr)
         }
-    }
+    })
 }

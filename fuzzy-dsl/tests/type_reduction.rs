@@ -1,0 +1,162 @@
+//! The type-reduction algorithms against hand-computed values and against
+//! brute-force enumeration of every switch point.
+#![allow(clippy::unwrap_used)]
+
+use fuzzy_dsl::core::tr::{Side, TrAlgorithm, exhaustive, reduce, wu_mendel};
+use proptest::prelude::*;
+
+/// Relative-or-absolute closeness for values in a bounded universe.
+fn close(a: f64, b: f64, tol: f64) -> bool {
+    (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
+}
+
+// Two points x = [0.25, 0.75] with weights [0.375, 0.75] and [0.125, 0.25]
+// (a two-rule centre-of-sets case, see also tests/hand_computed.rs).
+//   y_l: switch after the first point (up, lo):
+//        (0.25·0.75 + 0.75·0.125) / (0.75 + 0.125) = 0.28125 / 0.875 = 9/28
+//        (the alternatives, all-lo and all-up, both give 0.375)
+//   y_r: (lo, up): (0.25·0.375 + 0.75·0.25) / (0.375 + 0.25) = 0.28125 / 0.625 = 0.45
+const X: [f64; 2] = [0.25, 0.75];
+const LO: [f64; 2] = [0.375, 0.125];
+const UP: [f64; 2] = [0.75, 0.25];
+
+#[test]
+fn exact_algorithms_match_hand_computation() {
+    for alg in [TrAlgorithm::Km, TrAlgorithm::Ekm, TrAlgorithm::Eiasc] {
+        let yl = reduce(alg, Side::Left, &X, &LO, &UP);
+        let yr = reduce(alg, Side::Right, &X, &LO, &UP);
+        assert!(close(yl, 9.0 / 28.0, 1e-15), "{alg:?} y_l = {yl}");
+        assert!(close(yr, 0.45, 1e-15), "{alg:?} y_r = {yr}");
+    }
+}
+
+#[test]
+fn wu_mendel_matches_hand_computation() {
+    // Σlo = 0.5, Σup = 1, y⁰ = yᴺ = 0.375, c = Σ(up − lo)/(Σlo Σup) = 0.5/0.5 = 1.
+    // Left:  A = Σ lo (x − x₀) = 0.125·0.5 = 0.0625, B = Σ up (x₁ − x) = 0.75·0.5 = 0.375,
+    //        correction = A·B/(A + B) = 0.0234375/0.4375 = 3/56,
+    //        bounds [0.375 − 3/56, 0.375] = [9/28, 3/8], midpoint 39/112.
+    // Right: A = Σ up (x − x₀) = 0.25·0.5 = 0.125, B = Σ lo (x₁ − x) = 0.375·0.5 = 0.1875,
+    //        correction = 0.0234375/0.3125 = 0.075, bounds [0.375, 0.45], midpoint 0.4125.
+    let l = wu_mendel::bounds(Side::Left, &X, &LO, &UP).unwrap();
+    let r = wu_mendel::bounds(Side::Right, &X, &LO, &UP).unwrap();
+    assert!(close(l.lo, 9.0 / 28.0, 1e-15) && close(l.hi, 0.375, 1e-15), "{l:?}");
+    assert!(close(r.lo, 0.375, 1e-15) && close(r.hi, 0.45, 1e-15), "{r:?}");
+    let yl = reduce(TrAlgorithm::WuMendel, Side::Left, &X, &LO, &UP);
+    let yr = reduce(TrAlgorithm::WuMendel, Side::Right, &X, &LO, &UP);
+    assert!(close(yl, 39.0 / 112.0, 1e-15), "{yl}");
+    assert!(close(yr, 0.4125, 1e-15), "{yr}");
+}
+
+#[test]
+fn nie_tan_matches_hand_computation() {
+    // Σ x (lo + up) / Σ (lo + up) = (0.25·1.125 + 0.75·0.375) / 1.5 = 0.5625/1.5 = 0.375.
+    let y = reduce(TrAlgorithm::NieTan, Side::Left, &X, &LO, &UP);
+    assert!(close(y, 0.375, 1e-15), "{y}");
+}
+
+#[test]
+fn nothing_fired_gives_nan_for_every_algorithm() {
+    for alg in TrAlgorithm::ALL {
+        for side in [Side::Left, Side::Right] {
+            assert!(reduce(alg, side, &X, &[0.0; 2], &[0.0; 2]).is_nan());
+            assert!(reduce(alg, side, &[], &[], &[]).is_nan());
+        }
+    }
+}
+
+#[test]
+fn a_single_point_is_its_own_centroid() {
+    for alg in TrAlgorithm::ALL {
+        for side in [Side::Left, Side::Right] {
+            assert_eq!(reduce(alg, side, &[0.3], &[0.0], &[0.7]), 0.3, "{alg:?} {side:?}");
+        }
+    }
+}
+
+/// Random type-reduction problems: ascending points with ties, weight
+/// intervals with many zeros (sparse firing), Σ up > 0.
+fn problem() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
+    (1usize..40)
+        .prop_flat_map(|n| {
+            (
+                prop::collection::vec(prop_oneof![Just(0.5), -10.0..10.0f64], n),
+                prop::collection::vec(
+                    (prop_oneof![2 => Just(0.0), 1 => Just(1.0), 5 => 0.0..1.0f64], 0.0..1.0f64),
+                    n,
+                ),
+            )
+        })
+        .prop_filter_map("no weight", |(mut x, w)| {
+            x.sort_by(f64::total_cmp);
+            let up: Vec<f64> = w.iter().map(|&(a, _)| a).collect();
+            let lo: Vec<f64> = w.iter().map(|&(a, f)| a * f).collect();
+            (up.iter().sum::<f64>() > 0.0).then_some((x, lo, up))
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(4000))]
+
+    #[test]
+    fn km_ekm_eiasc_equal_brute_force((x, lo, up) in problem()) {
+        for side in [Side::Left, Side::Right] {
+            let truth = exhaustive(side, &x, &lo, &up);
+            for alg in [TrAlgorithm::Km, TrAlgorithm::Ekm, TrAlgorithm::Eiasc] {
+                let y = reduce(alg, side, &x, &lo, &up);
+                prop_assert!(close(y, truth, 1e-12), "{alg:?} {side:?}: {y} vs {truth}");
+            }
+        }
+    }
+
+    #[test]
+    fn wu_mendel_bounds_bracket_km((x, lo, up) in problem()) {
+        for side in [Side::Left, Side::Right] {
+            let exact = exhaustive(side, &x, &lo, &up);
+            if let Some(b) = wu_mendel::bounds(side, &x, &lo, &up) {
+                let slack = 1e-12 * (1.0 + exact.abs());
+                prop_assert!(b.lo - slack <= exact && exact <= b.hi + slack,
+                    "{side:?}: {exact} not in {b:?}");
+                let y = reduce(TrAlgorithm::WuMendel, side, &x, &lo, &up);
+                prop_assert!(y >= b.lo - slack && y <= b.hi + slack);
+            }
+        }
+    }
+
+    #[test]
+    fn ends_are_ordered_and_inside_the_points((x, lo, up) in problem()) {
+        for alg in TrAlgorithm::ALL {
+            let yl = reduce(alg, Side::Left, &x, &lo, &up);
+            let yr = reduce(alg, Side::Right, &x, &lo, &up);
+            let slack = 1e-12 * (1.0 + x[0].abs().max(x[x.len() - 1].abs()));
+            prop_assert!(yl.is_finite() && yr.is_finite(), "{alg:?}: {yl} {yr}");
+            if alg == TrAlgorithm::WuMendel {
+                // Its bounds can be loose enough to leave [x_0, x_{n-1}]
+                // when Σ lo is small; they still bracket the exact ends
+                // (wu_mendel_bounds_bracket_km).
+                continue;
+            }
+            prop_assert!(yl >= x[0] - slack && yr <= x[x.len() - 1] + slack, "{alg:?}: {yl} {yr}");
+            if alg != TrAlgorithm::NieTan {
+                prop_assert!(yl <= yr + slack, "{alg:?}: {yl} > {yr}");
+            }
+        }
+    }
+
+    #[test]
+    fn type1_weights_give_the_weighted_mean_exactly(
+        (x, _lo, up) in problem()
+    ) {
+        // lo = up: every algorithm must return the classic Σxw/Σw (KM bit for bit).
+        let num: f64 = x.iter().zip(&up).map(|(a, w)| a * w).sum();
+        let den: f64 = up.iter().sum();
+        let mean = num / den;
+        for side in [Side::Left, Side::Right] {
+            prop_assert_eq!(reduce(TrAlgorithm::Km, side, &x, &up, &up), mean);
+            for alg in TrAlgorithm::ALL {
+                let y = reduce(alg, side, &x, &up, &up);
+                prop_assert!(close(y, mean, 1e-12), "{alg:?}: {y} vs {mean}");
+            }
+        }
+    }
+}
