@@ -19,6 +19,7 @@ use crate::core::Interval;
 ///        A = Σ up (x − x_0),  B = Σ lo (x_{n−1} − x)
 /// ```
 ///
+/// where `x_0`, `x_{n−1}` are the first and last points with `up > 0`,
 /// and the end is the midpoint of its two bounds. Where `A + B = 0` (all the
 /// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
@@ -57,14 +58,23 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
     let y0 = xl / s_lo;
     let yn = xu / s_up;
     let c = s_d / (s_lo * s_up);
-    let (first, last) = (x[0], x[n - 1]);
+    // y¹ and yᴹ are the extreme points that carry weight: points with
+    // up = 0 take no part (PyIT2FLS trims them too).
+    let (mut i0, mut i1) = (0, n - 1);
+    while i0 < i1 && !(up[i0] > 0.0) {
+        i0 += 1;
+    }
+    while i1 > i0 && !(up[i1] > 0.0) {
+        i1 -= 1;
+    }
+    let (first, last) = (x[i0], x[i1]);
     let (wa, wb) = match side {
         Side::Left => (lo, up),
         Side::Right => (up, lo),
     };
     let mut a = 0.0;
     let mut b = 0.0;
-    for i in 0..n {
+    for i in i0..=i1 {
         a += wa[i] * (x[i] - first);
         b += wb[i] * (last - x[i]);
     }

@@ -1,0 +1,162 @@
+//! The interpreter against PyIT2FLS 0.9.0, an implementation nobody here
+//! wrote: `specs/reference/pyit2fls_flc_rt.fzl` at 25 points under 22
+//! inference configurations (`tests/data/pyit2fls_flc_rt_points.csv`, a copy
+//! of `shared/reference/`; see its README for what PyIT2FLS computes).
+//!
+//! - KM and EIASC rows: reproduced to 1e-12 (summation order only).
+//! - EKM rows: PyIT2FLS's EKM is inexact (up to 1.5e-3 off), so our exact
+//!   EKM is compared with the KM row of the same configuration instead.
+//! - WM rows: reproduced where PyIT2FLS gives a number (CoSet + WM is NaN
+//!   whenever all firing rules share a consequent; ours returns a number).
+//! - NT rows: crisp output only (PyIT2FLS leaves y_l, y_r NaN).
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use fuzzy_dsl::Spec;
+use fuzzy_dsl::core::{TNorm, TrAlgorithm};
+use fuzzy_dsl::model::TypeReduction;
+
+const TOL: f64 = 1e-12;
+
+struct Row {
+    point: u32,
+    d: f64,
+    theta: f64,
+    method: TypeReduction,
+    algorithm: &'static str,
+    n: usize,
+    t_norm: TNorm,
+    /// v_r, v_l, v_r_yl, v_r_yr, v_l_yl, v_l_yr
+    values: [f64; 6],
+}
+
+fn rows() -> Vec<Row> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/pyit2fls_flc_rt_points.csv");
+    let text = std::fs::read_to_string(path).expect("reference CSV");
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            assert_eq!(f.len(), 13, "{line}");
+            let num = |s: &str| -> f64 { if s == "nan" { f64::NAN } else { s.parse().unwrap() } };
+            Row {
+                point: f[0].parse().unwrap(),
+                d: num(f[1]),
+                theta: num(f[2]),
+                method: match f[3] {
+                    "Centroid" => TypeReduction::Centroid,
+                    "CoSet" => TypeReduction::CentreOfSets,
+                    m => panic!("method {m}"),
+                },
+                algorithm: match f[4] {
+                    "KM" => "KM",
+                    "EKM" => "EKM",
+                    "EIASC" => "EIASC",
+                    "WM" => "WM",
+                    "NT" => "NT",
+                    a => panic!("algorithm {a}"),
+                },
+                n: f[5].parse().unwrap(),
+                t_norm: match f[6] {
+                    "min" => TNorm::Min,
+                    "product" => TNorm::Product,
+                    t => panic!("t-norm {t}"),
+                },
+                values: [num(f[7]), num(f[8]), num(f[9]), num(f[10]), num(f[11]), num(f[12])],
+            }
+        })
+        .collect()
+}
+
+fn spec_for(base: &Spec, method: TypeReduction, alg: TrAlgorithm, n: usize, t: TNorm) -> Spec {
+    let mut s = base.model().settings;
+    s.type_reduction = method;
+    s.algorithm = alg;
+    s.resolution = n;
+    s.t_norm = t;
+    base.clone().with_settings(s)
+}
+
+fn base() -> Spec {
+    Spec::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/reference/pyit2fls_flc_rt.fzl"))
+        .unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Our outputs in the CSV's column order.
+fn ours(spec: &Spec, d: f64, theta: f64) -> [f64; 6] {
+    let y = spec.eval_interval(&[d, theta]).unwrap();
+    [y[0].midpoint(), y[1].midpoint(), y[0].lo, y[0].hi, y[1].lo, y[1].hi]
+}
+
+fn check(row: &Row, got: [f64; 6], want: [f64; 6], columns: std::ops::Range<usize>) -> usize {
+    let mut checked = 0;
+    for c in columns {
+        if want[c].is_nan() {
+            continue;
+        }
+        assert!(
+            (got[c] - want[c]).abs() <= TOL,
+            "point {} {:?} {} N={} {:?} column {c}: ours {} vs PyIT2FLS {}",
+            row.point,
+            row.method,
+            row.algorithm,
+            row.n,
+            row.t_norm,
+            got[c],
+            want[c]
+        );
+        checked += 1;
+    }
+    checked
+}
+
+#[test]
+fn km_eiasc_wm_nt_rows_are_reproduced() {
+    let base = base();
+    let rows = rows();
+    assert_eq!(rows.len(), 22 * 25);
+    let mut checked = 0;
+    for row in &rows {
+        let alg = match row.algorithm {
+            "KM" => TrAlgorithm::Km,
+            "EIASC" => TrAlgorithm::Eiasc,
+            "WM" => TrAlgorithm::WuMendel,
+            "NT" => TrAlgorithm::NieTan,
+            _ => continue,
+        };
+        let spec = spec_for(&base, row.method, alg, row.n, row.t_norm);
+        let got = ours(&spec, row.d, row.theta);
+        // NT: crisp columns only.
+        let cols = if alg == TrAlgorithm::NieTan { 0..2 } else { 0..6 };
+        checked += check(row, got, row.values, cols);
+    }
+    // 16 configurations × 25 points × 6 columns, less NT's 4 NaN columns and
+    // the CoSet+WM NaNs: make sure the loop really compared something.
+    assert!(checked > 2000, "only {checked} values compared");
+}
+
+#[test]
+fn exact_ekm_reproduces_the_km_rows() {
+    let base = base();
+    let rows = rows();
+    let mut checked = 0;
+    for row in rows.iter().filter(|r| r.algorithm == "KM") {
+        let spec = spec_for(&base, row.method, TrAlgorithm::Ekm, row.n, row.t_norm);
+        checked += check(row, ours(&spec, row.d, row.theta), row.values, 0..6);
+    }
+    assert!(checked >= 7 * 25 * 6, "only {checked} values compared");
+}
+
+#[test]
+fn pyit2fls_wm_nan_cases_get_a_number() {
+    // Point 0 fires one rule (S·NB → Z/Z); PyIT2FLS's CoSet + WM is NaN there.
+    let base = base();
+    let spec = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::WuMendel, 101, TNorm::Min);
+    let y = ours(&spec, 0.5, -2.5);
+    assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
+    // One firing term: every algorithm returns that term's centroid interval,
+    // which is the KM row's value here.
+    let km = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::Km, 101, TNorm::Min);
+    let k = ours(&km, 0.5, -2.5);
+    assert!((y[0] - k[0]).abs() < 1e-3, "{y:?} vs {k:?}");
+}
