@@ -174,8 +174,8 @@ impl Spec {
                 got: inputs.len(),
             });
         }
+        let Scratch { memberships: mu, term_firing: acc, lo_l, up_l, lo_r, up_r } = scratch;
         // 1. Memberships of every input term (NaN: [0, 0]).
-        let mu = &mut scratch.memberships;
         mu.clear();
         for (v, &x) in m.inputs.iter().zip(inputs) {
             match v.universe.clamp(x) {
@@ -185,7 +185,6 @@ impl Spec {
         }
         for (o, (op, y)) in self.plan.outputs.iter().zip(out.iter_mut()).enumerate() {
             // 2–3. Rule firing, merged per consequent term, in rule order.
-            let acc = &mut scratch.term_firing;
             acc.clear();
             acc.resize(op.n_terms, Interval::ZERO);
             for rule in &m.rules {
@@ -202,43 +201,18 @@ impl Spec {
             let alg = self.plan.algorithm;
             let r = match self.plan.type_reduction {
                 TypeReduction::CentreOfSets => {
-                    let s = &mut *scratch;
-                    gather(&mut s.lo_l, &mut s.up_l, &s.term_firing, &op.order_l);
-                    gather(&mut s.lo_r, &mut s.up_r, &s.term_firing, &op.order_r);
-                    reduce_interval(
-                        alg,
-                        &op.cl_sorted,
-                        &s.lo_l,
-                        &s.up_l,
-                        &op.cr_sorted,
-                        &s.lo_r,
-                        &s.up_r,
-                    )
+                    gather(lo_l, up_l, acc, &op.order_l);
+                    gather(lo_r, up_r, acc, &op.order_r);
+                    reduce_interval(alg, &op.cl_sorted, lo_l, up_l, &op.cr_sorted, lo_r, up_r)
                 }
                 TypeReduction::Centroid => {
-                    let s = &mut *scratch;
                     let n = op.samples.len();
-                    s.lo_l.clear();
-                    s.lo_l.resize(n, 0.0);
-                    s.up_l.clear();
-                    s.up_l.resize(n, 0.0);
-                    aggregate(
-                        self.plan.t_norm,
-                        &s.term_firing,
-                        &op.lower,
-                        &op.upper,
-                        &mut s.lo_l,
-                        &mut s.up_l,
-                    );
-                    reduce_interval(
-                        alg,
-                        &op.samples,
-                        &s.lo_l,
-                        &s.up_l,
-                        &op.samples,
-                        &s.lo_l,
-                        &s.up_l,
-                    )
+                    lo_l.clear();
+                    lo_l.resize(n, 0.0);
+                    up_l.clear();
+                    up_l.resize(n, 0.0);
+                    aggregate(self.plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
+                    reduce_interval(alg, &op.samples, lo_l, up_l, &op.samples, lo_l, up_l)
                 }
             };
             // 5. Default when nothing fired.
