@@ -1,0 +1,383 @@
+//! pest grammar (`fzl.pest`) and the conversion of its parse tree into the
+//! [`ast`](super::ast).
+
+use pest::Parser as _;
+use pest::iterators::Pair;
+
+use super::ast::*;
+use super::{LineIndex, parse_error};
+use crate::diagnostic::Diagnostic;
+
+pub use grammar::{FzlParser, Rule};
+
+#[allow(missing_docs)]
+mod grammar {
+    /// The generated pest parser (`Rule` lists the grammar's rules).
+    #[derive(pest_derive::Parser)]
+    #[grammar = "syntax/fzl.pest"]
+    pub struct FzlParser;
+}
+
+/// Deepest parenthesis nesting accepted in a source (keeps pest's and our
+/// recursion far from the stack limit).
+const MAX_NESTING: usize = 64;
+
+/// Parses a whole source into a [`Controller`], or the parse error.
+pub fn parse(source: &str) -> Result<Controller, Diagnostic> {
+    let index = LineIndex::new(source);
+    check_nesting(source, &index)?;
+    pest::set_error_detail(true);
+    let mut pairs = FzlParser::parse(Rule::file, source).map_err(|e| parse_error(&e, &index))?;
+    let controller = pairs
+        .next()
+        .and_then(|file| file.into_inner().find(|p| p.as_rule() == Rule::controller))
+        .ok_or_else(|| Diagnostic::error("expected `controller`", index.location(0), 1))?;
+    Ok(Walker { source }.controller(controller))
+}
+
+fn check_nesting(source: &str, index: &LineIndex<'_>) -> Result<(), Diagnostic> {
+    let mut depth = 0usize;
+    for (i, c) in source.char_indices() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        if depth > MAX_NESTING {
+            return Err(Diagnostic::error(
+                format!("brackets nested deeper than {MAX_NESTING} levels"),
+                index.location(i),
+                1,
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn span(p: &Pair<'_, Rule>) -> Span {
+    Span::new(p.as_span().start(), p.as_span().end())
+}
+
+fn ident(p: &Pair<'_, Rule>) -> Ident {
+    Ident { name: p.as_str().to_string(), span: span(p) }
+}
+
+struct Walker<'s> {
+    source: &'s str,
+}
+
+impl<'s> Walker<'s> {
+    fn controller(&self, p: Pair<'s, Rule>) -> Controller {
+        let mut name = Ident { name: String::new(), span: span(&p) };
+        let mut items = Vec::new();
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::ident => name = ident(&c),
+                Rule::setting => items.push(Item::Setting(self.setting(c))),
+                Rule::variable => items.push(Item::Variable(self.variable(c))),
+                Rule::rules_list => items.push(Item::List(self.rule_list(c))),
+                Rule::rules_table => items.push(Item::Table(self.table(c))),
+                _ => {}
+            }
+        }
+        Controller { name, items }
+    }
+
+    fn setting(&self, p: Pair<'s, Rule>) -> Setting {
+        let sp = span(&p);
+        let mut name = Ident { name: String::new(), span: sp };
+        let mut value = SettingValue::Number(Number { value: f64::NAN, span: sp });
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::ident => name = ident(&c),
+                Rule::setting_value => {
+                    if let Some(v) = c.into_inner().next() {
+                        value = match v.as_rule() {
+                            Rule::expr => SettingValue::Number(self.number(v)),
+                            _ => SettingValue::Ident(ident(&v)),
+                        };
+                    }
+                }
+                _ => {}
+            }
+        }
+        Setting { name, value }
+    }
+
+    fn variable(&self, p: Pair<'s, Rule>) -> VariableDecl {
+        let sp = span(&p);
+        let nan = Number { value: f64::NAN, span: sp };
+        let mut v = VariableDecl {
+            kind: VarKind::Input,
+            name: Ident { name: String::new(), span: sp },
+            lo: nan,
+            hi: nan,
+            universe_span: sp,
+            unit: None,
+            default: None,
+            terms: Vec::new(),
+        };
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::var_kind => {
+                    if c.as_str().starts_with("output") {
+                        v.kind = VarKind::Output;
+                    }
+                }
+                Rule::ident => v.name = ident(&c),
+                Rule::universe => {
+                    v.universe_span = span(&c);
+                    let mut ends = c.into_inner().map(|e| self.number(e));
+                    v.lo = ends.next().unwrap_or(nan);
+                    v.hi = ends.next().unwrap_or(nan);
+                }
+                Rule::unit => v.unit = Some(ident(&c)),
+                Rule::default => v.default = self.keyword_number(c),
+                Rule::term_def => v.terms.push(self.term(c)),
+                _ => {}
+            }
+        }
+        v
+    }
+
+    /// `kw expr` pairs (`default x`, `height h`).
+    fn keyword_number(&self, p: Pair<'s, Rule>) -> Option<(Span, Number)> {
+        let mut inner = p.into_inner();
+        let kw = span(&inner.next()?);
+        Some((kw, self.number(inner.next()?)))
+    }
+
+    fn term(&self, p: Pair<'s, Rule>) -> TermDecl {
+        let sp = span(&p);
+        let mut name = Ident { name: String::new(), span: sp };
+        let mut upper = None;
+        let mut lower = None;
+        let (mut start, mut end) = (sp.start, sp.end);
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::ident => name = ident(&c),
+                Rule::mf => {
+                    start = c.as_span().start();
+                    end = c.as_span().end();
+                    upper = Some(self.mf(c));
+                }
+                Rule::lower => {
+                    end = c.as_span().end();
+                    let mut inner = c.into_inner();
+                    if let (Some(kw), Some(mf)) = (inner.next(), inner.next()) {
+                        lower = Some((span(&kw), self.mf(mf)));
+                    }
+                }
+                _ => {}
+            }
+        }
+        let text = self.source.get(start..end).unwrap_or("");
+        let source = text.split_whitespace().collect::<Vec<_>>().join(" ");
+        let upper = upper.unwrap_or(MfCall {
+            func: Ident { name: String::new(), span: sp },
+            args: Vec::new(),
+            args_span: sp,
+            height: None,
+        });
+        TermDecl { name, upper, lower, source }
+    }
+
+    fn mf(&self, p: Pair<'s, Rule>) -> MfCall {
+        let sp = span(&p);
+        let mut call = MfCall {
+            func: Ident { name: String::new(), span: sp },
+            args: Vec::new(),
+            args_span: sp,
+            height: None,
+        };
+        let mut open = None;
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::ident => {
+                    call.func = ident(&c);
+                    open = self.source[c.as_span().end()..].find('(').map(|i| c.as_span().end() + i);
+                }
+                Rule::args => call.args = c.into_inner().map(|e| self.number(e)).collect(),
+                Rule::height => {
+                    if let Some(close) = self.source[..c.as_span().start()].rfind(')') {
+                        call.args_span = Span::new(open.unwrap_or(close), close + 1);
+                    }
+                    call.height = self.keyword_number(c);
+                }
+                _ => {}
+            }
+        }
+        if call.height.is_none() {
+            call.args_span = Span::new(open.unwrap_or(sp.start), sp.end);
+        }
+        call
+    }
+
+    fn rule_list(&self, p: Pair<'s, Rule>) -> RuleList {
+        let rules = p.into_inner().filter(|c| c.as_rule() == Rule::rule).map(|r| self.rule(r));
+        RuleList { rules: rules.collect() }
+    }
+
+    fn rule(&self, p: Pair<'s, Rule>) -> ListRule {
+        let mut r = ListRule {
+            antecedents: Vec::new(),
+            consequents: Vec::new(),
+            weight: None,
+            span: span(&p),
+        };
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::kw_if => r.span = span(&c),
+                Rule::antecedent => r.antecedents.push(clause(c)),
+                Rule::consequent => r.consequents.push(clause(c)),
+                Rule::weight => r.weight = self.keyword_number(c).map(|(_, n)| n),
+                _ => {}
+            }
+        }
+        r
+    }
+
+    fn table(&self, p: Pair<'s, Rule>) -> Table {
+        let sp = span(&p);
+        let mut t = Table {
+            keyword: sp,
+            inputs: Vec::new(),
+            inputs_span: sp,
+            outputs: Vec::new(),
+            header: Vec::new(),
+            rows: Vec::new(),
+            close: Span::new(sp.end.saturating_sub(1), sp.end),
+        };
+        let mut names_seen = 0;
+        for c in p.into_inner() {
+            match c.as_rule() {
+                Rule::kw_rules => t.keyword = span(&c),
+                Rule::names if names_seen == 0 => {
+                    names_seen += 1;
+                    t.inputs_span = span(&c);
+                    t.inputs = c.into_inner().map(|i| ident(&i)).collect();
+                }
+                Rule::names => t.outputs = c.into_inner().map(|i| ident(&i)).collect(),
+                Rule::table_body => self.table_body(&c, &mut t),
+                _ => {}
+            }
+        }
+        t
+    }
+
+    /// Splits a raw table body into lines of words, comments removed.
+    fn table_body(&self, p: &Pair<'s, Rule>, t: &mut Table) {
+        let base = p.as_span().start();
+        let body = p.as_str();
+        let mut lines: Vec<Vec<Ident>> = vec![Vec::new()];
+        let mut word: Option<usize> = None;
+        let mut chars = body.char_indices().peekable();
+        let flush = |lines: &mut Vec<Vec<Ident>>, word: &mut Option<usize>, end: usize| {
+            if let (Some(start), Some(line)) = (word.take(), lines.last_mut()) {
+                let name = body[start..end].to_string();
+                line.push(Ident { name, span: Span::new(base + start, base + end) });
+            }
+        };
+        while let Some((i, c)) = chars.next() {
+            let next = chars.peek().map(|&(_, n)| n);
+            if c == '/' && (next == Some('/') || next == Some('*')) {
+                flush(&mut lines, &mut word, i);
+                let rest = &body[i..];
+                let skip = if next == Some('/') {
+                    rest.find('\n').unwrap_or(rest.len())
+                } else {
+                    rest.find("*/").map(|k| k + 2).unwrap_or(rest.len())
+                };
+                let newlines = rest[..skip].matches('\n').count();
+                lines.extend((0..newlines).map(|_| Vec::new()));
+                while chars.peek().is_some_and(|&(j, _)| j < i + skip) {
+                    chars.next();
+                }
+            } else if c.is_whitespace() {
+                flush(&mut lines, &mut word, i);
+                if c == '\n' {
+                    lines.push(Vec::new());
+                }
+            } else if word.is_none() {
+                word = Some(i);
+            }
+        }
+        flush(&mut lines, &mut word, body.len());
+        let mut lines = lines.into_iter().filter(|l| !l.is_empty());
+        t.header = lines.next().unwrap_or_default();
+        for mut words in lines {
+            let label = words.remove(0);
+            t.rows.push(Row { label, cells: words });
+        }
+    }
+
+    fn number(&self, p: Pair<'s, Rule>) -> Number {
+        Number { value: eval(&p), span: span(&p) }
+    }
+}
+
+fn clause(p: Pair<'_, Rule>) -> Clause {
+    let names: Vec<Ident> = p.into_inner().filter(|c| c.as_rule() == Rule::ident).map(|c| ident(&c)).collect();
+    let empty = Ident { name: String::new(), span: Span::default() };
+    Clause {
+        var: names.first().cloned().unwrap_or_else(|| empty.clone()),
+        term: names.get(1).cloned().unwrap_or(empty),
+    }
+}
+
+/// Evaluates an `expr`, `product`, `unary` or primary pair.
+fn eval(p: &Pair<'_, Rule>) -> f64 {
+    match p.as_rule() {
+        Rule::number => p.as_str().parse().unwrap_or(f64::NAN),
+        Rule::kw_pi => std::f64::consts::PI,
+        Rule::expr | Rule::product => {
+            let mut inner = p.clone().into_inner();
+            let mut acc = inner.next().map(|f| eval(&f)).unwrap_or(f64::NAN);
+            while let (Some(op), Some(rhs)) = (inner.next(), inner.next()) {
+                let r = eval(&rhs);
+                acc = match op.as_str() {
+                    "+" => acc + r,
+                    "-" => acc - r,
+                    "*" => acc * r,
+                    _ => acc / r,
+                };
+            }
+            acc
+        }
+        Rule::unary => {
+            let mut sign = 1.0;
+            let mut value = f64::NAN;
+            for c in p.clone().into_inner() {
+                match c.as_rule() {
+                    Rule::neg if c.as_str() == "-" => sign = -sign,
+                    Rule::neg => {}
+                    _ => value = eval(&c),
+                }
+            }
+            sign * value
+        }
+        _ => f64::NAN,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn value(src: &str) -> f64 {
+        let mut pairs = FzlParser::parse(Rule::expr, src).expect("parses");
+        eval(&pairs.next().expect("one expr"))
+    }
+
+    #[test]
+    fn number_expressions() {
+        assert_eq!(value("-pi/2"), -std::f64::consts::FRAC_PI_2);
+        assert_eq!(value("2*pi/3"), 2.0 * std::f64::consts::PI / 3.0);
+        assert_eq!(value("1 - 2 - 3"), -4.0);
+        assert_eq!(value("2 * (1 + 2) * -1"), -6.0);
+        assert_eq!(value("--1.5e1"), 15.0);
+        assert_eq!(value(".5"), 0.5);
+        assert_eq!(value("1e999"), f64::INFINITY);
+        assert!(value("0/0").is_nan());
+    }
+}

@@ -1,0 +1,132 @@
+//! Input coverage: every point of an input's universe must have a term whose
+//! upper MF is positive there, or no rule could ever fire for it.
+
+use super::{Ctx, num};
+use crate::core::{Mf, Universe};
+use crate::model::Variable;
+use crate::syntax::ast::VariableDecl;
+
+/// An interval with open or closed ends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    /// Left end.
+    pub lo: f64,
+    /// Right end.
+    pub hi: f64,
+    /// Whether `lo` belongs to the interval.
+    pub lo_closed: bool,
+    /// Whether `hi` belongs to the interval.
+    pub hi_closed: bool,
+}
+
+impl Piece {
+    /// `(2.5, 3)`, `[0, 1)`, or `2` for a single point.
+    pub fn describe(&self) -> String {
+        if self.lo == self.hi {
+            return num(self.lo);
+        }
+        format!(
+            "{}{}, {}{}",
+            if self.lo_closed { '[' } else { '(' },
+            num(self.lo),
+            num(self.hi),
+            if self.hi_closed { ']' } else { ')' }
+        )
+    }
+}
+
+/// Where an upper MF is positive (`None`: everywhere).
+pub fn positive_set(mf: &Mf) -> Option<Piece> {
+    match *mf {
+        Mf::Tri { a, b, c, .. } => Some(Piece { lo: a, hi: c, lo_closed: a == b, hi_closed: b == c }),
+        Mf::Trap { a, b, c, d, .. } => {
+            Some(Piece { lo: a, hi: d, lo_closed: a == b, hi_closed: c == d })
+        }
+        _ => None,
+    }
+}
+
+/// The parts of `u` covered by none of `pieces` (`None` in `pieces`: a
+/// piece covering everything).
+pub fn gaps(u: Universe, pieces: &[Option<Piece>]) -> Vec<Piece> {
+    if pieces.iter().any(Option::is_none) {
+        return Vec::new();
+    }
+    let mut sorted: Vec<Piece> = pieces.iter().flatten().copied().collect();
+    sorted.sort_by(|p, q| p.lo.total_cmp(&q.lo).then(q.lo_closed.cmp(&p.lo_closed)));
+    let mut out = Vec::new();
+    // [u.lo, reach) is covered, and `reach` itself iff `reach_closed`.
+    let (mut reach, mut reach_closed) = (u.lo, false);
+    for p in sorted {
+        if p.hi < u.lo || p.lo > u.hi {
+            continue;
+        }
+        let starts_after = p.lo > reach || (p.lo == reach && !reach_closed && !p.lo_closed);
+        if starts_after {
+            out.push(Piece { lo: reach, hi: p.lo, lo_closed: !reach_closed, hi_closed: !p.lo_closed });
+        }
+        if p.hi > reach {
+            (reach, reach_closed) = (p.hi, p.hi_closed);
+        } else if p.hi == reach {
+            reach_closed |= p.hi_closed;
+        }
+    }
+    if reach < u.hi || (reach == u.hi && !reach_closed) {
+        out.push(Piece { lo: reach, hi: u.hi, lo_closed: !reach_closed, hi_closed: true });
+    }
+    out
+}
+
+/// Reports the coverage gaps of an input (whose terms are all valid).
+pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable) {
+    let pieces: Vec<Option<Piece>> = var.terms.iter().map(|t| positive_set(&t.set.upper)).collect();
+    for gap in gaps(var.universe, &pieces).iter().take(5) {
+        let place = if gap.lo == gap.hi {
+            format!("at {}", gap.describe())
+        } else {
+            format!("on {}", gap.describe())
+        };
+        ctx.error_help(
+            format!(
+                "input `{}` is not covered {place}: no term's upper MF is positive there",
+                var.name
+            ),
+            decl.name.span,
+            "add a term there or widen a neighbouring one",
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tri(a: f64, b: f64, c: f64) -> Option<Piece> {
+        positive_set(&Mf::Tri { a, b, c, h: 1.0 })
+    }
+
+    #[test]
+    fn shoulders_cover_their_edge() {
+        let u = Universe::new(0.0, 2.0);
+        assert!(gaps(u, &[tri(0.0, 0.0, 1.0), tri(0.5, 2.0, 2.0)]).is_empty());
+        let g = gaps(u, &[tri(0.0, 1.0, 2.0)]);
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["0", "2"]);
+    }
+
+    #[test]
+    fn open_gap_between_triangles() {
+        let u = Universe::new(0.0, 5.0);
+        let g = gaps(u, &[tri(0.0, 0.0, 2.5), tri(3.0, 5.0, 5.0)]);
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[2.5, 3]"]);
+        let g = gaps(u, &[tri(0.0, 0.0, 2.0), tri(2.0, 5.0, 5.0)]);
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["2"]);
+        let g = gaps(u, &[tri(0.0, 0.0, 3.0), tri(2.0, 3.0, 4.0)]);
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[4, 5]"]);
+    }
+
+    #[test]
+    fn gaussians_cover_everything() {
+        let g = positive_set(&Mf::Gauss { mean: 0.0, sigma: 1.0, h: 1.0 });
+        assert!(gaps(Universe::new(-9.0, 9.0), &[g, tri(0.0, 1.0, 2.0)]).is_empty());
+    }
+}

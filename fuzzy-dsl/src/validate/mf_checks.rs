@@ -1,0 +1,249 @@
+//! Membership functions: known functions, argument counts, parameter order,
+//! finiteness, universes, heights, and the lower MF staying below the upper.
+
+use super::{Ctx, names, num};
+use crate::core::{It2Set, Mf, Universe};
+use crate::syntax::ast::{MfCall, Span, TermDecl};
+
+/// The MF functions: name and parameter names.
+pub const FUNCTIONS: [(&str, &[&str]); 5] = [
+    ("tri", &["a", "b", "c"]),
+    ("trap", &["a", "b", "c", "d"]),
+    ("gauss", &["mean", "sigma"]),
+    ("gauss_uncertain_mean", &["m1", "m2", "sigma"]),
+    ("gauss_uncertain_sigma", &["mean", "s1", "s2"]),
+];
+
+/// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
+pub const SAMPLES: usize = 2001;
+
+/// Tolerance of the `LMF ≤ UMF` check.
+pub const TOLERANCE: f64 = 1e-12;
+
+/// Builds the IT2 set of a term, reporting every problem (`None` if any).
+pub(crate) fn term_set(
+    ctx: &mut Ctx<'_>,
+    t: &TermDecl,
+    var: &str,
+    universe: Option<Universe>,
+) -> Option<It2Set> {
+    let upper = call(ctx, &t.upper, var, universe);
+    let constructor = t.upper.func.name.starts_with("gauss_uncertain");
+    let lower = match &t.lower {
+        None => None,
+        Some((kw, _)) if constructor => {
+            ctx.error_help(
+                format!("`lower` is not allowed after `{}`", t.upper.func.name),
+                *kw,
+                "this constructor defines both the upper and the lower MF",
+            );
+            None
+        }
+        Some((_, mf)) if mf.func.name.starts_with("gauss_uncertain") => {
+            ctx.error_help(
+                format!("`{}` cannot be a lower MF", mf.func.name),
+                mf.func.span,
+                "it defines a whole IT2 set; use it as the term's only MF",
+            );
+            None
+        }
+        Some((_, mf)) => Some(call(ctx, mf, var, universe)),
+    };
+    let upper = upper?;
+    let set = match (upper, lower) {
+        (set, None) => set,
+        (_, Some(None)) => return None,
+        (up, Some(Some(low))) => It2Set { upper: up.upper, lower: low.upper },
+    };
+    if let (Some(u), Some((_, low))) = (universe, &t.lower) {
+        if !constructor {
+            let span = Span::new(low.func.span.start, low.args_span.end);
+            if !lower_below_upper(ctx, &set, u, &t.name.name, span) {
+                return None;
+            }
+        }
+    }
+    Some(set)
+}
+
+/// Evaluates one call: `Some(set)` (type-1 for plain shapes, IT2 for the
+/// constructors) if it is valid.
+fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -> Option<It2Set> {
+    let fname = mf.func.name.as_str();
+    let Some((_, params)) = FUNCTIONS.iter().find(|(n, _)| *n == fname) else {
+        let all: Vec<&str> = FUNCTIONS.iter().map(|(n, _)| *n).collect();
+        let help = names::help(fname, &all, "membership functions");
+        ctx.error_help(format!("unknown membership function `{fname}`"), mf.func.span, help);
+        return None;
+    };
+    if mf.args.len() != params.len() {
+        ctx.error_help(
+            format!(
+                "`{fname}` takes {} arguments, found {}",
+                params.len(),
+                mf.args.len()
+            ),
+            mf.args_span,
+            format!("write `{fname}({})`", params.join(", ")),
+        );
+        return None;
+    }
+    let mut ok = true;
+    for (arg, p) in mf.args.iter().zip(params.iter()) {
+        if !arg.value.is_finite() {
+            ctx.error(format!("parameter `{p}` of `{fname}` is not a finite number"), arg.span);
+            ok = false;
+        }
+    }
+    let h = match mf.height {
+        None => 1.0,
+        Some((_, h)) => {
+            if !(h.value > 0.0 && h.value <= 1.0) {
+                ctx.error(format!("height {} is not in (0, 1]", num(h.value)), h.span);
+                ok = false;
+            }
+            h.value
+        }
+    };
+    if !ok {
+        return None;
+    }
+    let v: Vec<f64> = mf.args.iter().map(|a| a.value).collect();
+    // Ordered pairs (earlier, later) that must satisfy v[i] <= v[j] (or <).
+    let (order, strict, positive, located): (&[(usize, usize)], bool, &[usize], &[usize]) =
+        match fname {
+            "tri" => (&[(0, 1), (1, 2)], false, &[], &[0, 1, 2]),
+            "trap" => (&[(0, 1), (1, 2), (2, 3)], false, &[], &[0, 1, 2, 3]),
+            "gauss" => (&[], false, &[1], &[0]),
+            "gauss_uncertain_mean" => (&[(0, 1)], false, &[2], &[0, 1]),
+            _ => (&[(1, 2)], true, &[1, 2], &[0]),
+        };
+    for &i in positive {
+        if v[i] <= 0.0 {
+            let msg = format!("`{}` of `{fname}` must be positive, found {}", params[i], num(v[i]));
+            ctx.error(msg, mf.args[i].span);
+            ok = false;
+        }
+    }
+    for &(i, j) in order {
+        if v[i] > v[j] || (strict && v[i] == v[j]) {
+            let op = if strict { "<" } else { "<=" };
+            ctx.error_help(
+                format!(
+                    "parameters of `{fname}` out of order: {} = {} is {} {} = {}",
+                    params[i],
+                    num(v[i]),
+                    if strict { "not below" } else { "above" },
+                    params[j],
+                    num(v[j])
+                ),
+                mf.args[j].span,
+                format!("`{fname}` needs {}", chain(params, order, op)),
+            );
+            ok = false;
+        }
+    }
+    if let Some(u) = universe {
+        for &i in located {
+            if v[i] < u.lo || v[i] > u.hi {
+                ctx.error(
+                    format!(
+                        "parameter `{}` = {} of `{fname}` is outside the universe [{}, {}] of `{var}`",
+                        params[i],
+                        num(v[i]),
+                        num(u.lo),
+                        num(u.hi)
+                    ),
+                    mf.args[i].span,
+                );
+                ok = false;
+            }
+        }
+    }
+    if !ok {
+        return None;
+    }
+    Some(match fname {
+        "tri" => It2Set::type1(Mf::Tri { a: v[0], b: v[1], c: v[2], h }),
+        "trap" => It2Set::type1(Mf::Trap { a: v[0], b: v[1], c: v[2], d: v[3], h }),
+        "gauss" => It2Set::type1(Mf::Gauss { mean: v[0], sigma: v[1], h }),
+        "gauss_uncertain_mean" => It2Set {
+            upper: Mf::GaussPlateau { m1: v[0], m2: v[1], sigma: v[2], h },
+            lower: Mf::GaussValley { m1: v[0], m2: v[1], sigma: v[2], h },
+        },
+        _ => It2Set {
+            upper: Mf::Gauss { mean: v[0], sigma: v[2], h },
+            lower: Mf::Gauss { mean: v[0], sigma: v[1], h },
+        },
+    })
+}
+
+/// `a <= b <= c` from the ordered pairs.
+fn chain(params: &[&str], order: &[(usize, usize)], op: &str) -> String {
+    let mut s = String::new();
+    for (k, &(i, j)) in order.iter().enumerate() {
+        if k == 0 {
+            s.push_str(params[i]);
+        }
+        s.push_str(&format!(" {op} {}", params[j]));
+    }
+    s
+}
+
+fn is_linear(mf: &Mf) -> bool {
+    matches!(mf, Mf::Tri { .. } | Mf::Trap { .. })
+}
+
+/// Reports the first point of the universe where the lower MF exceeds the
+/// upper one. Exact for two piecewise-linear MFs: their difference is linear
+/// between consecutive breakpoints, so it is checked at the breakpoints and
+/// at both one-sided limits of every piece. Other shapes are also sampled
+/// densely. Returns whether the set is valid.
+fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, span: Span) -> bool {
+    let diff = |x: f64| set.lower.eval(x) - set.upper.eval(x);
+    let mut points = vec![u.lo, u.hi];
+    for mf in [set.upper, set.lower] {
+        let (bp, n) = mf.breakpoints();
+        points.extend(bp[..n].iter().copied().filter(|x| *x >= u.lo && *x <= u.hi));
+    }
+    points.sort_by(f64::total_cmp);
+    points.dedup();
+    let mut worst: Option<(f64, f64)> = None;
+    let mut consider = |x: f64, d: f64| {
+        if d > TOLERANCE && worst.is_none() {
+            worst = Some((x, d));
+        }
+    };
+    for w in points.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        consider(p, diff(p));
+        if is_linear(&set.upper) && is_linear(&set.lower) {
+            // One-sided limits of the linear piece, extrapolated from 1/3, 2/3.
+            let (x1, x2) = (p + (q - p) / 3.0, p + 2.0 * (q - p) / 3.0);
+            let (d1, d2) = (diff(x1), diff(x2));
+            consider(p, 2.0 * d1 - d2);
+            consider(q, 2.0 * d2 - d1);
+        }
+    }
+    if let Some(&last) = points.last() {
+        consider(last, diff(last));
+    }
+    if !(is_linear(&set.upper) && is_linear(&set.lower)) {
+        for k in 0..SAMPLES {
+            let x = u.sample(k, SAMPLES);
+            consider(x, diff(x));
+        }
+    }
+    if let Some((x, _)) = worst {
+        let (lo, up) = (set.lower.eval(x), set.upper.eval(x));
+        let help = if lo - up > TOLERANCE {
+            format!("at x = {}: lower {} > upper {}", num(x), num(lo), num(up))
+        } else {
+            format!("just beside x = {}, where one of the MFs jumps", num(x))
+        };
+        let msg = format!("lower MF of `{term}` exceeds its upper MF near x = {}", num(x));
+        ctx.error_help(msg, span, help);
+        return false;
+    }
+    true
+}

@@ -1,0 +1,264 @@
+//! Rules: name resolution, rule lists, duplicate and contradictory rules,
+//! unused terms, outputs that no rule concludes. Rule tables are in
+//! [`tables`](super::tables).
+
+use std::collections::{HashMap, HashSet};
+
+use super::{Ctx, names, num, tables};
+use crate::model::{Model, Rule, Variable};
+use crate::syntax::ast::{Controller, Ident, Item, ListRule, Span};
+
+/// A resolved rule and where it is written.
+pub(crate) struct Built {
+    /// The rule.
+    pub rule: Rule,
+    /// Its cell or its `if`.
+    pub span: Span,
+}
+
+/// What the rule checks accumulate.
+pub(crate) struct Acc {
+    /// Resolved rules, in order.
+    pub built: Vec<Built>,
+    /// Rules written (resolved or not; `-` cells excluded).
+    pub written: usize,
+    /// Output names that some rule mentions.
+    pub mentioned: HashSet<String>,
+}
+
+/// Resolves the rules of a controller and runs the rule-level checks.
+pub(crate) fn resolve(ctx: &mut Ctx<'_>, c: &Controller, model: &Model) -> Vec<Rule> {
+    let mut acc = Acc { built: Vec::new(), written: 0, mentioned: HashSet::new() };
+    for item in &c.items {
+        match item {
+            Item::List(list) => {
+                for r in &list.rules {
+                    acc.written += 1;
+                    acc.mentioned.extend(r.consequents.iter().map(|c| c.var.name.clone()));
+                    if let Some(b) = list_rule(ctx, model, r) {
+                        acc.built.push(b);
+                    }
+                }
+            }
+            Item::Table(t) => tables::resolve(ctx, model, t, &mut acc),
+            _ => {}
+        }
+    }
+    duplicates(ctx, &acc.built);
+    unused(ctx, c, model, &acc.built);
+    if acc.written == 0 {
+        ctx.error_help(
+            format!("controller `{}` has no rules", c.name.name),
+            c.name.span,
+            "add a `rules { if … then …; }` list or a rule table",
+        );
+    }
+    for (o, out) in model.outputs.iter().enumerate() {
+        let concluded = acc.built.iter().any(|b| b.rule.consequents.iter().any(|&(k, _)| k == o));
+        if !concluded && !acc.mentioned.contains(&out.name) && acc.written > 0 {
+            let span = find_decl(c, &out.name);
+            ctx.error(format!("output `{}` is not concluded by any rule", out.name), span);
+        }
+    }
+    acc.built.into_iter().map(|b| b.rule).collect()
+}
+
+fn find_decl(c: &Controller, name: &str) -> Span {
+    c.items
+        .iter()
+        .find_map(|i| match i {
+            Item::Variable(v) if v.name.name == name => Some(v.name.span),
+            _ => None,
+        })
+        .unwrap_or(c.name.span)
+}
+
+/// Index of the input named `id`, reporting it if unknown.
+pub(crate) fn input(ctx: &mut Ctx<'_>, model: &Model, id: &Ident) -> Option<usize> {
+    variable(ctx, &model.inputs, &model.outputs, id, "input", "output")
+}
+
+/// Index of the output named `id`, reporting it if unknown.
+pub(crate) fn output(ctx: &mut Ctx<'_>, model: &Model, id: &Ident) -> Option<usize> {
+    variable(ctx, &model.outputs, &model.inputs, id, "output", "input")
+}
+
+fn variable(
+    ctx: &mut Ctx<'_>,
+    vars: &[Variable],
+    others: &[Variable],
+    id: &Ident,
+    kind: &str,
+    other: &str,
+) -> Option<usize> {
+    if let Some(i) = vars.iter().position(|v| v.name == id.name) {
+        return Some(i);
+    }
+    let candidates: Vec<&str> = vars.iter().map(|v| v.name.as_str()).collect();
+    let help = names::help(&id.name, &candidates, &format!("{kind}s"));
+    let message = if others.iter().any(|v| v.name == id.name) {
+        format!("`{}` is an {other}, not an {kind}", id.name)
+    } else {
+        format!("unknown {kind} `{}`", id.name)
+    };
+    ctx.error_help(message, id.span, help);
+    None
+}
+
+/// Index of term `id` of `var` (an `kind`), reporting it if unknown.
+pub(crate) fn term(ctx: &mut Ctx<'_>, var: &Variable, kind: &str, id: &Ident) -> Option<usize> {
+    if let Some(i) = var.terms.iter().position(|t| t.name == id.name) {
+        return Some(i);
+    }
+    let candidates: Vec<&str> = var.terms.iter().map(|t| t.name.as_str()).collect();
+    let help = names::help(&id.name, &candidates, &format!("terms of `{}`", var.name));
+    ctx.error_help(format!("unknown term `{}` of {kind} `{}`", id.name, var.name), id.span, help);
+    None
+}
+
+/// `if a is X and b is Y then u is Z, v is W[ weight w]`.
+pub(crate) fn text(model: &Model, ante: &[(usize, usize)], cons: &[(usize, usize)], w: f64) -> String {
+    let part = |vars: &[Variable], &(v, t): &(usize, usize)| {
+        let var = &vars[v];
+        format!("{} is {}", var.name, var.terms[t].name)
+    };
+    let a: Vec<String> = ante.iter().map(|p| part(&model.inputs, p)).collect();
+    let c: Vec<String> = cons.iter().map(|p| part(&model.outputs, p)).collect();
+    let mut s = format!("if {} then {}", a.join(" and "), c.join(", "));
+    if w != 1.0 {
+        s.push_str(&format!(" weight {w}"));
+    }
+    s
+}
+
+fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
+    let mut ok = true;
+    let mut ante = Vec::new();
+    let mut cons = Vec::new();
+    let mut seen: HashMap<&str, Span> = HashMap::new();
+    for (clauses, is_input) in [(&r.antecedents, true), (&r.consequents, false)] {
+        for c in clauses {
+            if let Some(first) = seen.get(c.var.name.as_str()) {
+                let at = ctx.at(*first);
+                ctx.error(format!("`{}` appears twice in this rule (first at {at})", c.var.name), c.var.span);
+                ok = false;
+                continue;
+            }
+            seen.insert(&c.var.name, c.var.span);
+            let (v, kind) = if is_input {
+                (input(ctx, model, &c.var), "input")
+            } else {
+                (output(ctx, model, &c.var), "output")
+            };
+            let Some(v) = v else {
+                ok = false;
+                continue;
+            };
+            let var = if is_input { &model.inputs[v] } else { &model.outputs[v] };
+            match term(ctx, var, kind, &c.term) {
+                Some(t) if is_input => ante.push((v, t)),
+                Some(t) => cons.push((v, t)),
+                None => ok = false,
+            }
+        }
+    }
+    let weight = match r.weight {
+        None => 1.0,
+        Some(w) if w.value > 0.0 && w.value <= 1.0 => w.value,
+        Some(w) => {
+            ctx.error(format!("rule weight {} is not in (0, 1]", num(w.value)), w.span);
+            return None;
+        }
+    };
+    if !ok {
+        return None;
+    }
+    let text = text(model, &ante, &cons, weight);
+    let location = ctx.index.location(r.span.start);
+    Some(Built {
+        rule: Rule { antecedents: ante, consequents: cons, weight, text, location },
+        span: r.span,
+    })
+}
+
+/// Same conditions and same conclusions: duplicate; same conditions and a
+/// different term for some output: contradiction.
+fn duplicates(ctx: &mut Ctx<'_>, built: &[Built]) {
+    let mut by_key: HashMap<Vec<(usize, usize)>, Vec<usize>> = HashMap::new();
+    for (j, b) in built.iter().enumerate() {
+        let mut key = b.rule.antecedents.clone();
+        key.sort_unstable();
+        let earlier = by_key.entry(key).or_default();
+        let mut cons = b.rule.consequents.clone();
+        cons.sort_unstable();
+        for &i in earlier.iter() {
+            let other = &built[i];
+            let mut ocons = other.rule.consequents.clone();
+            ocons.sort_unstable();
+            let at = ctx.at(other.span);
+            if ocons == cons {
+                ctx.error_help(
+                    format!("duplicate rule: the rule at {at} says the same"),
+                    b.span,
+                    format!("`{}`", b.rule.text),
+                );
+                break;
+            }
+            let clash = cons.iter().find_map(|&(o, t)| {
+                ocons.iter().find(|&&(o2, t2)| o2 == o && t2 != t).map(|&(_, t2)| (o, t, t2))
+            });
+            if let Some((o, _, _)) = clash {
+                let this = concl(&b.rule, o);
+                let that = concl(&other.rule, o);
+                ctx.error_help(
+                    format!("contradictory rule: the rule at {at} has the same conditions but concludes `{that}`"),
+                    b.span,
+                    format!("this rule concludes `{this}`: `{}`", b.rule.text),
+                );
+                break;
+            }
+        }
+        earlier.push(j);
+    }
+}
+
+/// The `out is T` part of a rule's text for output `o`.
+fn concl(rule: &Rule, o: usize) -> String {
+    let pos = rule.consequents.iter().position(|&(k, _)| k == o).unwrap_or(0);
+    let then = rule.text.split(" then ").nth(1).unwrap_or("");
+    let then = then.split(" weight ").next().unwrap_or("");
+    then.split(", ").nth(pos).unwrap_or("").to_string()
+}
+
+/// Warns about terms that no rule uses.
+fn unused(ctx: &mut Ctx<'_>, c: &Controller, model: &Model, built: &[Built]) {
+    let used_in: HashSet<(usize, usize)> =
+        built.iter().flat_map(|b| b.rule.antecedents.iter().copied()).collect();
+    let used_out: HashSet<(usize, usize)> =
+        built.iter().flat_map(|b| b.rule.consequents.iter().copied()).collect();
+    for (vars, used, kind) in [(&model.inputs, &used_in, "input"), (&model.outputs, &used_out, "output")] {
+        for (v, var) in vars.iter().enumerate() {
+            for (t, term) in var.terms.iter().enumerate() {
+                if !used.contains(&(v, t)) {
+                    let span = term_span(c, &var.name, &term.name);
+                    ctx.warning(
+                        format!("term `{}` of {kind} `{}` is not used by any rule", term.name, var.name),
+                        span,
+                    );
+                }
+            }
+        }
+    }
+}
+
+fn term_span(c: &Controller, var: &str, term: &str) -> Span {
+    c.items
+        .iter()
+        .find_map(|i| match i {
+            Item::Variable(v) if v.name.name == var => {
+                v.terms.iter().find(|t| t.name.name == term).map(|t| t.name.span)
+            }
+            _ => None,
+        })
+        .unwrap_or(c.name.span)
+}
