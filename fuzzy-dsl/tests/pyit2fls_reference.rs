@@ -6,8 +6,15 @@
 //! - KM and EIASC rows: reproduced to 1e-12 (summation order only).
 //! - EKM rows: PyIT2FLS's EKM is inexact (up to 1.5e-3 off), so our exact
 //!   EKM is compared with the KM row of the same configuration instead.
-//! - WM rows: reproduced where PyIT2FLS gives a number (CoSet + WM is NaN
-//!   whenever all firing rules share a consequent; ours returns a number).
+//! - WM rows: the left ends `y_l` are reproduced to 1e-12 where PyIT2FLS
+//!   gives a number (CoSet + WM is NaN whenever all firing rules share a
+//!   consequent; ours returns a number). The right ends differ by design:
+//!   PyIT2FLS 0.9.0 takes the inner bound `y̲_r = min(y⁰, yᴺ)` where Wu &
+//!   Mendel (2002) have `max(y⁰, yᴺ)`; its "bounds" then need not contain
+//!   the exact `y_r` (x = [0, 0.5], lo = [0, 0.17], up = [1, 1]: exact 0.5,
+//!   PyIT2FLS's bounds [0.25, 0.25]). We implement the published bound, which
+//!   is never below PyIT2FLS's: checked here as `ours ≥ theirs`, and
+//!   `tests/type_reduction.rs` checks that our bounds bracket the exact end.
 //! - NT rows: crisp output only (PyIT2FLS leaves y_l, y_r NaN).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -30,7 +37,10 @@ struct Row {
 }
 
 fn rows() -> Vec<Row> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/pyit2fls_flc_rt_points.csv");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/data/pyit2fls_flc_rt_points.csv"
+    );
     let text = std::fs::read_to_string(path).expect("reference CSV");
     text.lines()
         .skip(1)
@@ -38,7 +48,13 @@ fn rows() -> Vec<Row> {
         .map(|line| {
             let f: Vec<&str> = line.split(',').collect();
             assert_eq!(f.len(), 13, "{line}");
-            let num = |s: &str| -> f64 { if s == "nan" { f64::NAN } else { s.parse().unwrap() } };
+            let num = |s: &str| -> f64 {
+                if s == "nan" {
+                    f64::NAN
+                } else {
+                    s.parse().unwrap()
+                }
+            };
             Row {
                 point: f[0].parse().unwrap(),
                 d: num(f[1]),
@@ -62,7 +78,14 @@ fn rows() -> Vec<Row> {
                     "product" => TNorm::Product,
                     t => panic!("t-norm {t}"),
                 },
-                values: [num(f[7]), num(f[8]), num(f[9]), num(f[10]), num(f[11]), num(f[12])],
+                values: [
+                    num(f[7]),
+                    num(f[8]),
+                    num(f[9]),
+                    num(f[10]),
+                    num(f[11]),
+                    num(f[12]),
+                ],
             }
         })
         .collect()
@@ -78,14 +101,24 @@ fn spec_for(base: &Spec, method: TypeReduction, alg: TrAlgorithm, n: usize, t: T
 }
 
 fn base() -> Spec {
-    Spec::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/reference/pyit2fls_flc_rt.fzl"))
-        .unwrap_or_else(|e| panic!("{e}"))
+    Spec::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../specs/reference/pyit2fls_flc_rt.fzl"
+    ))
+    .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Our outputs in the CSV's column order.
 fn ours(spec: &Spec, d: f64, theta: f64) -> [f64; 6] {
     let y = spec.eval_interval(&[d, theta]).unwrap();
-    [y[0].midpoint(), y[1].midpoint(), y[0].lo, y[0].hi, y[1].lo, y[1].hi]
+    [
+        y[0].midpoint(),
+        y[1].midpoint(),
+        y[0].lo,
+        y[0].hi,
+        y[1].lo,
+        y[1].hi,
+    ]
 }
 
 fn check(row: &Row, got: [f64; 6], want: [f64; 6], columns: std::ops::Range<usize>) -> usize {
@@ -126,9 +159,30 @@ fn km_eiasc_wm_nt_rows_are_reproduced() {
         };
         let spec = spec_for(&base, row.method, alg, row.n, row.t_norm);
         let got = ours(&spec, row.d, row.theta);
-        // NT: crisp columns only.
-        let cols = if alg == TrAlgorithm::NieTan { 0..2 } else { 0..6 };
-        checked += check(row, got, row.values, cols);
+        match alg {
+            // NT: crisp columns only.
+            TrAlgorithm::NieTan => checked += check(row, got, row.values, 0..2),
+            TrAlgorithm::WuMendel => {
+                // y_l columns exactly; y_r (and so the crisp values) at least theirs.
+                checked += check(row, got, row.values, 2..3);
+                checked += check(row, got, row.values, 4..5);
+                for c in [0, 1, 3, 5] {
+                    if !row.values[c].is_nan() {
+                        assert!(
+                            got[c] >= row.values[c] - TOL,
+                            "point {} {:?} WM N={} column {c}: ours {} below PyIT2FLS {}",
+                            row.point,
+                            row.method,
+                            row.n,
+                            got[c],
+                            row.values[c]
+                        );
+                        checked += 1;
+                    }
+                }
+            }
+            _ => checked += check(row, got, row.values, 0..6),
+        }
     }
     // 16 configurations × 25 points × 6 columns, less NT's 4 NaN columns and
     // the CoSet+WM NaNs: make sure the loop really compared something.
@@ -151,12 +205,24 @@ fn exact_ekm_reproduces_the_km_rows() {
 fn pyit2fls_wm_nan_cases_get_a_number() {
     // Point 0 fires one rule (S·NB → Z/Z); PyIT2FLS's CoSet + WM is NaN there.
     let base = base();
-    let spec = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::WuMendel, 101, TNorm::Min);
+    let spec = spec_for(
+        &base,
+        TypeReduction::CentreOfSets,
+        TrAlgorithm::WuMendel,
+        101,
+        TNorm::Min,
+    );
     let y = ours(&spec, 0.5, -2.5);
     assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
     // One firing term: every algorithm returns that term's centroid interval,
     // which is the KM row's value here.
-    let km = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::Km, 101, TNorm::Min);
+    let km = spec_for(
+        &base,
+        TypeReduction::CentreOfSets,
+        TrAlgorithm::Km,
+        101,
+        TNorm::Min,
+    );
     let k = ours(&km, 0.5, -2.5);
     assert!((y[0] - k[0]).abs() < 1e-3, "{y:?} vs {k:?}");
 }

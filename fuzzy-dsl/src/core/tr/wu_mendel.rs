@@ -7,7 +7,9 @@ use crate::core::Interval;
 
 /// One end of the type-reduced interval as the midpoint of its Wu–Mendel
 /// inner and outer bounds (the approximation PyIT2FLS's `WM_algorithm`
-/// returns).
+/// returns, except that PyIT2FLS 0.9.0 takes `min(y⁰, yᴺ)` for the right
+/// end's inner bound where the paper has `max`, so that its bounds can miss
+/// the exact `y_r`; we follow the paper).
 ///
 /// With `y⁰ = Σ x lo / Σ lo`, `yᴺ = Σ x up / Σ up` and
 /// `c = Σ (up − lo) / (Σ lo · Σ up)`:
@@ -78,7 +80,11 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
         a += wa[i] * (x[i] - first);
         b += wb[i] * (last - x[i]);
     }
-    let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
+    let corr = if a + b > 0.0 {
+        c * (a * b) / (a + b)
+    } else {
+        0.0
+    };
     Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
