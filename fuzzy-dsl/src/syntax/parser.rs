@@ -59,7 +59,10 @@ fn span(p: &Pair<'_, Rule>) -> Span {
 }
 
 fn ident(p: &Pair<'_, Rule>) -> Ident {
-    Ident { name: p.as_str().to_string(), span: span(p) }
+    Ident {
+        name: p.as_str().to_string(),
+        span: span(p),
+    }
 }
 
 struct Walker<'s> {
@@ -68,7 +71,10 @@ struct Walker<'s> {
 
 impl<'s> Walker<'s> {
     fn controller(&self, p: Pair<'s, Rule>) -> Controller {
-        let mut name = Ident { name: String::new(), span: span(&p) };
+        let mut name = Ident {
+            name: String::new(),
+            span: span(&p),
+        };
         let mut items = Vec::new();
         for c in p.into_inner() {
             match c.as_rule() {
@@ -85,8 +91,14 @@ impl<'s> Walker<'s> {
 
     fn setting(&self, p: Pair<'s, Rule>) -> Setting {
         let sp = span(&p);
-        let mut name = Ident { name: String::new(), span: sp };
-        let mut value = SettingValue::Number(Number { value: f64::NAN, span: sp });
+        let mut name = Ident {
+            name: String::new(),
+            span: sp,
+        };
+        let mut value = SettingValue::Number(Number {
+            value: f64::NAN,
+            span: sp,
+        });
         for c in p.into_inner() {
             match c.as_rule() {
                 Rule::ident => name = ident(&c),
@@ -106,10 +118,16 @@ impl<'s> Walker<'s> {
 
     fn variable(&self, p: Pair<'s, Rule>) -> VariableDecl {
         let sp = span(&p);
-        let nan = Number { value: f64::NAN, span: sp };
+        let nan = Number {
+            value: f64::NAN,
+            span: sp,
+        };
         let mut v = VariableDecl {
             kind: VarKind::Input,
-            name: Ident { name: String::new(), span: sp },
+            name: Ident {
+                name: String::new(),
+                span: sp,
+            },
             lo: nan,
             hi: nan,
             universe_span: sp,
@@ -149,7 +167,10 @@ impl<'s> Walker<'s> {
 
     fn term(&self, p: Pair<'s, Rule>) -> TermDecl {
         let sp = span(&p);
-        let mut name = Ident { name: String::new(), span: sp };
+        let mut name = Ident {
+            name: String::new(),
+            span: sp,
+        };
         let mut upper = None;
         let mut lower = None;
         let (mut start, mut end) = (sp.start, sp.end);
@@ -174,18 +195,29 @@ impl<'s> Walker<'s> {
         let text = self.source.get(start..end).unwrap_or("");
         let source = text.split_whitespace().collect::<Vec<_>>().join(" ");
         let upper = upper.unwrap_or(MfCall {
-            func: Ident { name: String::new(), span: sp },
+            func: Ident {
+                name: String::new(),
+                span: sp,
+            },
             args: Vec::new(),
             args_span: sp,
             height: None,
         });
-        TermDecl { name, upper, lower, source }
+        TermDecl {
+            name,
+            upper,
+            lower,
+            source,
+        }
     }
 
     fn mf(&self, p: Pair<'s, Rule>) -> MfCall {
         let sp = span(&p);
         let mut call = MfCall {
-            func: Ident { name: String::new(), span: sp },
+            func: Ident {
+                name: String::new(),
+                span: sp,
+            },
             args: Vec::new(),
             args_span: sp,
             height: None,
@@ -195,7 +227,9 @@ impl<'s> Walker<'s> {
             match c.as_rule() {
                 Rule::ident => {
                     call.func = ident(&c);
-                    open = self.source[c.as_span().end()..].find('(').map(|i| c.as_span().end() + i);
+                    open = self.source[c.as_span().end()..]
+                        .find('(')
+                        .map(|i| c.as_span().end() + i);
                 }
                 Rule::args => call.args = c.into_inner().map(|e| self.number(e)).collect(),
                 Rule::height => {
@@ -214,8 +248,13 @@ impl<'s> Walker<'s> {
     }
 
     fn rule_list(&self, p: Pair<'s, Rule>) -> RuleList {
-        let rules = p.into_inner().filter(|c| c.as_rule() == Rule::rule).map(|r| self.rule(r));
-        RuleList { rules: rules.collect() }
+        let rules = p
+            .into_inner()
+            .filter(|c| c.as_rule() == Rule::rule)
+            .map(|r| self.rule(r));
+        RuleList {
+            rules: rules.collect(),
+        }
     }
 
     fn rule(&self, p: Pair<'s, Rule>) -> ListRule {
@@ -275,7 +314,10 @@ impl<'s> Walker<'s> {
         let flush = |lines: &mut Vec<Vec<Ident>>, word: &mut Option<usize>, end: usize| {
             if let (Some(start), Some(line)) = (word.take(), lines.last_mut()) {
                 let name = body[start..end].to_string();
-                line.push(Ident { name, span: Span::new(base + start, base + end) });
+                line.push(Ident {
+                    name,
+                    span: Span::new(base + start, base + end),
+                });
             }
         };
         while let Some((i, c)) = chars.next() {
@@ -307,18 +349,31 @@ impl<'s> Walker<'s> {
         t.header = lines.next().unwrap_or_default();
         for mut words in lines {
             let label = words.remove(0);
-            t.rows.push(Row { label, cells: words });
+            t.rows.push(Row {
+                label,
+                cells: words,
+            });
         }
     }
 
     fn number(&self, p: Pair<'s, Rule>) -> Number {
-        Number { value: eval(&p), span: span(&p) }
+        Number {
+            value: eval(&p),
+            span: span(&p),
+        }
     }
 }
 
 fn clause(p: Pair<'_, Rule>) -> Clause {
-    let names: Vec<Ident> = p.into_inner().filter(|c| c.as_rule() == Rule::ident).map(|c| ident(&c)).collect();
-    let empty = Ident { name: String::new(), span: Span::default() };
+    let names: Vec<Ident> = p
+        .into_inner()
+        .filter(|c| c.as_rule() == Rule::ident)
+        .map(|c| ident(&c))
+        .collect();
+    let empty = Ident {
+        name: String::new(),
+        span: Span::default(),
+    };
     Clause {
         var: names.first().cloned().unwrap_or_else(|| empty.clone()),
         term: names.get(1).cloned().unwrap_or(empty),

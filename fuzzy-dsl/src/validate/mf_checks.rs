@@ -53,7 +53,10 @@ pub(crate) fn term_set(
     let set = match (upper, lower) {
         (set, None) => set,
         (_, Some(None)) => return None,
-        (up, Some(Some(low))) => It2Set { upper: up.upper, lower: low.upper },
+        (up, Some(Some(low))) => It2Set {
+            upper: up.upper,
+            lower: low.upper,
+        },
     };
     if let (Some(u), Some((_, low))) = (universe, &t.lower) {
         if !constructor {
@@ -73,7 +76,11 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     let Some((_, params)) = FUNCTIONS.iter().find(|(n, _)| *n == fname) else {
         let all: Vec<&str> = FUNCTIONS.iter().map(|(n, _)| *n).collect();
         let help = names::help(fname, &all, "membership functions");
-        ctx.error_help(format!("unknown membership function `{fname}`"), mf.func.span, help);
+        ctx.error_help(
+            format!("unknown membership function `{fname}`"),
+            mf.func.span,
+            help,
+        );
         return None;
     };
     if mf.args.len() != params.len() {
@@ -91,7 +98,10 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     let mut ok = true;
     for (arg, p) in mf.args.iter().zip(params.iter()) {
         if !arg.value.is_finite() {
-            ctx.error(format!("parameter `{p}` of `{fname}` is not a finite number"), arg.span);
+            ctx.error(
+                format!("parameter `{p}` of `{fname}` is not a finite number"),
+                arg.span,
+            );
             ok = false;
         }
     }
@@ -120,7 +130,11 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         };
     for &i in positive {
         if v[i] <= 0.0 {
-            let msg = format!("`{}` of `{fname}` must be positive, found {}", params[i], num(v[i]));
+            let msg = format!(
+                "`{}` of `{fname}` must be positive, found {}",
+                params[i],
+                num(v[i])
+            );
             ctx.error(msg, mf.args[i].span);
             ok = false;
         }
@@ -164,16 +178,49 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         return None;
     }
     Some(match fname {
-        "tri" => It2Set::type1(Mf::Tri { a: v[0], b: v[1], c: v[2], h }),
-        "trap" => It2Set::type1(Mf::Trap { a: v[0], b: v[1], c: v[2], d: v[3], h }),
-        "gauss" => It2Set::type1(Mf::Gauss { mean: v[0], sigma: v[1], h }),
+        "tri" => It2Set::type1(Mf::Tri {
+            a: v[0],
+            b: v[1],
+            c: v[2],
+            h,
+        }),
+        "trap" => It2Set::type1(Mf::Trap {
+            a: v[0],
+            b: v[1],
+            c: v[2],
+            d: v[3],
+            h,
+        }),
+        "gauss" => It2Set::type1(Mf::Gauss {
+            mean: v[0],
+            sigma: v[1],
+            h,
+        }),
         "gauss_uncertain_mean" => It2Set {
-            upper: Mf::GaussPlateau { m1: v[0], m2: v[1], sigma: v[2], h },
-            lower: Mf::GaussValley { m1: v[0], m2: v[1], sigma: v[2], h },
+            upper: Mf::GaussPlateau {
+                m1: v[0],
+                m2: v[1],
+                sigma: v[2],
+                h,
+            },
+            lower: Mf::GaussValley {
+                m1: v[0],
+                m2: v[1],
+                sigma: v[2],
+                h,
+            },
         },
         _ => It2Set {
-            upper: Mf::Gauss { mean: v[0], sigma: v[2], h },
-            lower: Mf::Gauss { mean: v[0], sigma: v[1], h },
+            upper: Mf::Gauss {
+                mean: v[0],
+                sigma: v[2],
+                h,
+            },
+            lower: Mf::Gauss {
+                mean: v[0],
+                sigma: v[1],
+                h,
+            },
         },
     })
 }
@@ -208,9 +255,10 @@ fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, s
     }
     points.sort_by(f64::total_cmp);
     points.dedup();
+    // The leftmost violation found.
     let mut worst: Option<(f64, f64)> = None;
     let mut consider = |x: f64, d: f64| {
-        if d > TOLERANCE && worst.is_none() {
+        if d > TOLERANCE && worst.is_none_or(|(wx, _)| x < wx) {
             worst = Some((x, d));
         }
     };
@@ -241,7 +289,10 @@ fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, s
         } else {
             format!("just beside x = {}, where one of the MFs jumps", num(x))
         };
-        let msg = format!("lower MF of `{term}` exceeds its upper MF near x = {}", num(x));
+        let msg = format!(
+            "lower MF of `{term}` exceeds its upper MF near x = {}",
+            num(x)
+        );
         ctx.error_help(msg, span, help);
         return false;
     }

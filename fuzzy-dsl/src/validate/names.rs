@@ -17,14 +17,18 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// The candidate closest to `name`, if it is close enough: the same name up
-/// to case, or within `max(1, len / 3)` edits. Ties go to the first
-/// candidate.
+/// to case, or (for names of 2 characters or more) within `max(1, len / 3)`
+/// edits. Ties go to the first candidate.
 pub fn closest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
     let lower = name.to_lowercase();
     if let Some(c) = candidates.iter().find(|c| c.to_lowercase() == lower) {
         return Some(c);
     }
-    let limit = (name.chars().count() / 3).max(1);
+    let len = name.chars().count();
+    if len < 2 {
+        return None;
+    }
+    let limit = (len / 3).max(1);
     let mut best: Option<(usize, &'c str)> = None;
     for &c in candidates {
         let d = edit_distance(&lower, &c.to_lowercase());
@@ -39,7 +43,11 @@ pub fn closest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
 /// Z, UM, M, F)", or just the list when nothing is close. `what` names the
 /// list ("terms of `v_l`").
 pub fn help(name: &str, candidates: &[&str], what: &str) -> String {
-    let list = if candidates.is_empty() { "none".to_string() } else { candidates.join(", ") };
+    let list = if candidates.is_empty() {
+        "none".to_string()
+    } else {
+        candidates.join(", ")
+    };
     match closest(name, candidates) {
         Some(c) => format!("did you mean `{c}`? ({what}: {list})"),
         None => format!("{what}: {list}"),
@@ -64,6 +72,7 @@ mod tests {
         assert_eq!(closest("gaus", &["tri", "trap", "gauss"]), Some("gauss"));
         assert_eq!(closest("m", &["Z", "M"]), Some("M"));
         assert_eq!(closest("XY", &["Z", "UM", "M", "F"]), None);
+        assert_eq!(closest("D", &["A", "B"]), None);
         assert_eq!(closest("NX", &["Z", "N", "NB"]), Some("N"));
         assert_eq!(
             help("NBB", &["NB", "N"], "terms of `t`"),

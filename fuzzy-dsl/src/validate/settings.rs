@@ -14,8 +14,10 @@ pub const NAMES: [&str; 4] = ["and", "type_reduction", "algorithm", "resolution"
 pub const MAX_RESOLUTION: f64 = 1_000_000.0;
 
 const T_NORMS: [(&str, TNorm); 2] = [("min", TNorm::Min), ("product", TNorm::Product)];
-const REDUCTIONS: [(&str, TypeReduction); 2] =
-    [("centre_of_sets", TypeReduction::CentreOfSets), ("centroid", TypeReduction::Centroid)];
+const REDUCTIONS: [(&str, TypeReduction); 2] = [
+    ("centre_of_sets", TypeReduction::CentreOfSets),
+    ("centroid", TypeReduction::Centroid),
+];
 const ALGORITHMS: [(&str, TrAlgorithm); 5] = [
     ("km", TrAlgorithm::Km),
     ("ekm", TrAlgorithm::Ekm),
@@ -29,7 +31,9 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, items: &[Item]) -> Settings {
     let mut s = Settings::default();
     let mut seen: HashMap<&str, Span> = HashMap::new();
     for item in items {
-        let Item::Setting(setting) = item else { continue };
+        let Item::Setting(setting) = item else {
+            continue;
+        };
         let name = setting.name.name.as_str();
         if !NAMES.contains(&name) {
             let help = names::help(name, &NAMES, "settings");
@@ -38,7 +42,10 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, items: &[Item]) -> Settings {
         }
         if let Some(first) = seen.get(name) {
             let at = ctx.at(*first);
-            ctx.error(format!("setting `{name}` is already set at {at}"), setting.name.span);
+            ctx.error(
+                format!("setting `{name}` is already set at {at}"),
+                setting.name.span,
+            );
             continue;
         }
         seen.insert(name, setting.name.span);
@@ -86,7 +93,11 @@ fn keyword<T: Copy>(
         SettingValue::Number(n) => {
             let name = &setting.name.name;
             let help = format!("one of: {}", spellings.join(", "));
-            ctx.error_help(format!("`{name}` expects a name, found a number"), n.span, help);
+            ctx.error_help(
+                format!("`{name}` expects a name, found a number"),
+                n.span,
+                help,
+            );
         }
     }
     None
@@ -105,7 +116,10 @@ fn resolution(ctx: &mut Ctx<'_>, setting: &Setting) -> Option<usize> {
         SettingValue::Ident(v) => format!("`{}`", v.name),
     };
     ctx.error_help(
-        format!("resolution must be an integer from 2 to {}, found {shown}", num(MAX_RESOLUTION)),
+        format!(
+            "resolution must be an integer from 2 to {}, found {shown}",
+            num(MAX_RESOLUTION)
+        ),
         span,
         "the number of sample points of each output universe, e.g. `resolution = 101;`",
     );

@@ -9,18 +9,25 @@ use crate::syntax::ast::{Ident, Span, Table};
 
 /// Resolves a rule table into rules (row-major), reporting shape problems.
 pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc) {
-    acc.mentioned.extend(t.outputs.iter().map(|o| o.name.clone()));
+    acc.mentioned
+        .extend(t.outputs.iter().map(|o| o.name.clone()));
     let outs: Vec<Option<usize>> = t.outputs.iter().map(|o| output(ctx, model, o)).collect();
     let mut seen_out: HashMap<&str, Span> = HashMap::new();
     for o in &t.outputs {
         if let Some(first) = seen_out.insert(&o.name, o.span) {
             let at = ctx.at(first);
-            ctx.error(format!("output `{}` is listed twice (first at {at})", o.name), o.span);
+            ctx.error(
+                format!("output `{}` is listed twice (first at {at})", o.name),
+                o.span,
+            );
         }
     }
     if t.inputs.len() != 2 {
         ctx.error_help(
-            format!("a rule table needs exactly two inputs, found {}", t.inputs.len()),
+            format!(
+                "a rule table needs exactly two inputs, found {}",
+                t.inputs.len()
+            ),
             t.inputs_span,
             "rows are the terms of the first input, columns those of the second; \
              use a `rules { if … }` list for other shapes",
@@ -28,18 +35,29 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
         acc.written += t.rows.iter().map(|r| r.cells.len()).sum::<usize>();
         return;
     }
-    let (Some(ri), Some(ci)) = (input(ctx, model, &t.inputs[0]), input(ctx, model, &t.inputs[1]))
-    else {
+    let (Some(ri), Some(ci)) = (
+        input(ctx, model, &t.inputs[0]),
+        input(ctx, model, &t.inputs[1]),
+    ) else {
         acc.written += t.rows.iter().map(|r| r.cells.len()).sum::<usize>();
         return;
     };
     if ri == ci {
-        ctx.error(format!("input `{}` is both the rows and the columns", t.inputs[1].name), t.inputs[1].span);
+        ctx.error(
+            format!(
+                "input `{}` is both the rows and the columns",
+                t.inputs[1].name
+            ),
+            t.inputs[1].span,
+        );
         return;
     }
     let (rows_var, cols_var) = (&model.inputs[ri], &model.inputs[ci]);
     if t.header.is_empty() {
-        let msg = format!("empty rule table: expected a header line with the terms of `{}`", cols_var.name);
+        let msg = format!(
+            "empty rule table: expected a header line with the terms of `{}`",
+            cols_var.name
+        );
         ctx.error(msg, t.close);
         acc.written += 1;
         return;
@@ -48,8 +66,17 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
     let cols = headers(ctx, &t.header, cols_var, "column");
     for (k, term) in cols_var.terms.iter().enumerate() {
         if !cols.contains(&Some(k)) && t.header.iter().all(|h| h.name != term.name) {
-            let span = Span::new(t.header[0].span.start, t.header[t.header.len() - 1].span.end);
-            ctx.error(format!("missing column for term `{}` of input `{}`", term.name, cols_var.name), span);
+            let span = Span::new(
+                t.header[0].span.start,
+                t.header[t.header.len() - 1].span.end,
+            );
+            ctx.error(
+                format!(
+                    "missing column for term `{}` of input `{}`",
+                    term.name, cols_var.name
+                ),
+                span,
+            );
         }
     }
     let labels: Vec<Ident> = t.rows.iter().map(|r| r.label.clone()).collect();
@@ -57,7 +84,10 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
     for (k, term) in rows_var.terms.iter().enumerate() {
         if !rows.contains(&Some(k)) && labels.iter().all(|l| l.name != term.name) {
             ctx.error(
-                format!("missing row for term `{}` of input `{}`", term.name, rows_var.name),
+                format!(
+                    "missing row for term `{}` of input `{}`",
+                    term.name, rows_var.name
+                ),
                 t.keyword,
             );
         }
@@ -113,7 +143,10 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
                     continue;
                 };
                 if !is_ident(&part.name) {
-                    ctx.error(format!("invalid cell part `{}`: expected a term or `-`", part.name), part.span);
+                    ctx.error(
+                        format!("invalid cell part `{}`: expected a term or `-`", part.name),
+                        part.span,
+                    );
                     ok = false;
                     continue;
                 }
@@ -122,34 +155,59 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
                     None => ok = false,
                 }
             }
-            let (Some(rt), Some(ct), true) = (*row, *col, ok) else { continue };
+            let (Some(rt), Some(ct), true) = (*row, *col, ok) else {
+                continue;
+            };
             if cons.is_empty() {
                 continue;
             }
             let ante = vec![(ri, rt), (ci, ct)];
             let text = text(model, &ante, &cons, 1.0);
             let location = ctx.index.location(cell.span.start);
-            let rule = Rule { antecedents: ante, consequents: cons, weight: 1.0, text, location };
-            acc.built.push(Built { rule, span: cell.span });
+            let rule = Rule {
+                antecedents: ante,
+                consequents: cons,
+                weight: 1.0,
+                text,
+                location,
+            };
+            acc.built.push(Built {
+                rule,
+                span: cell.span,
+            });
         }
     }
 }
 
 /// Resolves header words (column headers or row labels) to terms of `var`:
 /// `None` for unknown or repeated ones (reported).
-fn headers(ctx: &mut Ctx<'_>, words: &[Ident], var: &crate::model::Variable, what: &str) -> Vec<Option<usize>> {
+fn headers(
+    ctx: &mut Ctx<'_>,
+    words: &[Ident],
+    var: &crate::model::Variable,
+    what: &str,
+) -> Vec<Option<usize>> {
     let mut seen: HashMap<&str, Span> = HashMap::new();
     let mut out = Vec::new();
     for w in words {
         if let Some(first) = seen.get(w.name.as_str()) {
             let at = ctx.at(*first);
-            ctx.error(format!("duplicate {what} `{}` (first at {at})", w.name), w.span);
+            ctx.error(
+                format!("duplicate {what} `{}` (first at {at})", w.name),
+                w.span,
+            );
             out.push(None);
             continue;
         }
         seen.insert(&w.name, w.span);
         if !is_ident(&w.name) {
-            ctx.error(format!("invalid {what} header `{}`: expected a term of `{}`", w.name, var.name), w.span);
+            ctx.error(
+                format!(
+                    "invalid {what} header `{}`: expected a term of `{}`",
+                    w.name, var.name
+                ),
+                w.span,
+            );
             out.push(None);
             continue;
         }
@@ -164,7 +222,10 @@ fn split(cell: &Ident) -> Vec<Ident> {
     let mut parts = Vec::new();
     for piece in cell.name.split('/') {
         let s = cell.span.start + start;
-        parts.push(Ident { name: piece.to_string(), span: Span::new(s, s + piece.len()) });
+        parts.push(Ident {
+            name: piece.to_string(),
+            span: Span::new(s, s + piece.len()),
+        });
         start += piece.len() + 1;
     }
     parts
@@ -172,6 +233,8 @@ fn split(cell: &Ident) -> Vec<Ident> {
 
 fn is_ident(s: &str) -> bool {
     let mut chars = s.chars();
-    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
