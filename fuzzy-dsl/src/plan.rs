@@ -105,12 +105,7 @@ impl Plan {
                 }
             })
             .collect();
-        Plan {
-            t_norm: s.t_norm,
-            type_reduction: s.type_reduction,
-            algorithm: s.algorithm,
-            outputs,
-        }
+        Plan { t_norm: s.t_norm, type_reduction: s.type_reduction, algorithm: s.algorithm, outputs }
     }
 }
 

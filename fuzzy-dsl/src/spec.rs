@@ -66,14 +66,19 @@ pub struct Spec {
     model: Model,
     plan: Plan,
     warnings: Diagnostics,
-    /// Terms per input (for sizing the membership table).
-    term_offsets: Vec<usize>,
+    /// Per rule: its antecedents as indices into the flat membership table
+    /// (all terms of input 0, then input 1, …).
+    antecedents: Vec<Vec<usize>>,
+    /// Per output: `(rule, term)` for every rule that concludes it, in rule
+    /// order.
+    conclusions: Vec<Vec<(usize, usize)>>,
 }
 
 /// Reusable buffers for [`Spec::eval_with`]: evaluation without allocation.
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
     memberships: Vec<Interval>,
+    rule_firing: Vec<Interval>,
     term_firing: Vec<Interval>,
     lo_l: Vec<f64>,
     up_l: Vec<f64>,
@@ -99,14 +104,26 @@ impl Spec {
     /// Build the interpreter for an already validated model.
     pub fn from_model(model: Model, warnings: Diagnostics) -> Spec {
         let plan = Plan::new(&model);
-        let mut term_offsets = Vec::with_capacity(model.inputs.len() + 1);
+        let mut offsets = Vec::with_capacity(model.inputs.len());
         let mut off = 0;
         for v in &model.inputs {
-            term_offsets.push(off);
+            offsets.push(off);
             off += v.terms.len();
         }
-        term_offsets.push(off);
-        Spec { model, plan, warnings, term_offsets }
+        let antecedents = model
+            .rules
+            .iter()
+            .map(|r| r.antecedents.iter().map(|&(i, t)| offsets[i] + t).collect())
+            .collect();
+        let conclusions = (0..model.outputs.len())
+            .map(|o| {
+                let concluding = model.rules.iter().enumerate().filter_map(|(r, rule)| {
+                    rule.consequents.iter().find(|(out, _)| *out == o).map(|&(_, t)| (r, t))
+                });
+                concluding.collect()
+            })
+            .collect();
+        Spec { model, plan, warnings, antecedents, conclusions }
     }
 
     /// The same controller with other inference settings (t-norm, type
@@ -174,7 +191,8 @@ impl Spec {
                 got: inputs.len(),
             });
         }
-        let Scratch { memberships: mu, term_firing: acc, lo_l, up_l, lo_r, up_r } = scratch;
+        let Scratch { memberships: mu, rule_firing, term_firing: acc, lo_l, up_l, lo_r, up_r } =
+            scratch;
         // 1. Memberships of every input term (NaN: [0, 0]).
         mu.clear();
         for (v, &x) in m.inputs.iter().zip(inputs) {
@@ -183,18 +201,27 @@ impl Spec {
                 None => mu.extend(v.terms.iter().map(|_| Interval::ZERO)),
             }
         }
-        for (o, (op, y)) in self.plan.outputs.iter().zip(out.iter_mut()).enumerate() {
-            // 2–3. Rule firing, merged per consequent term, in rule order.
+        // 2. Each rule's firing interval: the t-norm folded left to right
+        //    over its antecedents, times its weight.
+        rule_firing.clear();
+        for (ants, rule) in self.antecedents.iter().zip(&m.rules) {
+            let f = match ants.split_first() {
+                Some((&first, rest)) => {
+                    rest.iter().fold(mu[first], |acc, &a| firing(self.plan.t_norm, acc, mu[a]))
+                }
+                None => Interval::ZERO,
+            };
+            rule_firing.push(f.scale(rule.weight));
+        }
+        for ((op, y), concl) in self.plan.outputs.iter().zip(out.iter_mut()).zip(&self.conclusions)
+        {
+            // 3. Merged per consequent term, in rule order.
             acc.clear();
             acc.resize(op.n_terms, Interval::ZERO);
-            for rule in &m.rules {
-                let Some(&(_, term)) = rule.consequents.iter().find(|(out, _)| *out == o) else {
-                    continue;
-                };
-                let f = self.rule_firing(mu, &rule.antecedents).scale(rule.weight);
+            for &(r, term) in concl {
                 match self.plan.type_reduction {
-                    TypeReduction::CentreOfSets => accumulate_sum(&mut acc[term], f),
-                    TypeReduction::Centroid => accumulate_max(&mut acc[term], f),
+                    TypeReduction::CentreOfSets => accumulate_sum(&mut acc[term], rule_firing[r]),
+                    TypeReduction::Centroid => accumulate_max(&mut acc[term], rule_firing[r]),
                 }
             }
             // 4. Type reduction.
@@ -219,15 +246,6 @@ impl Spec {
             *y = finish(r, op.default);
         }
         Ok(())
-    }
-
-    /// T-norm of the antecedents' memberships, left to right.
-    fn rule_firing(&self, mu: &[Interval], antecedents: &[(usize, usize)]) -> Interval {
-        let mut it = antecedents.iter().map(|&(i, t)| mu[self.term_offsets[i] + t]);
-        let Some(first) = it.next() else {
-            return Interval::ZERO;
-        };
-        it.fold(first, |acc, m| firing(self.plan.t_norm, acc, m))
     }
 }
 

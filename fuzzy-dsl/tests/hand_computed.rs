@@ -103,10 +103,7 @@ fn centroid_product() {
     // product implication: U = [0.75, max(.375, .125), 0.25], L = [0.375, max(.1875, .0625), 0.125].
     //   y_l: k=1 → (.5·.1875 + .125)/(.75 + .1875 + .125) = 0.21875/1.0625 = 7/34
     //   y_r: k=1 → (.5·.375 + .25)/(.375 + .375 + .25) = 0.4375/1 = 7/16
-    let s = spec(
-        "and = product; type_reduction = centroid; resolution = 3;",
-        CENTROID_OUTPUTS,
-    );
+    let s = spec("and = product; type_reduction = centroid; resolution = 3;", CENTROID_OUTPUTS);
     let y = interval(&s, 0.25);
     assert_close(y.lo, 7.0 / 34.0, "y_l");
     assert_close(y.hi, 7.0 / 16.0, "y_r");
@@ -115,10 +112,8 @@ fn centroid_product() {
 #[test]
 fn centroid_nie_tan() {
     // Σ y (L + U) / Σ (L + U) = (0·1.125 + .5·.875 + 1·.375)/(1.125 + .875 + .375) = 0.8125/2.375 = 13/38
-    let s = spec(
-        "type_reduction = centroid; resolution = 3; algorithm = nie_tan;",
-        CENTROID_OUTPUTS,
-    );
+    let s =
+        spec("type_reduction = centroid; resolution = 3; algorithm = nie_tan;", CENTROID_OUTPUTS);
     let y = interval(&s, 0.25);
     assert_close(y.lo, 13.0 / 38.0, "y_l");
     assert_close(y.hi, 13.0 / 38.0, "y_r");
@@ -135,10 +130,8 @@ fn centroid_wu_mendel() {
     // Right: inner = max(5/14, 1/3) = 5/14; A = Σ up x = .5, B = Σ lo (1 − x) = .375 + .1875 = .5625,
     //       corr = (10/21)(.5·.5625/1.0625) = (10/21)(9/34) = 90/714 = 15/119,
     //       y_r = 5/14 + 15/238.
-    let s = spec(
-        "type_reduction = centroid; resolution = 3; algorithm = wu_mendel;",
-        CENTROID_OUTPUTS,
-    );
+    let s =
+        spec("type_reduction = centroid; resolution = 3; algorithm = wu_mendel;", CENTROID_OUTPUTS);
     let y = interval(&s, 0.25);
     assert_close(y.lo, 1.0 / 3.0 - 25.0 / 441.0, "y_l");
     assert_close(y.hi, 5.0 / 14.0 + 15.0 / 238.0, "y_r");

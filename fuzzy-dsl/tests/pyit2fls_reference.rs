@@ -37,10 +37,7 @@ struct Row {
 }
 
 fn rows() -> Vec<Row> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../tests/data/pyit2fls_flc_rt_points.csv"
-    );
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/pyit2fls_flc_rt_points.csv");
     let text = std::fs::read_to_string(path).expect("reference CSV");
     text.lines()
         .skip(1)
@@ -48,13 +45,7 @@ fn rows() -> Vec<Row> {
         .map(|line| {
             let f: Vec<&str> = line.split(',').collect();
             assert_eq!(f.len(), 13, "{line}");
-            let num = |s: &str| -> f64 {
-                if s == "nan" {
-                    f64::NAN
-                } else {
-                    s.parse().unwrap()
-                }
-            };
+            let num = |s: &str| -> f64 { if s == "nan" { f64::NAN } else { s.parse().unwrap() } };
             Row {
                 point: f[0].parse().unwrap(),
                 d: num(f[1]),
@@ -78,14 +69,7 @@ fn rows() -> Vec<Row> {
                     "product" => TNorm::Product,
                     t => panic!("t-norm {t}"),
                 },
-                values: [
-                    num(f[7]),
-                    num(f[8]),
-                    num(f[9]),
-                    num(f[10]),
-                    num(f[11]),
-                    num(f[12]),
-                ],
+                values: [num(f[7]), num(f[8]), num(f[9]), num(f[10]), num(f[11]), num(f[12])],
             }
         })
         .collect()
@@ -101,24 +85,14 @@ fn spec_for(base: &Spec, method: TypeReduction, alg: TrAlgorithm, n: usize, t: T
 }
 
 fn base() -> Spec {
-    Spec::from_file(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../specs/reference/pyit2fls_flc_rt.fzl"
-    ))
-    .unwrap_or_else(|e| panic!("{e}"))
+    Spec::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/reference/pyit2fls_flc_rt.fzl"))
+        .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Our outputs in the CSV's column order.
 fn ours(spec: &Spec, d: f64, theta: f64) -> [f64; 6] {
     let y = spec.eval_interval(&[d, theta]).unwrap();
-    [
-        y[0].midpoint(),
-        y[1].midpoint(),
-        y[0].lo,
-        y[0].hi,
-        y[1].lo,
-        y[1].hi,
-    ]
+    [y[0].midpoint(), y[1].midpoint(), y[0].lo, y[0].hi, y[1].lo, y[1].hi]
 }
 
 fn check(row: &Row, got: [f64; 6], want: [f64; 6], columns: std::ops::Range<usize>) -> usize {
@@ -205,24 +179,12 @@ fn exact_ekm_reproduces_the_km_rows() {
 fn pyit2fls_wm_nan_cases_get_a_number() {
     // Point 0 fires one rule (S·NB → Z/Z); PyIT2FLS's CoSet + WM is NaN there.
     let base = base();
-    let spec = spec_for(
-        &base,
-        TypeReduction::CentreOfSets,
-        TrAlgorithm::WuMendel,
-        101,
-        TNorm::Min,
-    );
+    let spec = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::WuMendel, 101, TNorm::Min);
     let y = ours(&spec, 0.5, -2.5);
     assert!(y.iter().all(|v| v.is_finite()), "{y:?}");
     // One firing term: every algorithm returns that term's centroid interval,
     // which is the KM row's value here.
-    let km = spec_for(
-        &base,
-        TypeReduction::CentreOfSets,
-        TrAlgorithm::Km,
-        101,
-        TNorm::Min,
-    );
+    let km = spec_for(&base, TypeReduction::CentreOfSets, TrAlgorithm::Km, 101, TNorm::Min);
     let k = ours(&km, 0.5, -2.5);
     assert!((y[0] - k[0]).abs() < 1e-3, "{y:?} vs {k:?}");
 }

@@ -80,11 +80,7 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
         a += wa[i] * (x[i] - first);
         b += wb[i] * (last - x[i]);
     }
-    let corr = if a + b > 0.0 {
-        c * (a * b) / (a + b)
-    } else {
-        0.0
-    };
+    let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
     Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
