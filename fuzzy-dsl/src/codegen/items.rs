@@ -1,0 +1,273 @@
+//! The generated items: the controller struct, its output structs and the
+//! `impl` with constants and entry points.
+
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use super::docs;
+use super::literals::{float, index, universe};
+use super::{CodegenError, Options, ident};
+use crate::model::Model;
+use crate::plan::Plan;
+
+/// The identifiers of the generated code.
+pub(super) struct Names {
+    /// The controller type.
+    pub ty: Ident,
+    /// `{ty}Output`.
+    pub output: Ident,
+    /// `{ty}Interval`.
+    pub interval: Ident,
+    /// Input parameters, in declaration order.
+    pub inputs: Vec<Ident>,
+    /// Output fields, in declaration order.
+    pub outputs: Vec<Ident>,
+    /// The `fuzzy-dsl` crate path.
+    pub krate: TokenStream,
+    /// The spec path for docs and comments.
+    pub spec_path: String,
+}
+
+impl Names {
+    pub(super) fn new(model: &Model, options: &Options) -> Result<Names, CodegenError> {
+        let ty = ident(&options.type_name, "controller type")?;
+        let inputs =
+            model.inputs.iter().map(|v| ident(&v.name, "input")).collect::<Result<_, _>>()?;
+        let outputs =
+            model.outputs.iter().map(|v| ident(&v.name, "output")).collect::<Result<_, _>>()?;
+        Ok(Names {
+            output: format_ident!("{}Output", options.type_name),
+            interval: format_ident!("{}Interval", options.type_name),
+            ty,
+            inputs,
+            outputs,
+            krate: options.krate.clone(),
+            spec_path: options.spec_path.clone(),
+        })
+    }
+}
+
+/// `const _: &str = include_str!(path);` for rebuild tracking, if asked.
+pub(super) fn include(options: &Options) -> TokenStream {
+    match &options.include_path {
+        Some(path) => quote! {
+            // Makes cargo rebuild this crate when the spec changes.
+            const _: &str = ::core::include_str!(#path);
+        },
+        None => TokenStream::new(),
+    }
+}
+
+/// Everything [`super::generate`] emits.
+pub(super) fn items(
+    model: &Model,
+    plan: &Plan,
+    options: &Options,
+    names: &Names,
+    body: TokenStream,
+) -> TokenStream {
+    let Names { ty, output, interval, inputs, outputs, krate, .. } = names;
+    let vis = &options.vis;
+    let (n_in, n_out) = (index(inputs.len()), index(outputs.len()));
+    let iv = quote!(#krate::__private::core::Interval);
+    let uv = quote!(#krate::__private::core::Universe);
+
+    let ty_doc = docs::attrs(&docs::controller(model, &options.spec_path));
+    let out_doc = docs::attrs(&[format!(
+        "Crisp outputs of [`{ty}`]: the midpoints `(y_l + y_r) / 2` of the type-reduced intervals."
+    )]);
+    let int_doc = docs::attrs(&[format!(
+        "Type-reduced outputs of [`{ty}`]: the intervals `[y_l, y_r]` (`lo` = `y_l`, `hi` = `y_r`)."
+    )]);
+    let out_fields = model.outputs.iter().zip(outputs).map(|(v, f)| {
+        let doc = format!(" {}", docs::output_field(v, "(crisp)"));
+        quote!(#[doc = #doc] pub #f: f64,)
+    });
+    let int_fields = model.outputs.iter().zip(outputs).map(|(v, f)| {
+        let doc = format!(" {}", docs::output_field(v, "as `[y_l, y_r]`"));
+        quote!(#[doc = #doc] pub #f: #iv,)
+    });
+
+    let strs = |vs: &[crate::model::Variable]| {
+        let s = vs.iter().map(|v| v.name.as_str());
+        quote!([#(#s),*])
+    };
+    let units = |vs: &[crate::model::Variable]| {
+        let s = vs.iter().map(|v| match &v.unit {
+            Some(u) => quote!(::core::option::Option::Some(#u)),
+            None => quote!(::core::option::Option::None),
+        });
+        quote!([#(#s),*])
+    };
+    let universes = |vs: &[crate::model::Variable]| {
+        let s = vs.iter().map(|v| universe(v.universe));
+        quote!({ use #krate::__private::core as fz; [#(#s),*] })
+    };
+    let (in_names, out_names) = (strs(&model.inputs), strs(&model.outputs));
+    let (in_units, out_units) = (units(&model.inputs), units(&model.outputs));
+    let (in_univ, out_univ) = (universes(&model.inputs), universes(&model.outputs));
+    let defaults = plan.outputs.iter().map(|o| float(o.default));
+    let name = &model.name;
+    let spec_path = &options.spec_path;
+    let n_rules = index(model.rules.len());
+    let include = include(options);
+
+    let args = quote!(#(#inputs: f64),*);
+    let arg_doc = docs::attrs(&[
+        format!("Inputs: {}.", docs::input_list(model)),
+        String::new(),
+        docs::INPUT_HANDLING.join(" "),
+    ]);
+    let batch = batch(names);
+    let array_pat = quote!([#(#inputs),*]);
+
+    quote! {
+        #include
+
+        #ty_doc
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+        #vis struct #ty;
+
+        #out_doc
+        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        #vis struct #output { #(#out_fields)* }
+
+        #int_doc
+        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        #vis struct #interval { #(#int_fields)* }
+
+        impl #output {
+            /// The outputs in declaration order (as in [`Self`]'s fields).
+            #[inline]
+            #[must_use]
+            pub const fn to_array(self) -> [f64; #n_out] { [#(self.#outputs),*] }
+        }
+
+        impl #interval {
+            /// The crisp outputs: each interval's midpoint.
+            #[inline]
+            #[must_use]
+            pub fn midpoint(self) -> #output { #output { #(#outputs: self.#outputs.midpoint()),* } }
+
+            /// The intervals in declaration order (as in [`Self`]'s fields).
+            #[inline]
+            #[must_use]
+            pub const fn to_array(self) -> [#iv; #n_out] { [#(self.#outputs),*] }
+        }
+
+        #[allow(clippy::approx_constant, clippy::excessive_precision, clippy::too_many_arguments)]
+        impl #ty {
+            /// The controller's name in the spec.
+            pub const NAME: &'static str = #name;
+            /// The spec this controller was compiled from.
+            pub const SPEC_PATH: &'static str = #spec_path;
+            /// Input names, in declaration order (the argument order of the `infer*` functions).
+            pub const INPUTS: [&'static str; #n_in] = #in_names;
+            /// Input units (`None`: not given), in declaration order.
+            pub const INPUT_UNITS: [::core::option::Option<&'static str>; #n_in] = #in_units;
+            /// Input universes (inputs are clamped to them), in declaration order.
+            pub const INPUT_UNIVERSES: [#uv; #n_in] = #in_univ;
+            /// Output names, in declaration order (the fields of the output structs).
+            pub const OUTPUTS: [&'static str; #n_out] = #out_names;
+            /// Output units (`None`: not given), in declaration order.
+            pub const OUTPUT_UNITS: [::core::option::Option<&'static str>; #n_out] = #out_units;
+            /// Output universes, in declaration order.
+            pub const OUTPUT_UNIVERSES: [#uv; #n_out] = #out_univ;
+            /// The value of each output when none of its rules fires.
+            pub const OUTPUT_DEFAULTS: [f64; #n_out] = [#(#defaults),*];
+            /// The number of rules.
+            pub const RULES: usize = #n_rules;
+
+            /// The crisp outputs for one set of inputs.
+            ///
+            #arg_doc
+            #[inline]
+            #[must_use]
+            pub fn infer(#args) -> #output {
+                Self::infer_interval(#(#inputs),*).midpoint()
+            }
+
+            /// The type-reduced intervals `[y_l, y_r]` for one set of inputs.
+            ///
+            #arg_doc
+            #[inline]
+            #[must_use]
+            #[allow(unused_doc_comments)]
+            pub fn infer_interval(#args) -> #interval {
+                #body
+            }
+
+            /// [`Self::infer_interval`] with the inputs as an array in declaration order
+            /// and the intervals as an array in declaration order (the shape of
+            /// `fuzzy_dsl::Spec::eval_interval`).
+            #[inline]
+            #[must_use]
+            pub fn infer_array(inputs: [f64; #n_in]) -> [#iv; #n_out] {
+                let #array_pat = inputs;
+                Self::infer_interval(#(#inputs),*).to_array()
+            }
+
+            #batch
+        }
+    }
+}
+
+/// `infer_batch`: one slice per input, zipped (no indexing, no bounds
+/// checks), over the common length.
+fn batch(names: &Names) -> TokenStream {
+    let Names { output, inputs, .. } = names;
+    let mut iter = quote!(out.iter_mut());
+    let mut pat = quote!(o);
+    for (k, x) in inputs.iter().enumerate() {
+        let v = Ident::new(&format!("__x{k}"), Span::call_site());
+        iter = quote!(#iter.zip(#x.iter()));
+        pat = quote!((#pat, &#v));
+    }
+    let vars = (0..inputs.len()).map(|k| Ident::new(&format!("__x{k}"), Span::call_site()));
+    let lens = inputs.iter().map(|x| quote!(.min(#x.len())));
+    let args = quote!(#(#inputs: &[f64]),*);
+    quote! {
+        /// [`Self::infer`] over slices: `out[k]` receives the outputs for the
+        /// `k`-th element of every input slice.
+        ///
+        /// Slices of different lengths are not an error: only the common
+        /// length (the shortest of the inputs and `out`) is processed, the
+        /// rest of `out` is left untouched, and that length is returned. Never
+        /// panics, never allocates.
+        #[inline]
+        pub fn infer_batch(#args, out: &mut [#output]) -> usize {
+            let n = out.len() #(#lens)*;
+            for #pat in #iter {
+                *o = Self::infer(#(#vars),*);
+            }
+            n
+        }
+    }
+}
+
+/// The placeholder items for an invalid spec.
+pub(super) fn stub(options: &Options) -> TokenStream {
+    let vis = &options.vis;
+    let include = include(options);
+    let name = &options.type_name;
+    let Ok(ty) = ident(name, "controller type") else {
+        return include;
+    };
+    let (output, interval) = (format_ident!("{name}Output"), format_ident!("{name}Interval"));
+    let doc = format!(
+        " Placeholder: the spec `{}` has errors (see the compile error).",
+        options.spec_path
+    );
+    quote! {
+        #include
+        #[doc = #doc]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+        #vis struct #ty;
+        #[doc = #doc]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+        #vis struct #output;
+        #[doc = #doc]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+        #vis struct #interval;
+    }
+}

@@ -1,0 +1,192 @@
+//! Tokens for the numbers and numeric-core values embedded in generated code.
+//!
+//! Every `f64` is emitted so that it parses back to the same bits: finite
+//! values as a suffixed literal in Rust's shortest round-trip form (`{:?}`),
+//! with a separate `-` for negatives (`-0.0` included); π as
+//! `::core::f64::consts::PI`; infinities and NaN as the `f64` constants.
+
+use proc_macro2::{Literal, TokenStream};
+use quote::quote;
+
+use crate::core::{It2Set, Mf, TNorm, TrAlgorithm, Universe};
+
+/// The text of a finite, non-negative `f64` literal that parses back to
+/// `v` exactly: Rust's shortest round-trip representation plus `f64`.
+///
+/// ```
+/// # use fuzzy_dsl::codegen::float_literal_text;
+/// assert_eq!(float_literal_text(0.1), "0.1f64");
+/// assert_eq!(float_literal_text(1e-300), "1e-300f64");
+/// assert_eq!(float_literal_text(2.0), "2.0f64");
+/// ```
+pub fn float_literal_text(v: f64) -> String {
+    format!("{:?}f64", v.abs())
+}
+
+/// The tokens of an `f64` expression equal to `v` bit for bit.
+pub fn float(v: f64) -> TokenStream {
+    if v.is_nan() {
+        return quote!(::core::f64::NAN);
+    }
+    if v.is_infinite() {
+        return if v > 0.0 {
+            quote!(::core::f64::INFINITY)
+        } else {
+            quote!(::core::f64::NEG_INFINITY)
+        };
+    }
+    let neg = v.is_sign_negative();
+    let mag = if v.abs() == core::f64::consts::PI {
+        quote!(::core::f64::consts::PI)
+    } else {
+        // `{:?}` is the shortest representation that round-trips; the
+        // literal text is valid Rust (`1e-7f64`, `0.5f64`, `3.0f64`).
+        let text = float_literal_text(v);
+        match text.parse::<Literal>() {
+            Ok(lit) => quote!(#lit),
+            // Unreachable for finite values; keep the exact value anyway.
+            Err(_) => {
+                let bits = Literal::u64_suffixed(v.abs().to_bits());
+                quote!(f64::from_bits(#bits))
+            }
+        }
+    };
+    if neg { quote!(-#mag) } else { mag }
+}
+
+/// `[a, b, …]` of `f64` expressions.
+pub fn float_array(vs: &[f64]) -> TokenStream {
+    let items = vs.iter().map(|&v| float(v));
+    quote!([#(#items),*])
+}
+
+/// A `usize` literal without suffix.
+pub fn index(i: usize) -> Literal {
+    Literal::usize_unsuffixed(i)
+}
+
+/// `fz::Universe::new(lo, hi)`.
+pub fn universe(u: Universe) -> TokenStream {
+    let (lo, hi) = (float(u.lo), float(u.hi));
+    quote!(fz::Universe::new(#lo, #hi))
+}
+
+/// `fz::Mf::…` as a constant expression.
+pub fn mf(m: &Mf) -> TokenStream {
+    match *m {
+        Mf::Tri { a, b, c, h } => {
+            let (a, b, c, h) = (float(a), float(b), float(c), float(h));
+            quote!(fz::Mf::Tri { a: #a, b: #b, c: #c, h: #h })
+        }
+        Mf::Trap { a, b, c, d, h } => {
+            let (a, b, c, d, h) = (float(a), float(b), float(c), float(d), float(h));
+            quote!(fz::Mf::Trap { a: #a, b: #b, c: #c, d: #d, h: #h })
+        }
+        Mf::Gauss { mean, sigma, h } => {
+            let (mean, sigma, h) = (float(mean), float(sigma), float(h));
+            quote!(fz::Mf::Gauss { mean: #mean, sigma: #sigma, h: #h })
+        }
+        Mf::GaussPlateau { m1, m2, sigma, h } => {
+            let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
+            quote!(fz::Mf::GaussPlateau { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
+        }
+        Mf::GaussValley { m1, m2, sigma, h } => {
+            let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
+            quote!(fz::Mf::GaussValley { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
+        }
+    }
+}
+
+/// `fz::It2Set { upper, lower }`.
+pub fn it2_set(s: &It2Set) -> TokenStream {
+    let (upper, lower) = (mf(&s.upper), mf(&s.lower));
+    quote!(fz::It2Set { upper: #upper, lower: #lower })
+}
+
+/// `fz::TNorm::…`.
+pub fn t_norm(t: TNorm) -> TokenStream {
+    match t {
+        TNorm::Min => quote!(fz::TNorm::Min),
+        TNorm::Product => quote!(fz::TNorm::Product),
+    }
+}
+
+/// `fz::TrAlgorithm::…`.
+pub fn algorithm(a: TrAlgorithm) -> TokenStream {
+    match a {
+        TrAlgorithm::Km => quote!(fz::TrAlgorithm::Km),
+        TrAlgorithm::Ekm => quote!(fz::TrAlgorithm::Ekm),
+        TrAlgorithm::Eiasc => quote!(fz::TrAlgorithm::Eiasc),
+        TrAlgorithm::WuMendel => quote!(fz::TrAlgorithm::WuMendel),
+        TrAlgorithm::NieTan => quote!(fz::TrAlgorithm::NieTan),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Parses the emitted tokens back as a Rust expression and evaluates
+    /// the literal the way rustc does (`str::parse::<f64>`, correctly rounded).
+    fn round_trip(v: f64) -> f64 {
+        let e: syn::Expr = syn::parse2(float(v)).expect("an expression");
+        let (neg, inner) = match e {
+            syn::Expr::Unary(u) => (true, *u.expr),
+            other => (false, other),
+        };
+        let x = match inner {
+            syn::Expr::Lit(syn::ExprLit { lit: syn::Lit::Float(f), .. }) => {
+                f.base10_parse::<f64>().expect("a float")
+            }
+            syn::Expr::Path(p) if p.path.segments.last().is_some_and(|s| s.ident == "PI") => {
+                core::f64::consts::PI
+            }
+            other => panic!("unexpected tokens {}", quote!(#other)),
+        };
+        if neg { -x } else { x }
+    }
+
+    #[test]
+    fn literals_round_trip_bit_for_bit() {
+        let mut specials = vec![
+            0.0,
+            -0.0,
+            0.1,
+            -0.1,
+            1.0 / 3.0,
+            core::f64::consts::PI,
+            -core::f64::consts::PI,
+            core::f64::consts::PI / 2.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            f64::MAX,
+            -f64::MAX,
+            1e21,
+            1e-7,
+            0.30000000000000004,
+        ];
+        // A deterministic xorshift sweep over raw bit patterns.
+        let mut s = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..20_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let v = f64::from_bits(s);
+            if v.is_finite() {
+                specials.push(v);
+            }
+            specials.push((s >> 11) as f64 / (1u64 << 53) as f64);
+        }
+        for v in specials {
+            assert_eq!(round_trip(v).to_bits(), v.to_bits(), "{v:?}");
+        }
+    }
+
+    #[test]
+    fn non_finite_values_use_constants() {
+        assert_eq!(float(f64::INFINITY).to_string(), ":: core :: f64 :: INFINITY");
+        assert_eq!(float(f64::NEG_INFINITY).to_string(), ":: core :: f64 :: NEG_INFINITY");
+        assert_eq!(float(f64::NAN).to_string(), ":: core :: f64 :: NAN");
+        assert_eq!(float(-0.5).to_string(), "- 0.5f64");
+    }
+}

@@ -1,0 +1,241 @@
+//! The Rust code generator behind `fuzzy_macros::controller!` (feature
+//! `codegen`).
+//!
+//! [`generate`] turns a validated [`Model`] into items: a unit struct with
+//! `infer`, `infer_interval`, `infer_array` and `infer_batch`, an output
+//! struct and an interval struct named after the spec's outputs, and
+//! constants describing the inputs and outputs. Everything that does not
+//! depend on the inputs comes from [`Plan`] (term centroids, sort orders,
+//! sampled output sets) and is embedded as literals that round-trip exactly.
+//!
+//! The generated code calls the numeric core ([`crate::core`], through the
+//! hidden re-export `fuzzy_dsl::__private::core`) in exactly the order the
+//! interpreter's [`crate::Spec::eval_with`] does, so both give the same bits:
+//!
+//! 1. [`Universe::clamp`](crate::core::Universe::clamp) each input, then
+//!    [`It2Set::eval`](crate::core::It2Set::eval) of each of its terms (NaN: all `[0, 0]`);
+//! 2. per rule, [`firing`](crate::core::firing) folded left to right over
+//!    its antecedents, then `scale(weight)` (omitted for weight 1, which is
+//!    exact);
+//! 3. per output, [`accumulate_sum`](crate::core::accumulate_sum) (centre of
+//!    sets) or [`accumulate_max`](crate::core::accumulate_max) (centroid) of
+//!    the rules concluding each term, in rule order;
+//! 4. centre of sets: the merged firings gathered into the precomputed
+//!    centroid orders and [`reduce_interval`](crate::core::reduce_interval)
+//!    over the sorted centroids; centroid: [`aggregate`](crate::core::aggregate)
+//!    on the sampled universe then `reduce_interval` over the samples;
+//! 5. [`finish`](crate::core::finish) with the output's default.
+//!
+//! Only the rule firings are shared between outputs (the interpreter
+//! recomputes them per output; the values are the same).
+//!
+//! ```
+//! use fuzzy_dsl::{codegen, Spec};
+//! let spec = Spec::from_source("demo.fzl", "controller demo {
+//!     input e [-1, 1] { N = tri(-1, -1, 1); P = tri(-1, 1, 1); }
+//!     output u [-1, 1] { N = tri(-1, -1, 0); P = tri(0, 1, 1); }
+//!     rules { if e is N then u is P; if e is P then u is N; } }").unwrap();
+//! let code = codegen::generate_pretty(spec.model(), &codegen::Options::new("Demo")).unwrap();
+//! assert!(code.contains("pub fn infer(e: f64) -> DemoOutput"));
+//! ```
+
+mod docs;
+mod inference;
+mod items;
+mod literals;
+
+use std::fmt;
+
+use proc_macro2::{Ident, Span, TokenStream};
+use quote::quote;
+
+pub use literals::float_literal_text;
+
+use crate::core::{TNorm, TrAlgorithm};
+use crate::model::{Model, Settings, TypeReduction};
+use crate::plan::Plan;
+
+/// How to name and document the generated items.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// The controller type's name (`FlcRt`); the output structs are
+    /// `{name}Output` and `{name}Interval`.
+    pub type_name: String,
+    /// The visibility of every generated item (`pub`, `pub(crate)`, empty).
+    pub vis: TokenStream,
+    /// The spec's path as shown in rustdoc (`specs/flc_rt.fzl`).
+    pub spec_path: String,
+    /// If set, a `const _: &str = include_str!(path)` is emitted so that
+    /// cargo rebuilds the crate when the spec changes (an absolute path).
+    pub include_path: Option<String>,
+    /// The path of the `fuzzy-dsl` crate in the generated code
+    /// (default `::fuzzy_dsl`).
+    pub krate: TokenStream,
+}
+
+impl Options {
+    /// Public items named `type_name`, documented as coming from `spec.fzl`,
+    /// no `include_str!`, crate path `::fuzzy_dsl`.
+    pub fn new(type_name: impl Into<String>) -> Options {
+        Options {
+            type_name: type_name.into(),
+            vis: quote!(pub),
+            spec_path: "spec.fzl".to_string(),
+            include_path: None,
+            krate: quote!(::fuzzy_dsl),
+        }
+    }
+
+    /// The same options with the documented spec path.
+    pub fn spec_path(mut self, path: impl Into<String>) -> Options {
+        self.spec_path = path.into();
+        self
+    }
+}
+
+/// Why code could not be generated for a model (a model that the
+/// validator accepts always generates; these guard hand-built models).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CodegenError {
+    /// What is wrong.
+    pub message: String,
+}
+
+impl fmt::Display for CodegenError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for CodegenError {}
+
+fn err<T>(message: impl Into<String>) -> Result<T, CodegenError> {
+    Err(CodegenError { message: message.into() })
+}
+
+/// The generated items of a controller.
+pub fn generate(model: &Model, options: &Options) -> Result<TokenStream, CodegenError> {
+    check_model(model)?;
+    let names = items::Names::new(model, options)?;
+    let plan = Plan::new(model);
+    let body = inference::infer_body(model, &plan, &names)?;
+    Ok(items::items(model, &plan, options, &names, body))
+}
+
+/// [`generate`], parsed with syn and formatted with prettyplease: the
+/// readable form used by the snapshot tests and `fzl` tooling.
+pub fn generate_pretty(model: &Model, options: &Options) -> Result<String, CodegenError> {
+    let tokens = generate(model, options)?;
+    match syn::parse2::<syn::File>(tokens) {
+        Ok(file) => Ok(prettyplease::unparse(&file)),
+        Err(e) => err(format!("generated code does not parse: {e}")),
+    }
+}
+
+/// The items emitted instead of a controller whose spec is invalid: the
+/// type names exist (so that uses of them do not add "cannot find type"
+/// errors to the real one), with no inference functions.
+pub fn stub(options: &Options) -> TokenStream {
+    items::stub(options)
+}
+
+/// Applies one `key = value` setting override (as accepted by
+/// `controller!(… , key = value)` and written in `.fzl` settings):
+/// `and = min | product`, `type_reduction = centre_of_sets | centroid`,
+/// `algorithm = km | ekm | eiasc | wu_mendel | nie_tan`,
+/// `resolution = N` (an integer ≥ 2).
+///
+/// ```
+/// use fuzzy_dsl::{codegen::apply_setting, model::{Settings, TypeReduction}};
+/// let mut s = Settings::default();
+/// apply_setting(&mut s, "type_reduction", "centroid").unwrap();
+/// apply_setting(&mut s, "resolution", "1001").unwrap();
+/// assert_eq!((s.type_reduction, s.resolution), (TypeReduction::Centroid, 1001));
+/// assert!(apply_setting(&mut s, "algorithm", "fast").is_err());
+/// ```
+pub fn apply_setting(settings: &mut Settings, key: &str, value: &str) -> Result<(), String> {
+    let bad =
+        |expected: &str| Err(format!("`{value}` is not a valid `{key}`: expected {expected}"));
+    match key {
+        "and" => {
+            settings.t_norm = match value {
+                "min" => TNorm::Min,
+                "product" => TNorm::Product,
+                _ => return bad("`min` or `product`"),
+            }
+        }
+        "type_reduction" => {
+            settings.type_reduction = match value {
+                "centre_of_sets" => TypeReduction::CentreOfSets,
+                "centroid" => TypeReduction::Centroid,
+                _ => return bad("`centre_of_sets` or `centroid`"),
+            }
+        }
+        "algorithm" => match TrAlgorithm::ALL.iter().find(|a| a.keyword() == value) {
+            Some(&a) => settings.algorithm = a,
+            None => return bad("one of `km`, `ekm`, `eiasc`, `wu_mendel`, `nie_tan`"),
+        },
+        "resolution" => match value.parse::<usize>() {
+            Ok(n) if (2..=100_001).contains(&n) => settings.resolution = n,
+            _ => return bad("an integer from 2 to 100001"),
+        },
+        _ => {
+            return Err(format!(
+                "unknown setting `{key}`: expected `and`, `type_reduction`, `algorithm` or `resolution`"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A Rust identifier for a spec name: raw (`r#type`) for keywords, an error
+/// for names that cannot be identifiers (`self`, `_`) or that the generated
+/// code reserves (leading `__`).
+pub(crate) fn ident(name: &str, what: &str) -> Result<Ident, CodegenError> {
+    if name.starts_with("__") {
+        return err(format!("{what} `{name}`: names starting with `__` are reserved"));
+    }
+    if syn::parse_str::<Ident>(name).is_ok() {
+        return Ok(Ident::new(name, Span::call_site()));
+    }
+    match name {
+        "self" | "Self" | "super" | "crate" | "_" | "" => {
+            err(format!("{what} `{name}` cannot be a Rust identifier"))
+        }
+        _ if name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+            && !name.starts_with(|c: char| c.is_ascii_digit()) =>
+        {
+            Ok(Ident::new_raw(name, Span::call_site()))
+        }
+        _ => err(format!("{what} `{name}` is not a Rust identifier")),
+    }
+}
+
+/// Index and shape checks (a validated model passes them all).
+fn check_model(m: &Model) -> Result<(), CodegenError> {
+    if m.inputs.is_empty() || m.outputs.is_empty() {
+        return err("a controller needs at least one input and one output");
+    }
+    for v in m.inputs.iter().chain(&m.outputs) {
+        if v.terms.is_empty() {
+            return err(format!("variable `{}` has no terms", v.name));
+        }
+    }
+    for (i, r) in m.rules.iter().enumerate() {
+        let ok_in = r
+            .antecedents
+            .iter()
+            .all(|&(v, t)| m.inputs.get(v).is_some_and(|var| t < var.terms.len()));
+        let ok_out = r
+            .consequents
+            .iter()
+            .all(|&(v, t)| m.outputs.get(v).is_some_and(|var| t < var.terms.len()));
+        if !ok_in || !ok_out {
+            return err(format!("rule {} refers to a variable or term that does not exist", i + 1));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

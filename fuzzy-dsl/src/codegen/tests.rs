@@ -1,0 +1,108 @@
+//! Unit tests of the generator on hand-built models (the front end is
+//! exercised by the workspace tests).
+
+use super::*;
+use crate::core::{It2Set, Mf, Universe};
+use crate::model::{Location, Rule, Term, Variable};
+
+fn tri(a: f64, b: f64, c: f64) -> It2Set {
+    It2Set {
+        upper: Mf::Tri { a, b, c, h: 1.0 },
+        lower: Mf::Tri { a: (a + b) / 2.0, b, c: (b + c) / 2.0, h: 0.8 },
+    }
+}
+
+fn var(name: &str, lo: f64, hi: f64, terms: &[(&str, It2Set)]) -> Variable {
+    Variable {
+        name: name.into(),
+        universe: Universe::new(lo, hi),
+        unit: Some("m".into()),
+        terms: terms
+            .iter()
+            .map(|(n, s)| Term {
+                name: (*n).into(),
+                set: *s,
+                source: "tri(…)".into(),
+                location: Location { line: 2, col: 3 },
+            })
+            .collect(),
+        default: None,
+        location: Location { line: 1, col: 1 },
+    }
+}
+
+pub(crate) fn model() -> Model {
+    let x = var("x", 0.0, 1.0, &[("A", tri(-1.0, 0.0, 1.0)), ("B", tri(0.0, 1.0, 2.0))]);
+    let e = var("type", -1.0, 1.0, &[("N", tri(-2.0, -1.0, 1.0)), ("P", tri(-1.0, 1.0, 2.0))]);
+    let y = var("y", 0.0, 1.0, &[("L", tri(-0.5, 0.0, 0.5)), ("H", tri(0.5, 1.0, 1.5))]);
+    let rule = |a: Vec<(usize, usize)>, t: usize, w: f64| Rule {
+        antecedents: a,
+        consequents: vec![(0, t)],
+        weight: w,
+        text: "if … then …".into(),
+        location: Location { line: 9, col: 5 },
+    };
+    Model {
+        name: "demo".into(),
+        settings: Settings::default(),
+        inputs: vec![x, e],
+        outputs: vec![y],
+        rules: vec![
+            rule(vec![(0, 0), (1, 1)], 0, 1.0),
+            rule(vec![(0, 1)], 1, 0.5),
+            rule(vec![(1, 0), (0, 1)], 0, 1.0),
+        ],
+    }
+}
+
+#[test]
+fn generates_parseable_documented_code() {
+    let code = generate_pretty(&model(), &Options::new("Demo").spec_path("demo.fzl")).unwrap();
+    assert!(code.contains("pub struct Demo;"), "{code}");
+    assert!(code.contains("pub fn infer(x: f64, r#type: f64) -> DemoOutput"), "{code}");
+    assert!(code.contains("pub fn infer_batch(x: &[f64], r#type: &[f64], out: &mut [DemoOutput])"));
+    assert!(code.contains("/// Rule 2 (demo.fzl:9:5): if … then …"), "{code}");
+    assert!(code.contains(".scale(0.5f64)"), "{code}");
+    assert!(code.contains("fz::accumulate_sum(&mut acc[0], __f_3);"), "{code}");
+}
+
+#[test]
+fn centroid_embeds_the_samples() {
+    let mut m = model();
+    apply_setting(&mut m.settings, "type_reduction", "centroid").unwrap();
+    apply_setting(&mut m.settings, "resolution", "11").unwrap();
+    let code = generate_pretty(&m, &Options::new("Demo")).unwrap();
+    assert!(code.contains("static __Y: [f64; 11]"), "{code}");
+    assert!(code.contains("fz::accumulate_max"), "{code}");
+}
+
+#[test]
+fn rejects_reserved_and_bad_names() {
+    let mut m = model();
+    m.inputs[0].name = "__mu_0".into();
+    assert!(generate(&m, &Options::new("Demo")).is_err());
+    let mut m = model();
+    m.outputs[0].name = "self".into();
+    assert!(generate(&m, &Options::new("Demo")).is_err());
+    assert!(generate(&model(), &Options::new("3D")).is_err());
+    let mut m = model();
+    m.rules[0].antecedents[0] = (5, 0);
+    assert!(generate(&m, &Options::new("Demo")).is_err());
+}
+
+#[test]
+fn overrides_are_checked() {
+    let mut s = Settings::default();
+    assert!(apply_setting(&mut s, "and", "product").is_ok());
+    assert_eq!(s.t_norm, TNorm::Product);
+    assert!(apply_setting(&mut s, "algorithm", "wu_mendel").is_ok());
+    assert_eq!(s.algorithm, TrAlgorithm::WuMendel);
+    assert!(apply_setting(&mut s, "resolution", "1").is_err());
+    assert!(apply_setting(&mut s, "colour", "red").unwrap_err().contains("unknown setting"));
+}
+
+#[test]
+#[ignore]
+fn print() {
+    println!("{}", generate_pretty(&model(), &Options::new("Demo")).unwrap());
+}
