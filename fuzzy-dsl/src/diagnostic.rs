@@ -73,11 +73,8 @@ impl Diagnostic {
     /// Renders this diagnostic against its source (see the module docs).
     pub fn render(&self, source_name: &str, source: &str) -> String {
         let Location { line, col } = self.location;
-        let mut out = format!(
-            "{source_name}:{line}:{col}: {}: {}\n",
-            self.severity.label(),
-            self.message
-        );
+        let mut out =
+            format!("{source_name}:{line}:{col}: {}: {}\n", self.severity.label(), self.message);
         let number = line.to_string();
         let pad = " ".repeat(number.len());
         let text = source.lines().nth(line.saturating_sub(1) as usize).unwrap_or("");
@@ -85,11 +82,7 @@ impl Diagnostic {
         out.push_str(&format!("{pad} |\n"));
         out.push_str(format!("{number} | {shown}").trim_end());
         out.push('\n');
-        out.push_str(&format!(
-            "{pad} | {}{}",
-            " ".repeat(caret_at),
-            "^".repeat(caret_len)
-        ));
+        out.push_str(&format!("{pad} | {}{}", " ".repeat(caret_at), "^".repeat(caret_len)));
         if let Some(help) = &self.help {
             out.push_str(&format!("\n{pad} = help: {help}"));
         }

@@ -50,9 +50,6 @@ fn base_is_valid_without_warnings() {
     let checked = check("t.fzl", BASE).expect("valid");
     assert!(checked.warnings.is_empty());
     assert_eq!(checked.model.rules.len(), 4);
-    assert_eq!(
-        checked.model.rules[1].text,
-        "if d is S and a is P then v is F"
-    );
+    assert_eq!(checked.model.rules[1].text, "if d is S and a is P then v is F");
     assert_eq!(checked.model.outputs[0].default, Some(0.5));
 }

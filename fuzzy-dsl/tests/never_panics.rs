@@ -35,7 +35,9 @@ controller p {
 
 /// Every number in an accepted model is finite.
 fn assert_finite(src: &str) {
-    let Ok(checked) = check("p.fzl", src) else { return };
+    let Ok(checked) = check("p.fzl", src) else {
+        return;
+    };
     let m = &checked.model;
     for v in m.inputs.iter().chain(&m.outputs) {
         assert!(v.universe.lo.is_finite() && v.universe.hi.is_finite());
@@ -46,7 +48,8 @@ fn assert_finite(src: &str) {
                     Mf::Tri { a, b, c, h } => vec![a, b, c, h],
                     Mf::Trap { a, b, c, d, h } => vec![a, b, c, d, h],
                     Mf::Gauss { mean, sigma, h } => vec![mean, sigma, h],
-                    Mf::GaussPlateau { m1, m2, sigma, h } | Mf::GaussValley { m1, m2, sigma, h } => {
+                    Mf::GaussPlateau { m1, m2, sigma, h }
+                    | Mf::GaussValley { m1, m2, sigma, h } => {
                         vec![m1, m2, sigma, h]
                     }
                 };
@@ -126,7 +129,9 @@ fn tokens(src: &str) -> Vec<String> {
     for c in src.chars() {
         let word = c.is_alphanumeric() || c == '_' || c == '.';
         match out.last_mut() {
-            Some(last) if word && last.chars().all(|l| l.is_alphanumeric() || l == '_' || l == '.') => {
+            Some(last)
+                if word && last.chars().all(|l| l.is_alphanumeric() || l == '_' || l == '.') =>
+            {
                 last.push(c)
             }
             _ => out.push(c.to_string()),
@@ -136,8 +141,26 @@ fn tokens(src: &str) -> Vec<String> {
 }
 
 const TOKENS: [&str; 20] = [
-    "controller", "input", "output", "rules", "if", "is", "and", "then", "weight", "lower",
-    "height", "default", "pi", "->", "-", "/", ";", "{", "}", "1e308",
+    "controller",
+    "input",
+    "output",
+    "rules",
+    "if",
+    "is",
+    "and",
+    "then",
+    "weight",
+    "lower",
+    "height",
+    "default",
+    "pi",
+    "->",
+    "-",
+    "/",
+    ";",
+    "{",
+    "}",
+    "1e308",
 ];
 
 proptest! {

@@ -127,7 +127,8 @@ fn eval(args: &[String]) -> Result<(), Fail> {
             return Err(usage(format!("input `{name}` is given twice")));
         }
         let v = value.trim().parse::<f64>();
-        values[i] = Some(v.map_err(|_| usage(format!("`{value}` is not a number (input `{name}`)")))?);
+        values[i] =
+            Some(v.map_err(|_| usage(format!("`{value}` is not a number (input `{name}`)")))?);
     }
     let missing: Vec<&str> =
         names.iter().zip(&values).filter(|(_, v)| v.is_none()).map(|(n, _)| *n).collect();
@@ -213,7 +214,12 @@ fn eval_csv(spec: &Spec, names: &[&str], interval: bool) -> Result<(), Fail> {
         }
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
         if fields.len() != columns.len() {
-            let msg = format!("error: CSV line {}: {} fields for {} columns", k + 1, fields.len(), columns.len());
+            let msg = format!(
+                "error: CSV line {}: {} fields for {} columns",
+                k + 1,
+                fields.len(),
+                columns.len()
+            );
             return Err(Fail(msg, 1));
         }
         let mut x = vec![0.0; names.len()];

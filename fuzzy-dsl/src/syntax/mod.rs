@@ -5,6 +5,7 @@
 //! offsets into the 1-based line/column [`Location`]s of diagnostics.
 
 pub mod ast;
+mod expr;
 mod parser;
 
 use pest::error::{Error, ErrorVariant, InputLocation};
@@ -26,10 +27,7 @@ impl<'s> LineIndex<'s> {
     pub fn new(source: &'s str) -> Self {
         let mut line_starts = vec![0];
         line_starts.extend(source.match_indices('\n').map(|(i, _)| i + 1));
-        LineIndex {
-            source,
-            line_starts,
-        }
+        LineIndex { source, line_starts }
     }
 
     /// The 1-based line and character column of byte `offset` (clamped to
@@ -42,10 +40,7 @@ impl<'s> LineIndex<'s> {
         let line = self.line_starts.partition_point(|&s| s <= offset).max(1);
         let start = self.line_starts.get(line - 1).copied().unwrap_or(0);
         let col = self.source[start..offset].chars().count() + 1;
-        Location {
-            line: to_u32(line),
-            col: to_u32(col),
-        }
+        Location { line: to_u32(line), col: to_u32(col) }
     }
 
     /// The caret width of `span`: its characters up to the end of its first
@@ -165,9 +160,7 @@ fn found_at(source: &str, pos: usize) -> (String, u32) {
         return ("end of file".to_string(), 1);
     };
     let word: String = if first.is_alphanumeric() || first == '_' || first == '.' {
-        rest.chars()
-            .take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '.')
-            .collect()
+        rest.chars().take_while(|c| c.is_alphanumeric() || *c == '_' || *c == '.').collect()
     } else {
         first.to_string()
     };

@@ -5,6 +5,7 @@ use pest::Parser as _;
 use pest::iterators::Pair;
 
 use super::ast::*;
+use super::expr::eval;
 use super::{LineIndex, parse_error};
 use crate::diagnostic::Diagnostic;
 
@@ -59,10 +60,7 @@ fn span(p: &Pair<'_, Rule>) -> Span {
 }
 
 fn ident(p: &Pair<'_, Rule>) -> Ident {
-    Ident {
-        name: p.as_str().to_string(),
-        span: span(p),
-    }
+    Ident { name: p.as_str().to_string(), span: span(p) }
 }
 
 struct Walker<'s> {
@@ -71,10 +69,7 @@ struct Walker<'s> {
 
 impl<'s> Walker<'s> {
     fn controller(&self, p: Pair<'s, Rule>) -> Controller {
-        let mut name = Ident {
-            name: String::new(),
-            span: span(&p),
-        };
+        let mut name = Ident { name: String::new(), span: span(&p) };
         let mut items = Vec::new();
         for c in p.into_inner() {
             match c.as_rule() {
@@ -91,14 +86,8 @@ impl<'s> Walker<'s> {
 
     fn setting(&self, p: Pair<'s, Rule>) -> Setting {
         let sp = span(&p);
-        let mut name = Ident {
-            name: String::new(),
-            span: sp,
-        };
-        let mut value = SettingValue::Number(Number {
-            value: f64::NAN,
-            span: sp,
-        });
+        let mut name = Ident { name: String::new(), span: sp };
+        let mut value = SettingValue::Number(Number { value: f64::NAN, span: sp });
         for c in p.into_inner() {
             match c.as_rule() {
                 Rule::ident => name = ident(&c),
@@ -118,16 +107,10 @@ impl<'s> Walker<'s> {
 
     fn variable(&self, p: Pair<'s, Rule>) -> VariableDecl {
         let sp = span(&p);
-        let nan = Number {
-            value: f64::NAN,
-            span: sp,
-        };
+        let nan = Number { value: f64::NAN, span: sp };
         let mut v = VariableDecl {
             kind: VarKind::Input,
-            name: Ident {
-                name: String::new(),
-                span: sp,
-            },
+            name: Ident { name: String::new(), span: sp },
             lo: nan,
             hi: nan,
             universe_span: sp,
@@ -137,11 +120,7 @@ impl<'s> Walker<'s> {
         };
         for c in p.into_inner() {
             match c.as_rule() {
-                Rule::var_kind => {
-                    if c.as_str().starts_with("output") {
-                        v.kind = VarKind::Output;
-                    }
-                }
+                Rule::var_kind if c.as_str().starts_with("output") => v.kind = VarKind::Output,
                 Rule::ident => v.name = ident(&c),
                 Rule::universe => {
                     v.universe_span = span(&c);
@@ -167,10 +146,7 @@ impl<'s> Walker<'s> {
 
     fn term(&self, p: Pair<'s, Rule>) -> TermDecl {
         let sp = span(&p);
-        let mut name = Ident {
-            name: String::new(),
-            span: sp,
-        };
+        let mut name = Ident { name: String::new(), span: sp };
         let mut upper = None;
         let mut lower = None;
         let (mut start, mut end) = (sp.start, sp.end);
@@ -195,29 +171,18 @@ impl<'s> Walker<'s> {
         let text = self.source.get(start..end).unwrap_or("");
         let source = text.split_whitespace().collect::<Vec<_>>().join(" ");
         let upper = upper.unwrap_or(MfCall {
-            func: Ident {
-                name: String::new(),
-                span: sp,
-            },
+            func: Ident { name: String::new(), span: sp },
             args: Vec::new(),
             args_span: sp,
             height: None,
         });
-        TermDecl {
-            name,
-            upper,
-            lower,
-            source,
-        }
+        TermDecl { name, upper, lower, source }
     }
 
     fn mf(&self, p: Pair<'s, Rule>) -> MfCall {
         let sp = span(&p);
         let mut call = MfCall {
-            func: Ident {
-                name: String::new(),
-                span: sp,
-            },
+            func: Ident { name: String::new(), span: sp },
             args: Vec::new(),
             args_span: sp,
             height: None,
@@ -227,9 +192,8 @@ impl<'s> Walker<'s> {
             match c.as_rule() {
                 Rule::ident => {
                     call.func = ident(&c);
-                    open = self.source[c.as_span().end()..]
-                        .find('(')
-                        .map(|i| c.as_span().end() + i);
+                    open =
+                        self.source[c.as_span().end()..].find('(').map(|i| c.as_span().end() + i);
                 }
                 Rule::args => call.args = c.into_inner().map(|e| self.number(e)).collect(),
                 Rule::height => {
@@ -248,13 +212,8 @@ impl<'s> Walker<'s> {
     }
 
     fn rule_list(&self, p: Pair<'s, Rule>) -> RuleList {
-        let rules = p
-            .into_inner()
-            .filter(|c| c.as_rule() == Rule::rule)
-            .map(|r| self.rule(r));
-        RuleList {
-            rules: rules.collect(),
-        }
+        let rules = p.into_inner().filter(|c| c.as_rule() == Rule::rule).map(|r| self.rule(r));
+        RuleList { rules: rules.collect() }
     }
 
     fn rule(&self, p: Pair<'s, Rule>) -> ListRule {
@@ -314,10 +273,7 @@ impl<'s> Walker<'s> {
         let flush = |lines: &mut Vec<Vec<Ident>>, word: &mut Option<usize>, end: usize| {
             if let (Some(start), Some(line)) = (word.take(), lines.last_mut()) {
                 let name = body[start..end].to_string();
-                line.push(Ident {
-                    name,
-                    span: Span::new(base + start, base + end),
-                });
+                line.push(Ident { name, span: Span::new(base + start, base + end) });
             }
         };
         while let Some((i, c)) = chars.next() {
@@ -349,90 +305,21 @@ impl<'s> Walker<'s> {
         t.header = lines.next().unwrap_or_default();
         for mut words in lines {
             let label = words.remove(0);
-            t.rows.push(Row {
-                label,
-                cells: words,
-            });
+            t.rows.push(Row { label, cells: words });
         }
     }
 
     fn number(&self, p: Pair<'s, Rule>) -> Number {
-        Number {
-            value: eval(&p),
-            span: span(&p),
-        }
+        Number { value: eval(&p), span: span(&p) }
     }
 }
 
 fn clause(p: Pair<'_, Rule>) -> Clause {
-    let names: Vec<Ident> = p
-        .into_inner()
-        .filter(|c| c.as_rule() == Rule::ident)
-        .map(|c| ident(&c))
-        .collect();
-    let empty = Ident {
-        name: String::new(),
-        span: Span::default(),
-    };
+    let names: Vec<Ident> =
+        p.into_inner().filter(|c| c.as_rule() == Rule::ident).map(|c| ident(&c)).collect();
+    let empty = Ident { name: String::new(), span: Span::default() };
     Clause {
         var: names.first().cloned().unwrap_or_else(|| empty.clone()),
         term: names.get(1).cloned().unwrap_or(empty),
-    }
-}
-
-/// Evaluates an `expr`, `product`, `unary` or primary pair.
-fn eval(p: &Pair<'_, Rule>) -> f64 {
-    match p.as_rule() {
-        Rule::number => p.as_str().parse().unwrap_or(f64::NAN),
-        Rule::kw_pi => std::f64::consts::PI,
-        Rule::expr | Rule::product => {
-            let mut inner = p.clone().into_inner();
-            let mut acc = inner.next().map(|f| eval(&f)).unwrap_or(f64::NAN);
-            while let (Some(op), Some(rhs)) = (inner.next(), inner.next()) {
-                let r = eval(&rhs);
-                acc = match op.as_str() {
-                    "+" => acc + r,
-                    "-" => acc - r,
-                    "*" => acc * r,
-                    _ => acc / r,
-                };
-            }
-            acc
-        }
-        Rule::unary => {
-            let mut sign = 1.0;
-            let mut value = f64::NAN;
-            for c in p.clone().into_inner() {
-                match c.as_rule() {
-                    Rule::neg if c.as_str() == "-" => sign = -sign,
-                    Rule::neg => {}
-                    _ => value = eval(&c),
-                }
-            }
-            sign * value
-        }
-        _ => f64::NAN,
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn value(src: &str) -> f64 {
-        let mut pairs = FzlParser::parse(Rule::expr, src).expect("parses");
-        eval(&pairs.next().expect("one expr"))
-    }
-
-    #[test]
-    fn number_expressions() {
-        assert_eq!(value("-pi/2"), -std::f64::consts::FRAC_PI_2);
-        assert_eq!(value("2*pi/3"), 2.0 * std::f64::consts::PI / 3.0);
-        assert_eq!(value("1 - 2 - 3"), -4.0);
-        assert_eq!(value("2 * (1 + 2) * -1"), -6.0);
-        assert_eq!(value("--1.5e1"), 15.0);
-        assert_eq!(value(".5"), 0.5);
-        assert_eq!(value("1e999"), f64::INFINITY);
-        assert!(value("0/0").is_nan());
     }
 }

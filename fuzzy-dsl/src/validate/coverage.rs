@@ -38,18 +38,12 @@ impl Piece {
 /// Where an upper MF is positive (`None`: everywhere).
 pub fn positive_set(mf: &Mf) -> Option<Piece> {
     match *mf {
-        Mf::Tri { a, b, c, .. } => Some(Piece {
-            lo: a,
-            hi: c,
-            lo_closed: a == b,
-            hi_closed: b == c,
-        }),
-        Mf::Trap { a, b, c, d, .. } => Some(Piece {
-            lo: a,
-            hi: d,
-            lo_closed: a == b,
-            hi_closed: c == d,
-        }),
+        Mf::Tri { a, b, c, .. } => {
+            Some(Piece { lo: a, hi: c, lo_closed: a == b, hi_closed: b == c })
+        }
+        Mf::Trap { a, b, c, d, .. } => {
+            Some(Piece { lo: a, hi: d, lo_closed: a == b, hi_closed: c == d })
+        }
         _ => None,
     }
 }
@@ -85,23 +79,14 @@ pub fn gaps(u: Universe, pieces: &[Option<Piece>]) -> Vec<Piece> {
         }
     }
     if reach < u.hi || (reach == u.hi && !reach_closed) {
-        out.push(Piece {
-            lo: reach,
-            hi: u.hi,
-            lo_closed: !reach_closed,
-            hi_closed: true,
-        });
+        out.push(Piece { lo: reach, hi: u.hi, lo_closed: !reach_closed, hi_closed: true });
     }
     out
 }
 
 /// Reports the coverage gaps of an input (whose terms are all valid).
 pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable) {
-    let pieces: Vec<Option<Piece>> = var
-        .terms
-        .iter()
-        .map(|t| positive_set(&t.set.upper))
-        .collect();
+    let pieces: Vec<Option<Piece>> = var.terms.iter().map(|t| positive_set(&t.set.upper)).collect();
     for gap in gaps(var.universe, &pieces).iter().take(5) {
         let place = if gap.lo == gap.hi {
             format!("at {}", gap.describe())
@@ -132,36 +117,23 @@ mod tests {
         let u = Universe::new(0.0, 2.0);
         assert!(gaps(u, &[tri(0.0, 0.0, 1.0), tri(0.5, 2.0, 2.0)]).is_empty());
         let g = gaps(u, &[tri(0.0, 1.0, 2.0)]);
-        assert_eq!(
-            g.iter().map(Piece::describe).collect::<Vec<_>>(),
-            ["0", "2"]
-        );
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["0", "2"]);
     }
 
     #[test]
     fn open_gap_between_triangles() {
         let u = Universe::new(0.0, 5.0);
         let g = gaps(u, &[tri(0.0, 0.0, 2.5), tri(3.0, 5.0, 5.0)]);
-        assert_eq!(
-            g.iter().map(Piece::describe).collect::<Vec<_>>(),
-            ["[2.5, 3]"]
-        );
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[2.5, 3]"]);
         let g = gaps(u, &[tri(0.0, 0.0, 2.0), tri(2.0, 5.0, 5.0)]);
         assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["2"]);
         let g = gaps(u, &[tri(0.0, 0.0, 3.0), tri(2.0, 3.0, 4.0)]);
-        assert_eq!(
-            g.iter().map(Piece::describe).collect::<Vec<_>>(),
-            ["[4, 5]"]
-        );
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[4, 5]"]);
     }
 
     #[test]
     fn gaussians_cover_everything() {
-        let g = positive_set(&Mf::Gauss {
-            mean: 0.0,
-            sigma: 1.0,
-            h: 1.0,
-        });
+        let g = positive_set(&Mf::Gauss { mean: 0.0, sigma: 1.0, h: 1.0 });
         assert!(gaps(Universe::new(-9.0, 9.0), &[g, tri(0.0, 1.0, 2.0)]).is_empty());
     }
 }

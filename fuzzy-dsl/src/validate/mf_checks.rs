@@ -14,6 +14,9 @@ pub const FUNCTIONS: [(&str, &[&str]); 5] = [
     ("gauss_uncertain_sigma", &["mean", "s1", "s2"]),
 ];
 
+/// Order constraints, strictness, positive and located parameters.
+type Shape = (&'static [(usize, usize)], bool, &'static [usize], &'static [usize]);
+
 /// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
 pub const SAMPLES: usize = 2001;
 
@@ -53,17 +56,12 @@ pub(crate) fn term_set(
     let set = match (upper, lower) {
         (set, None) => set,
         (_, Some(None)) => return None,
-        (up, Some(Some(low))) => It2Set {
-            upper: up.upper,
-            lower: low.upper,
-        },
+        (up, Some(Some(low))) => It2Set { upper: up.upper, lower: low.upper },
     };
-    if let (Some(u), Some((_, low))) = (universe, &t.lower) {
-        if !constructor {
-            let span = Span::new(low.func.span.start, low.args_span.end);
-            if !lower_below_upper(ctx, &set, u, &t.name.name, span) {
-                return None;
-            }
+    if let (Some(u), Some((_, low)), false) = (universe, &t.lower, constructor) {
+        let span = Span::new(low.func.span.start, low.args_span.end);
+        if !lower_below_upper(ctx, &set, u, &t.name.name, span) {
+            return None;
         }
     }
     Some(set)
@@ -76,20 +74,12 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     let Some((_, params)) = FUNCTIONS.iter().find(|(n, _)| *n == fname) else {
         let all: Vec<&str> = FUNCTIONS.iter().map(|(n, _)| *n).collect();
         let help = names::help(fname, &all, "membership functions");
-        ctx.error_help(
-            format!("unknown membership function `{fname}`"),
-            mf.func.span,
-            help,
-        );
+        ctx.error_help(format!("unknown membership function `{fname}`"), mf.func.span, help);
         return None;
     };
     if mf.args.len() != params.len() {
         ctx.error_help(
-            format!(
-                "`{fname}` takes {} arguments, found {}",
-                params.len(),
-                mf.args.len()
-            ),
+            format!("`{fname}` takes {} arguments, found {}", params.len(), mf.args.len()),
             mf.args_span,
             format!("write `{fname}({})`", params.join(", ")),
         );
@@ -98,10 +88,7 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     let mut ok = true;
     for (arg, p) in mf.args.iter().zip(params.iter()) {
         if !arg.value.is_finite() {
-            ctx.error(
-                format!("parameter `{p}` of `{fname}` is not a finite number"),
-                arg.span,
-            );
+            ctx.error(format!("parameter `{p}` of `{fname}` is not a finite number"), arg.span);
             ok = false;
         }
     }
@@ -119,22 +106,19 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         return None;
     }
     let v: Vec<f64> = mf.args.iter().map(|a| a.value).collect();
-    // Ordered pairs (earlier, later) that must satisfy v[i] <= v[j] (or <).
-    let (order, strict, positive, located): (&[(usize, usize)], bool, &[usize], &[usize]) =
-        match fname {
-            "tri" => (&[(0, 1), (1, 2)], false, &[], &[0, 1, 2]),
-            "trap" => (&[(0, 1), (1, 2), (2, 3)], false, &[], &[0, 1, 2, 3]),
-            "gauss" => (&[], false, &[1], &[0]),
-            "gauss_uncertain_mean" => (&[(0, 1)], false, &[2], &[0, 1]),
-            _ => (&[(1, 2)], true, &[1, 2], &[0]),
-        };
+    // Ordered pairs (earlier, later) that must satisfy v[i] <= v[j] (or <
+    // when strict), parameters that must be positive, and parameters that
+    // must lie in the universe.
+    let (order, strict, positive, located): Shape = match fname {
+        "tri" => (&[(0, 1), (1, 2)], false, &[], &[0, 1, 2]),
+        "trap" => (&[(0, 1), (1, 2), (2, 3)], false, &[], &[0, 1, 2, 3]),
+        "gauss" => (&[], false, &[1], &[0]),
+        "gauss_uncertain_mean" => (&[(0, 1)], false, &[2], &[0, 1]),
+        _ => (&[(1, 2)], true, &[1, 2], &[0]),
+    };
     for &i in positive {
         if v[i] <= 0.0 {
-            let msg = format!(
-                "`{}` of `{fname}` must be positive, found {}",
-                params[i],
-                num(v[i])
-            );
+            let msg = format!("`{}` of `{fname}` must be positive, found {}", params[i], num(v[i]));
             ctx.error(msg, mf.args[i].span);
             ok = false;
         }
@@ -178,49 +162,16 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         return None;
     }
     Some(match fname {
-        "tri" => It2Set::type1(Mf::Tri {
-            a: v[0],
-            b: v[1],
-            c: v[2],
-            h,
-        }),
-        "trap" => It2Set::type1(Mf::Trap {
-            a: v[0],
-            b: v[1],
-            c: v[2],
-            d: v[3],
-            h,
-        }),
-        "gauss" => It2Set::type1(Mf::Gauss {
-            mean: v[0],
-            sigma: v[1],
-            h,
-        }),
+        "tri" => It2Set::type1(Mf::Tri { a: v[0], b: v[1], c: v[2], h }),
+        "trap" => It2Set::type1(Mf::Trap { a: v[0], b: v[1], c: v[2], d: v[3], h }),
+        "gauss" => It2Set::type1(Mf::Gauss { mean: v[0], sigma: v[1], h }),
         "gauss_uncertain_mean" => It2Set {
-            upper: Mf::GaussPlateau {
-                m1: v[0],
-                m2: v[1],
-                sigma: v[2],
-                h,
-            },
-            lower: Mf::GaussValley {
-                m1: v[0],
-                m2: v[1],
-                sigma: v[2],
-                h,
-            },
+            upper: Mf::GaussPlateau { m1: v[0], m2: v[1], sigma: v[2], h },
+            lower: Mf::GaussValley { m1: v[0], m2: v[1], sigma: v[2], h },
         },
         _ => It2Set {
-            upper: Mf::Gauss {
-                mean: v[0],
-                sigma: v[2],
-                h,
-            },
-            lower: Mf::Gauss {
-                mean: v[0],
-                sigma: v[1],
-                h,
-            },
+            upper: Mf::Gauss { mean: v[0], sigma: v[2], h },
+            lower: Mf::Gauss { mean: v[0], sigma: v[1], h },
         },
     })
 }
@@ -289,10 +240,7 @@ fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, s
         } else {
             format!("just beside x = {}, where one of the MFs jumps", num(x))
         };
-        let msg = format!(
-            "lower MF of `{term}` exceeds its upper MF near x = {}",
-            num(x)
-        );
+        let msg = format!("lower MF of `{term}` exceeds its upper MF near x = {}", num(x));
         ctx.error_help(msg, span, help);
         return false;
     }

@@ -52,21 +52,11 @@ pub fn check(source_name: &str, source: &str) -> Result<Checked, Diagnostics> {
             return Err(diags);
         }
     };
-    let mut ctx = Ctx {
-        index: LineIndex::new(source),
-        diags: Vec::new(),
-    };
+    let mut ctx = Ctx { index: LineIndex::new(source), diags: Vec::new() };
     let model = build(&mut ctx, &ast);
     diags.items = ctx.diags;
     diags.sort();
-    if diags.has_errors() {
-        Err(diags)
-    } else {
-        Ok(Checked {
-            model,
-            warnings: diags,
-        })
-    }
+    if diags.has_errors() { Err(diags) } else { Ok(Checked { model, warnings: diags }) }
 }
 
 /// Collects diagnostics while the model is built.
@@ -110,11 +100,7 @@ pub(crate) fn num(x: f64) -> String {
     }
     let s = format!("{x:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
+    if s == "-0" { "0".to_string() } else { s.to_string() }
 }
 
 fn build(ctx: &mut Ctx<'_>, c: &ast::Controller) -> Model {
@@ -144,13 +130,8 @@ fn build(ctx: &mut Ctx<'_>, c: &ast::Controller) -> Model {
             VarKind::Output => outputs.push(var),
         }
     }
-    let mut model = Model {
-        name: c.name.name.clone(),
-        settings,
-        inputs,
-        outputs,
-        rules: Vec::new(),
-    };
+    let mut model =
+        Model { name: c.name.name.clone(), settings, inputs, outputs, rules: Vec::new() };
     model.rules = rules::resolve(ctx, c, &model);
     model
 }
@@ -158,25 +139,20 @@ fn build(ctx: &mut Ctx<'_>, c: &ast::Controller) -> Model {
 /// Resolves one variable declaration: universe, default, terms. The flag
 /// tells whether its universe and all its terms are valid.
 fn variable(ctx: &mut Ctx<'_>, v: &ast::VariableDecl) -> (Variable, bool) {
-    let kind = if v.kind == VarKind::Input {
-        "input"
-    } else {
-        "output"
-    };
+    let kind = if v.kind == VarKind::Input { "input" } else { "output" };
     let name = &v.name.name;
     let universe = universe(ctx, v);
     let default = match (v.kind, v.default) {
         (VarKind::Input, Some((kw, _))) => {
-            ctx.error(
-                format!("input `{name}` cannot have a `default`: only outputs do"),
-                kw,
-            );
+            ctx.error(format!("input `{name}` cannot have a `default`: only outputs do"), kw);
             None
         }
         (VarKind::Input, None) => None,
         (VarKind::Output, Some((_, d))) => {
-            if let Some(u) = universe {
-                if !(d.value >= u.lo && d.value <= u.hi) {
+            if let Some(u) = universe
+                && !(d.value >= u.lo && d.value <= u.hi)
+            {
+                {
                     ctx.error(
                         format!(
                             "default {} of output `{name}` is outside its universe [{}, {}]",
@@ -199,10 +175,7 @@ fn variable(ctx: &mut Ctx<'_>, v: &ast::VariableDecl) -> (Variable, bool) {
         if let Some(first) = seen.get(t.name.name.as_str()) {
             let at = ctx.at(*first);
             ctx.error(
-                format!(
-                    "term `{}` of {kind} `{name}` is already defined at {at}",
-                    t.name.name
-                ),
+                format!("term `{}` of {kind} `{name}` is already defined at {at}", t.name.name),
                 t.name.span,
             );
             continue;
@@ -210,12 +183,7 @@ fn variable(ctx: &mut Ctx<'_>, v: &ast::VariableDecl) -> (Variable, bool) {
         seen.insert(&t.name.name, t.name.span);
         let set = mf_checks::term_set(ctx, t, name, universe).unwrap_or_else(|| {
             valid = false;
-            It2Set::type1(Mf::Tri {
-                a: 0.0,
-                b: 0.5,
-                c: 1.0,
-                h: 1.0,
-            })
+            It2Set::type1(Mf::Tri { a: 0.0, b: 0.5, c: 1.0, h: 1.0 })
         });
         terms.push(Term {
             name: t.name.name.clone(),

@@ -43,11 +43,7 @@ pub fn closest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
 /// Z, UM, M, F)", or just the list when nothing is close. `what` names the
 /// list ("terms of `v_l`").
 pub fn help(name: &str, candidates: &[&str], what: &str) -> String {
-    let list = if candidates.is_empty() {
-        "none".to_string()
-    } else {
-        candidates.join(", ")
-    };
+    let list = if candidates.is_empty() { "none".to_string() } else { candidates.join(", ") };
     match closest(name, candidates) {
         Some(c) => format!("did you mean `{c}`? ({what}: {list})"),
         None => format!("{what}: {list}"),

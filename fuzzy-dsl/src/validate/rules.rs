@@ -29,18 +29,13 @@ pub(crate) struct Acc {
 
 /// Resolves the rules of a controller and runs the rule-level checks.
 pub(crate) fn resolve(ctx: &mut Ctx<'_>, c: &Controller, model: &Model) -> Vec<Rule> {
-    let mut acc = Acc {
-        built: Vec::new(),
-        written: 0,
-        mentioned: HashSet::new(),
-    };
+    let mut acc = Acc { built: Vec::new(), written: 0, mentioned: HashSet::new() };
     for item in &c.items {
         match item {
             Item::List(list) => {
                 for r in &list.rules {
                     acc.written += 1;
-                    acc.mentioned
-                        .extend(r.consequents.iter().map(|c| c.var.name.clone()));
+                    acc.mentioned.extend(r.consequents.iter().map(|c| c.var.name.clone()));
                     if let Some(b) = list_rule(ctx, model, r) {
                         acc.built.push(b);
                     }
@@ -59,16 +54,10 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, c: &Controller, model: &Model) -> Vec<R
         );
     }
     for (o, out) in model.outputs.iter().enumerate() {
-        let concluded = acc
-            .built
-            .iter()
-            .any(|b| b.rule.consequents.iter().any(|&(k, _)| k == o));
+        let concluded = acc.built.iter().any(|b| b.rule.consequents.iter().any(|&(k, _)| k == o));
         if !concluded && !acc.mentioned.contains(&out.name) && acc.written > 0 {
             let span = find_decl(c, &out.name);
-            ctx.error(
-                format!("output `{}` is not concluded by any rule", out.name),
-                span,
-            );
+            ctx.error(format!("output `{}` is not concluded by any rule", out.name), span);
         }
     }
     // Unused terms are only worth a warning in an otherwise valid spec.
@@ -127,11 +116,7 @@ pub(crate) fn term(ctx: &mut Ctx<'_>, var: &Variable, kind: &str, id: &Ident) ->
     }
     let candidates: Vec<&str> = var.terms.iter().map(|t| t.name.as_str()).collect();
     let help = names::help(&id.name, &candidates, &format!("terms of `{}`", var.name));
-    ctx.error_help(
-        format!("unknown term `{}` of {kind} `{}`", id.name, var.name),
-        id.span,
-        help,
-    );
+    ctx.error_help(format!("unknown term `{}` of {kind} `{}`", id.name, var.name), id.span, help);
     None
 }
 
@@ -165,10 +150,7 @@ fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
             if let Some(first) = seen.get(c.var.name.as_str()) {
                 let at = ctx.at(*first);
                 ctx.error(
-                    format!(
-                        "`{}` appears twice in this rule (first at {at})",
-                        c.var.name
-                    ),
+                    format!("`{}` appears twice in this rule (first at {at})", c.var.name),
                     c.var.span,
                 );
                 ok = false;
@@ -184,11 +166,7 @@ fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
                 ok = false;
                 continue;
             };
-            let var = if is_input {
-                &model.inputs[v]
-            } else {
-                &model.outputs[v]
-            };
+            let var = if is_input { &model.inputs[v] } else { &model.outputs[v] };
             match term(ctx, var, kind, &c.term) {
                 Some(t) if is_input => ante.push((v, t)),
                 Some(t) => cons.push((v, t)),
@@ -200,10 +178,7 @@ fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
         None => 1.0,
         Some(w) if w.value > 0.0 && w.value <= 1.0 => w.value,
         Some(w) => {
-            ctx.error(
-                format!("rule weight {} is not in (0, 1]", num(w.value)),
-                w.span,
-            );
+            ctx.error(format!("rule weight {} is not in (0, 1]", num(w.value)), w.span);
             return None;
         }
     };
@@ -213,13 +188,7 @@ fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
     let text = text(model, &ante, &cons, weight);
     let location = ctx.index.location(r.span.start);
     Some(Built {
-        rule: Rule {
-            antecedents: ante,
-            consequents: cons,
-            weight,
-            text,
-            location,
-        },
+        rule: Rule { antecedents: ante, consequents: cons, weight, text, location },
         span: r.span,
     })
 }
@@ -248,10 +217,7 @@ fn duplicates(ctx: &mut Ctx<'_>, built: &[Built]) {
                 break;
             }
             let clash = cons.iter().find_map(|&(o, t)| {
-                ocons
-                    .iter()
-                    .find(|&&(o2, t2)| o2 == o && t2 != t)
-                    .map(|&(_, t2)| (o, t, t2))
+                ocons.iter().find(|&&(o2, t2)| o2 == o && t2 != t).map(|&(_, t2)| (o, t, t2))
             });
             if let Some((o, _, _)) = clash {
                 let this = concl(&b.rule, o);
@@ -270,11 +236,7 @@ fn duplicates(ctx: &mut Ctx<'_>, built: &[Built]) {
 
 /// The `out is T` part of a rule's text for output `o`.
 fn concl(rule: &Rule, o: usize) -> String {
-    let pos = rule
-        .consequents
-        .iter()
-        .position(|&(k, _)| k == o)
-        .unwrap_or(0);
+    let pos = rule.consequents.iter().position(|&(k, _)| k == o).unwrap_or(0);
     let then = rule.text.split(" then ").nth(1).unwrap_or("");
     let then = then.split(" weight ").next().unwrap_or("");
     then.split(", ").nth(pos).unwrap_or("").to_string()
@@ -282,18 +244,13 @@ fn concl(rule: &Rule, o: usize) -> String {
 
 /// Warns about terms that no rule uses.
 fn unused(ctx: &mut Ctx<'_>, c: &Controller, model: &Model, built: &[Built]) {
-    let used_in: HashSet<(usize, usize)> = built
-        .iter()
-        .flat_map(|b| b.rule.antecedents.iter().copied())
-        .collect();
-    let used_out: HashSet<(usize, usize)> = built
-        .iter()
-        .flat_map(|b| b.rule.consequents.iter().copied())
-        .collect();
-    for (vars, used, kind) in [
-        (&model.inputs, &used_in, "input"),
-        (&model.outputs, &used_out, "output"),
-    ] {
+    let used_in: HashSet<(usize, usize)> =
+        built.iter().flat_map(|b| b.rule.antecedents.iter().copied()).collect();
+    let used_out: HashSet<(usize, usize)> =
+        built.iter().flat_map(|b| b.rule.consequents.iter().copied()).collect();
+    for (vars, used, kind) in
+        [(&model.inputs, &used_in, "input"), (&model.outputs, &used_out, "output")]
+    {
         for (v, var) in vars.iter().enumerate() {
             for (t, term) in var.terms.iter().enumerate() {
                 if !used.contains(&(v, t)) {
@@ -315,11 +272,9 @@ fn term_span(c: &Controller, var: &str, term: &str) -> Span {
     c.items
         .iter()
         .find_map(|i| match i {
-            Item::Variable(v) if v.name.name == var => v
-                .terms
-                .iter()
-                .find(|t| t.name.name == term)
-                .map(|t| t.name.span),
+            Item::Variable(v) if v.name.name == var => {
+                v.terms.iter().find(|t| t.name.name == term).map(|t| t.name.span)
+            }
             _ => None,
         })
         .unwrap_or(c.name.span)

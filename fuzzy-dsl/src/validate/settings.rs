@@ -14,10 +14,8 @@ pub const NAMES: [&str; 4] = ["and", "type_reduction", "algorithm", "resolution"
 pub const MAX_RESOLUTION: f64 = 1_000_000.0;
 
 const T_NORMS: [(&str, TNorm); 2] = [("min", TNorm::Min), ("product", TNorm::Product)];
-const REDUCTIONS: [(&str, TypeReduction); 2] = [
-    ("centre_of_sets", TypeReduction::CentreOfSets),
-    ("centroid", TypeReduction::Centroid),
-];
+const REDUCTIONS: [(&str, TypeReduction); 2] =
+    [("centre_of_sets", TypeReduction::CentreOfSets), ("centroid", TypeReduction::Centroid)];
 const ALGORITHMS: [(&str, TrAlgorithm); 5] = [
     ("km", TrAlgorithm::Km),
     ("ekm", TrAlgorithm::Ekm),
@@ -42,10 +40,7 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, items: &[Item]) -> Settings {
         }
         if let Some(first) = seen.get(name) {
             let at = ctx.at(*first);
-            ctx.error(
-                format!("setting `{name}` is already set at {at}"),
-                setting.name.span,
-            );
+            ctx.error(format!("setting `{name}` is already set at {at}"), setting.name.span);
             continue;
         }
         seen.insert(name, setting.name.span);
@@ -93,11 +88,7 @@ fn keyword<T: Copy>(
         SettingValue::Number(n) => {
             let name = &setting.name.name;
             let help = format!("one of: {}", spellings.join(", "));
-            ctx.error_help(
-                format!("`{name}` expects a name, found a number"),
-                n.span,
-                help,
-            );
+            ctx.error_help(format!("`{name}` expects a name, found a number"), n.span, help);
         }
     }
     None
@@ -116,10 +107,7 @@ fn resolution(ctx: &mut Ctx<'_>, setting: &Setting) -> Option<usize> {
         SettingValue::Ident(v) => format!("`{}`", v.name),
     };
     ctx.error_help(
-        format!(
-            "resolution must be an integer from 2 to {}, found {shown}",
-            num(MAX_RESOLUTION)
-        ),
+        format!("resolution must be an integer from 2 to {}, found {shown}", num(MAX_RESOLUTION)),
         span,
         "the number of sample points of each output universe, e.g. `resolution = 101;`",
     );

@@ -9,25 +9,18 @@ use crate::syntax::ast::{Ident, Span, Table};
 
 /// Resolves a rule table into rules (row-major), reporting shape problems.
 pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc) {
-    acc.mentioned
-        .extend(t.outputs.iter().map(|o| o.name.clone()));
+    acc.mentioned.extend(t.outputs.iter().map(|o| o.name.clone()));
     let outs: Vec<Option<usize>> = t.outputs.iter().map(|o| output(ctx, model, o)).collect();
     let mut seen_out: HashMap<&str, Span> = HashMap::new();
     for o in &t.outputs {
         if let Some(first) = seen_out.insert(&o.name, o.span) {
             let at = ctx.at(first);
-            ctx.error(
-                format!("output `{}` is listed twice (first at {at})", o.name),
-                o.span,
-            );
+            ctx.error(format!("output `{}` is listed twice (first at {at})", o.name), o.span);
         }
     }
     if t.inputs.len() != 2 {
         ctx.error_help(
-            format!(
-                "a rule table needs exactly two inputs, found {}",
-                t.inputs.len()
-            ),
+            format!("a rule table needs exactly two inputs, found {}", t.inputs.len()),
             t.inputs_span,
             "rows are the terms of the first input, columns those of the second; \
              use a `rules { if … }` list for other shapes",
@@ -35,19 +28,14 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
         acc.written += t.rows.iter().map(|r| r.cells.len()).sum::<usize>();
         return;
     }
-    let (Some(ri), Some(ci)) = (
-        input(ctx, model, &t.inputs[0]),
-        input(ctx, model, &t.inputs[1]),
-    ) else {
+    let (Some(ri), Some(ci)) = (input(ctx, model, &t.inputs[0]), input(ctx, model, &t.inputs[1]))
+    else {
         acc.written += t.rows.iter().map(|r| r.cells.len()).sum::<usize>();
         return;
     };
     if ri == ci {
         ctx.error(
-            format!(
-                "input `{}` is both the rows and the columns",
-                t.inputs[1].name
-            ),
+            format!("input `{}` is both the rows and the columns", t.inputs[1].name),
             t.inputs[1].span,
         );
         return;
@@ -66,15 +54,9 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
     let cols = headers(ctx, &t.header, cols_var, "column");
     for (k, term) in cols_var.terms.iter().enumerate() {
         if !cols.contains(&Some(k)) && t.header.iter().all(|h| h.name != term.name) {
-            let span = Span::new(
-                t.header[0].span.start,
-                t.header[t.header.len() - 1].span.end,
-            );
+            let span = Span::new(t.header[0].span.start, t.header[t.header.len() - 1].span.end);
             ctx.error(
-                format!(
-                    "missing column for term `{}` of input `{}`",
-                    term.name, cols_var.name
-                ),
+                format!("missing column for term `{}` of input `{}`", term.name, cols_var.name),
                 span,
             );
         }
@@ -84,10 +66,7 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
     for (k, term) in rows_var.terms.iter().enumerate() {
         if !rows.contains(&Some(k)) && labels.iter().all(|l| l.name != term.name) {
             ctx.error(
-                format!(
-                    "missing row for term `{}` of input `{}`",
-                    term.name, rows_var.name
-                ),
+                format!("missing row for term `{}` of input `{}`", term.name, rows_var.name),
                 t.keyword,
             );
         }
@@ -164,17 +143,8 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
             let ante = vec![(ri, rt), (ci, ct)];
             let text = text(model, &ante, &cons, 1.0);
             let location = ctx.index.location(cell.span.start);
-            let rule = Rule {
-                antecedents: ante,
-                consequents: cons,
-                weight: 1.0,
-                text,
-                location,
-            };
-            acc.built.push(Built {
-                rule,
-                span: cell.span,
-            });
+            let rule = Rule { antecedents: ante, consequents: cons, weight: 1.0, text, location };
+            acc.built.push(Built { rule, span: cell.span });
         }
     }
 }
@@ -192,20 +162,14 @@ fn headers(
     for w in words {
         if let Some(first) = seen.get(w.name.as_str()) {
             let at = ctx.at(*first);
-            ctx.error(
-                format!("duplicate {what} `{}` (first at {at})", w.name),
-                w.span,
-            );
+            ctx.error(format!("duplicate {what} `{}` (first at {at})", w.name), w.span);
             out.push(None);
             continue;
         }
         seen.insert(&w.name, w.span);
         if !is_ident(&w.name) {
             ctx.error(
-                format!(
-                    "invalid {what} header `{}`: expected a term of `{}`",
-                    w.name, var.name
-                ),
+                format!("invalid {what} header `{}`: expected a term of `{}`", w.name, var.name),
                 w.span,
             );
             out.push(None);
@@ -222,10 +186,7 @@ fn split(cell: &Ident) -> Vec<Ident> {
     let mut parts = Vec::new();
     for piece in cell.name.split('/') {
         let s = cell.span.start + start;
-        parts.push(Ident {
-            name: piece.to_string(),
-            span: Span::new(s, s + piece.len()),
-        });
+        parts.push(Ident { name: piece.to_string(), span: Span::new(s, s + piece.len()) });
         start += piece.len() + 1;
     }
     parts
@@ -233,8 +194,6 @@ fn split(cell: &Ident) -> Vec<Ident> {
 
 fn is_ident(s: &str) -> bool {
     let mut chars = s.chars();
-    chars
-        .next()
-        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }

@@ -98,10 +98,7 @@ fn non_finite_universe() {
 
 #[test]
 fn lower_exceeds_upper() {
-    let src = spec(&[(
-        "S = tri(0, 0, 2)",
-        "S = tri(0, 0, 2) lower tri(0, 0.5, 1.5)",
-    )]);
+    let src = spec(&[("S = tri(0, 0, 2)", "S = tri(0, 0, 2) lower tri(0, 0.5, 1.5)")]);
     let expected = r#"t.fzl:2:47: error: lower MF of `S` exceeds its upper MF near x = 0.5
   |
 2 |     input d [0, 2] m { S = tri(0, 0, 2) lower tri(0, 0.5, 1.5); B = tri(0, 2, 2); }
@@ -112,10 +109,7 @@ fn lower_exceeds_upper() {
 
 #[test]
 fn lower_exceeds_upper_gauss() {
-    let src = spec(&[(
-        "N = tri(-1, -1, 1)",
-        "N = gauss(-1, 0.5) lower gauss(-1, 0.6) height 0.9",
-    )]);
+    let src = spec(&[("N = tri(-1, -1, 1)", "N = gauss(-1, 0.5) lower gauss(-1, 0.6) height 0.9")]);
     let expected = r#"t.fzl:3:48: error: lower MF of `N` exceeds its upper MF near x = -0.584
   |
 3 |     input a [-1, 1] { N = gauss(-1, 0.5) lower gauss(-1, 0.6) height 0.9; P = tri(-1, 1, 1); }

@@ -26,10 +26,7 @@ fn unknown_term_in_cell() {
 
 #[test]
 fn unknown_term_in_list() {
-    let src = spec(&[(
-        "    }\n}",
-        "    }\n    rules { if d is S then v is Fast; }\n}",
-    )]);
+    let src = spec(&[("    }\n}", "    }\n    rules { if d is S then v is Fast; }\n}")]);
     let expected = r#"t.fzl:10:33: error: unknown term `Fast` of output `v`
    |
 10 |     rules { if d is S then v is Fast; }
@@ -104,10 +101,7 @@ fn unknown_setting() {
 
 #[test]
 fn unknown_setting_value() {
-    let src = spec(&[(
-        "controller t {\n",
-        "controller t {\n    algorithm = ekmm;\n",
-    )]);
+    let src = spec(&[("controller t {\n", "controller t {\n    algorithm = ekmm;\n")]);
     let expected = r#"t.fzl:2:17: error: unknown type-reduction algorithm `ekmm`
   |
 2 |     algorithm = ekmm;
@@ -118,10 +112,7 @@ fn unknown_setting_value() {
 
 #[test]
 fn duplicate_setting() {
-    let src = spec(&[(
-        "controller t {\n",
-        "controller t {\n    and = min;\n    and = product;\n",
-    )]);
+    let src = spec(&[("controller t {\n", "controller t {\n    and = min;\n    and = product;\n")]);
     let expected = r#"t.fzl:3:5: error: setting `and` is already set at 2:5
   |
 3 |     and = product;

@@ -42,10 +42,7 @@ fn contradictory_rule() {
 
 #[test]
 fn weight_out_of_range() {
-    let src = spec(&[(
-        "    }\n}",
-        "    }\n    rules { if d is S then v is Z weight 1.5; }\n}",
-    )]);
+    let src = spec(&[("    }\n}", "    }\n    rules { if d is S then v is Z weight 1.5; }\n}")]);
     let expected = r#"t.fzl:10:42: error: rule weight 1.5 is not in (0, 1]
    |
 10 |     rules { if d is S then v is Z weight 1.5; }
@@ -69,10 +66,7 @@ fn no_rules() {
 
 #[test]
 fn output_not_concluded() {
-    let src = spec(&[(
-        "    }\n}",
-        "    }\n    output w [0, 1] { Z = tri(0, 0, 1); }\n}",
-    )]);
+    let src = spec(&[("    }\n}", "    }\n    output w [0, 1] { Z = tri(0, 0, 1); }\n}")]);
     let expected = r#"t.fzl:10:12: error: output `w` is not concluded by any rule
    |
 10 |     output w [0, 1] { Z = tri(0, 0, 1); }
@@ -128,6 +122,6 @@ t.fzl:8:14: error: unknown term `X` of output `v`
   |              ^
   = help: terms of `v`: Z, F"#;
     assert_eq!(render(&src), expected);
-    let d = fuzzy_dsl::validate::check("t.fzl", &src).unwrap_err();
+    let d = fuzzy_dsl::validate::check("t.fzl", &src).expect_err("three errors");
     assert_eq!((d.errors().count(), d.warnings().count()), (3, 0));
 }
