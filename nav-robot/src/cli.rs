@@ -1,0 +1,141 @@
+//! The command line: `nav-robot run [SCENARIO.toml ...]`.
+
+use crate::controllers::Controllers;
+use crate::metrics::{Metrics, table};
+use crate::scenario::{Scenario, paper_scenarios};
+use crate::sim::Sim;
+use clap::{Parser, Subcommand};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Simulated Pioneer 3-DX navigating with the paper's two IT2 fuzzy controllers.
+#[derive(Debug, Parser)]
+#[command(name = "nav-robot", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run scenarios and print their metrics (default: the paper's three).
+    Run(RunArgs),
+}
+
+/// Options of `run`.
+#[derive(Debug, clap::Args)]
+pub struct RunArgs {
+    /// Scenario files (default: specs/scenarios/paper-1, paper-2, paper-2b).
+    pub scenarios: Vec<PathBuf>,
+    /// Print a JSON array of metrics instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Directory for `<scenario>.csv` and `<scenario>.svg`.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time (interpreter)
+    /// instead of the compiled-in controllers.
+    #[arg(long, value_name = "DIR")]
+    pub specs: Option<PathBuf>,
+    /// Override every scenario's seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Disable the wall-following escape (the paper's bare Fig. 4 switching).
+    #[arg(long)]
+    pub no_escape: bool,
+}
+
+fn controllers(specs: Option<&Path>) -> Result<Controllers, String> {
+    match specs {
+        Some(d) => Controllers::from_specs_dir(d),
+        None => Controllers::default_pair(),
+    }
+    .map_err(|e| e.to_string())
+}
+
+/// Runs the command; returns the process exit code (0 all reached, 1 some
+/// scenario did not reach its target, 2 a scenario or spec failed to load
+/// or an output could not be written).
+pub fn main_with(cli: Cli) -> i32 {
+    let Command::Run(args) = cli.command;
+    let paths = if args.scenarios.is_empty() { paper_scenarios() } else { args.scenarios.clone() };
+    let mut code = 0;
+    let mut scenarios = Vec::new();
+    for p in &paths {
+        match Scenario::from_file(p) {
+            Ok(mut s) => {
+                if let Some(seed) = args.seed {
+                    s.seed = seed;
+                }
+                if args.no_escape {
+                    s.navigator.escape = false;
+                }
+                scenarios.push(s);
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                code = 2;
+            }
+        }
+    }
+    // Check the controllers once, for a clean error.
+    if let Err(e) = controllers(args.specs.as_deref()) {
+        eprintln!("error: {e}");
+        return 2;
+    }
+    let results: Vec<Result<(Metrics, String, String), String>> = scenarios
+        .into_par_iter()
+        .map(|sc| {
+            let ctl = controllers(args.specs.as_deref())?;
+            let mut sim = Sim::new(sc.clone(), ctl);
+            let ep = sim.run();
+            let csv = crate::csv::to_csv(&ep);
+            let svg = crate::plot::render_svg(&sc, &ep).map_err(|e| e.to_string())?;
+            Ok((ep.metrics, csv, svg))
+        })
+        .collect();
+    let mut rows = Vec::new();
+    if let Err(e) = std::fs::create_dir_all(&args.out) {
+        eprintln!("error: cannot create `{}`: {e}", args.out.display());
+        return 2;
+    }
+    for r in results {
+        match r {
+            Ok((m, csv, svg)) => {
+                for (ext, body) in [("csv", csv), ("svg", svg)] {
+                    let f = args.out.join(format!("{}.{ext}", m.scenario));
+                    if let Err(e) = std::fs::write(&f, body) {
+                        eprintln!("error: cannot write `{}`: {e}", f.display());
+                        code = 2;
+                    }
+                }
+                rows.push(m);
+            }
+            Err(e) => {
+                eprintln!("error: {e}");
+                code = 2;
+            }
+        }
+    }
+    if args.json {
+        match serde_json::to_string_pretty(&rows) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                code = 2;
+            }
+        }
+    } else {
+        print!("{}", table(&rows));
+    }
+    let missed: Vec<&str> = rows.iter().filter(|m| !m.reached).map(|m| m.scenario.as_str()).collect();
+    if !missed.is_empty() {
+        eprintln!("did not reach the target: {}", missed.join(", "));
+        if code == 0 {
+            code = 1;
+        }
+    }
+    code
+}

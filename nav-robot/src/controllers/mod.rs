@@ -1,0 +1,122 @@
+//! The wheel-speed controllers the navigator drives: FLC-RT (robot → target)
+//! and FLC-RO (robot → obstacle), either generated at compile time from
+//! `specs/*.fzl` by `fuzzy_macros::controller!` (the default, when
+//! `generated.rs` is present) or interpreted from `.fzl` files at run time
+//! (`--specs DIR`).
+//!
+//! Both take `(distance in m, angle in rad)` with the angle measured
+//! **clockwise** from the heading (positive = on the robot's right) and
+//! return `(v_r, v_l)` in m/s; see the README's sign convention.
+
+#[cfg(has_generated)]
+mod generated;
+#[cfg(feature = "interp")]
+mod interp;
+
+use std::path::{Path, PathBuf};
+
+/// A controller mapping (distance, clockwise angle) to wheel speeds.
+pub trait WheelController: Send {
+    /// `(v_r, v_l)` in m/s for distance `d` (m) and angle `theta` (rad,
+    /// clockwise from the heading).
+    fn wheel_speeds(&self, d: f64, theta: f64) -> (f64, f64);
+}
+
+impl<F: Fn(f64, f64) -> (f64, f64) + Send> WheelController for F {
+    fn wheel_speeds(&self, d: f64, theta: f64) -> (f64, f64) {
+        self(d, theta)
+    }
+}
+
+/// Why controllers could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum ControllerError {
+    /// A spec failed to load (diagnostics carry file:line:col).
+    #[error("cannot load `{}`: {message}", path.display())]
+    Load {
+        /// The spec file.
+        path: PathBuf,
+        /// The loader's message.
+        message: String,
+    },
+    /// A spec does not have the shape the navigator needs.
+    #[error("`{}`: {message}", path.display())]
+    Shape {
+        /// The spec file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// Run-time specs were requested but the `interp` feature is off.
+    #[error("this build has no interpreter (feature `interp`)")]
+    NoInterpreter,
+}
+
+/// The pair of controllers a navigator uses.
+pub struct Controllers {
+    /// FLC-RT: `(D_RT, θ_RT) → (v_r, v_l)`.
+    pub rt: Box<dyn WheelController>,
+    /// FLC-RO: `(D_RO, θ_RO) → (v_r, v_l)`.
+    pub ro: Box<dyn WheelController>,
+    /// Where they come from (`generated`, or the specs directory).
+    pub source: String,
+}
+
+impl std::fmt::Debug for Controllers {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Controllers").field("source", &self.source).finish_non_exhaustive()
+    }
+}
+
+/// The workspace's `specs/` directory (`flc_rt.fzl`, `flc_ro.fzl`,
+/// `scenarios/`).
+pub fn workspace_specs_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("specs")
+}
+
+impl Controllers {
+    /// The default controllers: generated at compile time when this build
+    /// has them, else the workspace specs interpreted at run time.
+    pub fn default_pair() -> Result<Controllers, ControllerError> {
+        #[cfg(has_generated)]
+        {
+            Ok(generated_pair())
+        }
+        #[cfg(not(has_generated))]
+        {
+            Controllers::from_specs_dir(&workspace_specs_dir())
+        }
+    }
+
+    /// Loads `flc_rt.fzl` and `flc_ro.fzl` from `dir` and interprets them.
+    pub fn from_specs_dir(dir: &Path) -> Result<Controllers, ControllerError> {
+        #[cfg(feature = "interp")]
+        {
+            Ok(Controllers {
+                rt: Box::new(interp::Interpreted::load(&dir.join("flc_rt.fzl"))?),
+                ro: Box::new(interp::Interpreted::load(&dir.join("flc_ro.fzl"))?),
+                source: dir.display().to_string(),
+            })
+        }
+        #[cfg(not(feature = "interp"))]
+        {
+            let _ = dir;
+            Err(ControllerError::NoInterpreter)
+        }
+    }
+}
+
+#[cfg(has_generated)]
+fn generated_pair() -> Controllers {
+    Controllers {
+        rt: Box::new(|d: f64, t: f64| {
+            let o = generated::FlcRt::infer(d, t);
+            (o.v_r, o.v_l)
+        }),
+        ro: Box::new(|d: f64, t: f64| {
+            let o = generated::FlcRo::infer(d, t);
+            (o.v_r, o.v_l)
+        }),
+        source: "generated".to_string(),
+    }
+}

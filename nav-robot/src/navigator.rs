@@ -1,0 +1,307 @@
+//! The switching navigator: the paper's Fig. 4 (FLC-RT drives, FLC-RO takes
+//! over when an obstacle is near, with hysteresis) plus a Bug2-style
+//! wall-following mode that gets the robot out of local minima (the U-trap).
+//!
+//! Modes:
+//! - **Goal**: FLC-RT on `(D_RT, θ_RT)`.
+//! - **Avoid**: FLC-RO on `(D_RO, θ_RO)`. Entered when `D_RO < switch_on`
+//!   and the obstacle is nearer than the target (`D_RO < D_RT`: a target in
+//!   front of an obstacle is still approached, which the paper's test 1
+//!   needs); left when `D_RO > switch_off` (hysteresis).
+//! - **Follow**: entered from Goal/Avoid when the robot has made no progress
+//!   (the best `D_RT` so far has not improved by `progress_eps` for
+//!   `stuck_time` seconds, with at least one avoidance in that window): a
+//!   local minimum. The robot keeps the obstacle on its left (FLC-RO's
+//!   "obstacle ahead → Z/F" turns it right, so that is the side it ends up
+//!   on) by steering FLC-RT toward a virtual target 1 m ahead along the wall
+//!   tangent, corrected to hold `follow_distance`; closer than `switch_on`
+//!   FLC-RO takes over as in Avoid. Bug2 leave rule: the robot leaves when
+//!   it is back on the M-line (the line from where following began to the
+//!   target) nearer the target than where it began by `leave_margin`, and
+//!   the sonars toward the target are clear.
+
+use crate::controllers::Controllers;
+use crate::geometry::{Vec2, signed_line_distance, wrap_angle};
+use crate::robot::Pose;
+use crate::sonar::{N_SONARS, SONAR_ANGLES_DEG, Scan};
+use serde::{Deserialize, Serialize};
+
+/// Navigator settings (the `[navigator]` table of a scenario).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct NavigatorConfig {
+    /// D_RO below which FLC-RO takes over, metres.
+    pub switch_on: f64,
+    /// D_RO above which FLC-RT takes back over, metres (> `switch_on`).
+    pub switch_off: f64,
+    /// Seconds without progress before wall following starts.
+    pub stuck_time: f64,
+    /// Improvement of the best D_RT that counts as progress, metres.
+    pub progress_eps: f64,
+    /// Enable the wall-following escape (false: the paper's bare Fig. 4).
+    pub escape: bool,
+    /// Sonar reading to hold on the wall side while following, metres.
+    pub follow_distance: f64,
+    /// While following, a nearest reading beyond this means the wall was
+    /// lost (an outer corner): turn toward it.
+    pub follow_lost: f64,
+    /// How much nearer the target than the start of following the robot
+    /// must be to leave, metres.
+    pub leave_margin: f64,
+    /// Distance to the M-line that counts as "on it", metres.
+    pub mline_tolerance: f64,
+}
+
+impl Default for NavigatorConfig {
+    fn default() -> Self {
+        NavigatorConfig {
+            switch_on: 0.5,
+            switch_off: 0.75,
+            stuck_time: 8.0,
+            progress_eps: 0.1,
+            escape: true,
+            follow_distance: 0.55,
+            follow_lost: 1.3,
+            leave_margin: 0.3,
+            mline_tolerance: 0.12,
+        }
+    }
+}
+
+/// The navigator's mode.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Mode {
+    /// Toward the target with FLC-RT.
+    Goal,
+    /// Away from the nearest obstacle with FLC-RO.
+    Avoid,
+    /// Wall following (Bug2) toward the leave point.
+    Follow,
+}
+
+impl Mode {
+    /// Short name for CSV and plots.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Mode::Goal => "goal",
+            Mode::Avoid => "avoid",
+            Mode::Follow => "follow",
+        }
+    }
+}
+
+/// Which of the paper's two controllers produced a command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Active {
+    /// FLC-RT.
+    RT,
+    /// FLC-RO.
+    RO,
+}
+
+impl Active {
+    /// `RT` or `RO`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Active::RT => "RT",
+            Active::RO => "RO",
+        }
+    }
+}
+
+/// One control decision.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command {
+    /// Right wheel speed, m/s.
+    pub v_r: f64,
+    /// Left wheel speed, m/s.
+    pub v_l: f64,
+    /// The controller that produced it.
+    pub active: Active,
+    /// The navigator's mode.
+    pub mode: Mode,
+}
+
+/// D_RT (eq. 4) and θ_RT in the controllers' clockwise convention:
+/// `wrap(θ_R − θ_T)`, positive when the target is on the robot's right.
+///
+/// ```
+/// use nav_robot::navigator::target_errors;
+/// use nav_robot::robot::Pose;
+/// // Target straight to the left of a robot facing +x.
+/// let (d, th) = target_errors(Pose { x: 0.0, y: 0.0, theta: 0.0 }, [0.0, 2.0]);
+/// assert_eq!(d, 2.0);
+/// assert!((th + std::f64::consts::FRAC_PI_2).abs() < 1e-12); // left = negative
+/// ```
+pub fn target_errors(pose: Pose, target: Vec2) -> (f64, f64) {
+    let ex = target[0] - pose.x;
+    let ey = target[1] - pose.y;
+    let d = (ex * ex + ey * ey).sqrt();
+    let theta_t = ey.atan2(ex);
+    (d, wrap_angle(pose.theta - theta_t))
+}
+
+/// The switching navigator.
+#[derive(Debug)]
+pub struct Navigator {
+    /// Settings.
+    pub config: NavigatorConfig,
+    controllers: Controllers,
+    mode: Mode,
+    best_d: f64,
+    t_best: f64,
+    avoided_since_best: bool,
+    /// Follow mode: where following began (M-line origin) and its D_RT.
+    hit: Vec2,
+    d_hit: f64,
+    /// Follow mode: side of the M-line at the previous step.
+    prev_side: f64,
+    /// Switches between FLC-RT and FLC-RO so far.
+    switches: u32,
+    last_active: Option<Active>,
+}
+
+impl Navigator {
+    /// A navigator in Goal mode.
+    pub fn new(config: NavigatorConfig, controllers: Controllers) -> Navigator {
+        Navigator {
+            config,
+            controllers,
+            mode: Mode::Goal,
+            best_d: f64::INFINITY,
+            t_best: 0.0,
+            avoided_since_best: false,
+            hit: [0.0, 0.0],
+            d_hit: 0.0,
+            prev_side: 0.0,
+            switches: 0,
+            last_active: None,
+        }
+    }
+
+    /// Back to the initial state (Goal mode, no history).
+    pub fn reset(&mut self) {
+        let config = self.config;
+        let controllers = std::mem::replace(
+            &mut self.controllers,
+            Controllers { rt: Box::new(|_: f64, _: f64| (0.0, 0.0)), ro: Box::new(|_: f64, _: f64| (0.0, 0.0)), source: String::new() },
+        );
+        *self = Navigator::new(config, controllers);
+    }
+
+    /// Current mode.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Number of RT ↔ RO hand-overs so far.
+    pub fn switches(&self) -> u32 {
+        self.switches
+    }
+
+    /// Where the controllers come from.
+    pub fn controller_source(&self) -> &str {
+        &self.controllers.source
+    }
+
+    /// Decides the wheel speeds at time `t` from the pose, target and scan.
+    pub fn step(&mut self, t: f64, pose: Pose, target: Vec2, scan: &Scan) -> Command {
+        let c = self.config;
+        let (d_rt, theta_rt) = target_errors(pose, target);
+        // Progress bookkeeping for the local-minimum detector.
+        if d_rt < self.best_d - c.progress_eps {
+            self.best_d = d_rt;
+            self.t_best = t;
+            self.avoided_since_best = false;
+        }
+        let obstacle_near = scan.d_ro < c.switch_on && scan.d_ro < d_rt;
+        let stuck = c.escape && self.avoided_since_best && t - self.t_best > c.stuck_time;
+        let leave = self.mode == Mode::Follow && self.may_leave(pose, target, d_rt, theta_rt, scan);
+        let current = self.mode;
+        self.mode = match current {
+            Mode::Goal | Mode::Avoid if stuck => {
+                self.hit = [pose.x, pose.y];
+                self.d_hit = d_rt;
+                self.prev_side = 0.0;
+                Mode::Follow
+            }
+            Mode::Goal if obstacle_near => Mode::Avoid,
+            Mode::Avoid if scan.d_ro > c.switch_off || scan.d_ro >= d_rt => Mode::Goal,
+            Mode::Follow if leave => {
+                self.best_d = d_rt;
+                self.t_best = t;
+                self.avoided_since_best = false;
+                Mode::Goal
+            }
+            m => m,
+        };
+        let (v_r, v_l, active) = match self.mode {
+            Mode::Goal => {
+                let (r, l) = self.controllers.rt.wheel_speeds(d_rt, theta_rt);
+                (r, l, Active::RT)
+            }
+            Mode::Avoid => {
+                self.avoided_since_best = true;
+                let (r, l) = self.controllers.ro.wheel_speeds(scan.d_ro, scan.theta_ro);
+                (r, l, Active::RO)
+            }
+            Mode::Follow => self.follow(pose, scan),
+        };
+        if let Some(prev) = self.last_active {
+            if prev != active {
+                self.switches += 1;
+            }
+        }
+        self.last_active = Some(active);
+        Command { v_r, v_l, active, mode: self.mode }
+    }
+
+    /// Wall following with the obstacle on the left, through FLC-RT toward a
+    /// virtual target (FLC-RO when too close).
+    fn follow(&self, pose: Pose, scan: &Scan) -> (f64, f64, Active) {
+        let c = self.config;
+        if scan.d_ro < c.switch_on {
+            let (r, l) = self.controllers.ro.wheel_speeds(scan.d_ro, scan.theta_ro);
+            return (r, l, Active::RO);
+        }
+        // Desired heading change, counter-clockwise, relative to the heading.
+        let turn = if scan.d_ro > c.follow_lost {
+            0.6 // wall lost: curve left, toward where it was
+        } else {
+            // Bearing of the wall (ccw, relative); tangent with the wall on
+            // the left is bearing − 90°; correct toward/away from the wall.
+            let bearing = -scan.theta_ro;
+            let corr = (1.2 * (scan.d_ro - c.follow_distance)).clamp(-0.7, 0.7);
+            wrap_angle(bearing - std::f64::consts::FRAC_PI_2 + corr)
+        };
+        // FLC-RT on a virtual target 1 m away in that direction; clockwise
+        // angle convention: θ = −turn.
+        let (r, l) = self.controllers.rt.wheel_speeds(1.0, -turn);
+        let _ = pose;
+        (r, l, Active::RT)
+    }
+
+    /// Bug2 leave rule.
+    fn may_leave(&mut self, pose: Pose, target: Vec2, d_rt: f64, theta_rt: f64, scan: &Scan) -> bool {
+        let c = self.config;
+        let side = signed_line_distance([pose.x, pose.y], self.hit, target);
+        let crossed = side * self.prev_side < 0.0;
+        self.prev_side = side;
+        if d_rt > self.d_hit - c.leave_margin {
+            return false;
+        }
+        if side.abs() > c.mline_tolerance && !crossed {
+            return false;
+        }
+        // The target must be ahead-ish and the sonars toward it clear.
+        let bearing = -theta_rt; // ccw, relative
+        if bearing.abs() > 100f64.to_radians() {
+            return false;
+        }
+        let need = d_rt.min(1.0);
+        (0..N_SONARS).all(|i| {
+            (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 25f64.to_radians() || scan.ranges[i] > need
+        })
+    }
+}
