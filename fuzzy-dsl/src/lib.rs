@@ -19,7 +19,7 @@
 //! use fuzzy_dsl::Spec;
 //! let spec = Spec::from_source("demo.fzl", r#"
 //!     controller demo {
-//!         input e [-1, 1] { N = tri(-1, -1, 0); P = tri(0, 1, 1); }
+//!         input e [-1, 1] { N = tri(-1, -1, 1); P = tri(-1, 1, 1); }
 //!         output u [-1, 1] { N = tri(-1, -1, 0); P = tri(0, 1, 1); }
 //!         rules { if e is N then u is P; if e is P then u is N; }
 //!     }

@@ -62,9 +62,11 @@ impl Plan {
     ///     rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
     /// let plan = Plan::new(spec.model());
     /// // The centroid of the type-1 triangle (0, 0, 0.5) sampled at 101
-    /// // points: Σ y μ(y) / Σ μ(y) over y = 0, 0.01, …, 0.5 = 1/6 (to 1e-12).
+    /// // points y = k/100: μ = 1 − k/50 for k ≤ 50, so
+    /// // Σ y μ / Σ μ = (1275 − 42925/50)/100 / (51 − 1275/50) = 4.165/25.5 = 49/300
+    /// // (the continuous centroid would be 1/6).
     /// let c = plan.outputs[0].centroids[0];
-    /// assert!((c.lo - 1.0 / 6.0).abs() < 1e-12 && c.lo == c.hi);
+    /// assert!((c.lo - 49.0 / 300.0).abs() < 1e-12 && c.lo == c.hi);
     /// ```
     pub fn new(model: &Model) -> Plan {
         let s = model.settings;
