@@ -1,0 +1,87 @@
+//! Generated vs interpreted inference (criterion).
+//!
+//! `cargo bench -p integration-tests --bench inference`
+//!
+//! - `inference/{flc_rt,flc_ro}/{generated,interpreted}`: one inference (both
+//!   outputs, centre of sets, KM), cycling through 64 fixed inputs;
+//! - `inference/flc_rt_centroid101/{generated,interpreted}`: centroid type
+//!   reduction over 101 samples (KM);
+//! - `inference/flc_rt/batch1024/generated`: `infer_batch` over 1024
+//!   inputs (throughput reported per inference).
+#![allow(clippy::unwrap_used, missing_docs)]
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use fuzzy_dsl::core::Interval;
+use integration_tests::{FlcRo, FlcRt, FlcRtCentroid, FlcRtOutput, interpreter, interpreter_with};
+
+/// 64 inputs spread over the universes (deterministic).
+fn inputs(lo: [f64; 2], hi: [f64; 2], n: usize) -> Vec<[f64; 2]> {
+    (0..n)
+        .map(|k| {
+            let a = (k * 37 % n) as f64 / n as f64;
+            let b = (k * 11 % n) as f64 / n as f64;
+            [lo[0] + a * (hi[0] - lo[0]), lo[1] + b * (hi[1] - lo[1])]
+        })
+        .collect()
+}
+
+fn bench_pair(
+    c: &mut Criterion,
+    group: &str,
+    spec: &fuzzy_dsl::Spec,
+    generated: fn([f64; 2]) -> [Interval; 2],
+) {
+    let u = &spec.model().inputs;
+    let xs = inputs([u[0].universe.lo, u[1].universe.lo], [u[0].universe.hi, u[1].universe.hi], 64);
+    let mut g = c.benchmark_group(format!("inference/{group}"));
+    g.throughput(Throughput::Elements(1));
+    let mut k = 0;
+    g.bench_function("generated", |b| {
+        b.iter(|| {
+            k = (k + 1) & 63;
+            generated(black_box(xs[k]))
+        })
+    });
+    let mut scratch = fuzzy_dsl::Scratch::default();
+    let mut out = [Interval::ZERO; 2];
+    g.bench_function("interpreted", |b| {
+        b.iter(|| {
+            k = (k + 1) & 63;
+            spec.eval_with(&mut scratch, black_box(&xs[k]), &mut out).unwrap();
+            out
+        })
+    });
+    g.finish();
+}
+
+fn inference(c: &mut Criterion) {
+    bench_pair(c, "flc_rt", &interpreter("specs/flc_rt.fzl"), FlcRt::infer_array);
+    bench_pair(c, "flc_ro", &interpreter("specs/flc_ro.fzl"), FlcRo::infer_array);
+    let centroid = interpreter_with("specs/flc_rt.fzl", &[("type_reduction", "centroid")]);
+    bench_pair(c, "flc_rt_centroid101", &centroid, FlcRtCentroid::infer_array);
+
+    let n = 1024;
+    let xs = inputs([0.0, -3.14], [6.0, 3.14], n);
+    let d: Vec<f64> = xs.iter().map(|x| x[0]).collect();
+    let th: Vec<f64> = xs.iter().map(|x| x[1]).collect();
+    let mut out = vec![FlcRtOutput::default(); n];
+    let mut g = c.benchmark_group("inference/flc_rt");
+    g.throughput(Throughput::Elements(n as u64));
+    g.bench_function("batch1024/generated", |b| {
+        b.iter(|| FlcRt::infer_batch(black_box(&d), black_box(&th), &mut out))
+    });
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(30);
+    targets = inference
+}
+criterion_main!(benches);

@@ -1,0 +1,248 @@
+//! Generated code vs the interpreter, bit for bit (`to_bits` on both ends of
+//! every output interval): on a grid over each input universe, at every MF
+//! breakpoint and its neighbouring floats, and at ≥ 100,000 random inputs per
+//! paper spec mixing in-range values, out-of-range values, ±0, ±∞, NaN,
+//! `f64::MAX` and subnormals. Also checks that `infer`, `infer_array` and
+//! `infer_batch` agree with `infer_interval`.
+#![allow(clippy::unwrap_used)]
+
+use fuzzy_dsl::Spec;
+use fuzzy_dsl::core::Interval;
+use integration_tests::{FlcRo, FlcRt, FlcRtCentroid, interpreter, interpreter_with};
+
+// The same spec under the other algorithms (each compiled by the macro).
+fuzzy_macros::controller!(RtEkm = "../specs/flc_rt.fzl", algorithm = ekm);
+fuzzy_macros::controller!(RtEiasc = "../specs/flc_rt.fzl", algorithm = eiasc);
+fuzzy_macros::controller!(RtWm = "../specs/flc_rt.fzl", algorithm = wu_mendel);
+fuzzy_macros::controller!(RtNt = "../specs/flc_rt.fzl", algorithm = nie_tan);
+fuzzy_macros::controller!(
+    RoCentroidProduct = "../specs/flc_ro.fzl",
+    type_reduction = centroid,
+    and = product,
+    algorithm = eiasc,
+    resolution = 51
+);
+
+/// A small deterministic generator (xorshift64*).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+const SPECIAL: [f64; 10] = [
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    0.0,
+    -0.0,
+    f64::MAX,
+    f64::MIN,
+    f64::MIN_POSITIVE,
+    5e-324,
+    -1e300,
+];
+
+/// Interesting values of one input: universe ends, MF breakpoints and their
+/// neighbouring floats.
+fn edges(spec: &Spec, input: usize) -> Vec<f64> {
+    let v = &spec.model().inputs[input];
+    let mut xs = vec![v.universe.lo, v.universe.hi];
+    for t in &v.terms {
+        for mf in [t.set.upper, t.set.lower] {
+            let (b, n) = mf.breakpoints();
+            xs.extend_from_slice(&b[..n]);
+        }
+    }
+    let mut out = Vec::new();
+    for x in xs {
+        out.extend([
+            x,
+            f64::from_bits(x.to_bits().wrapping_add(1)),
+            f64::from_bits(x.to_bits().wrapping_sub(1)),
+        ]);
+    }
+    out.retain(|x| !x.is_nan());
+    out
+}
+
+/// One random value for `input`: 75 % in range, 10 % outside, 10 % an edge,
+/// 5 % a special value.
+fn sample(rng: &mut Rng, spec: &Spec, input: usize, edges: &[f64]) -> f64 {
+    let u = spec.model().inputs[input].universe;
+    let p = rng.unit();
+    if p < 0.75 {
+        u.lo + rng.unit() * (u.hi - u.lo)
+    } else if p < 0.85 {
+        let w = u.hi - u.lo;
+        if rng.unit() < 0.5 { u.lo - rng.unit() * w } else { u.hi + rng.unit() * w }
+    } else if p < 0.95 {
+        edges[(rng.next() % edges.len() as u64) as usize]
+    } else {
+        SPECIAL[(rng.next() % SPECIAL.len() as u64) as usize]
+    }
+}
+
+fn same(a: &[Interval], b: &[Interval]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(x, y)| x.lo.to_bits() == y.lo.to_bits() && x.hi.to_bits() == y.hi.to_bits())
+}
+
+/// Compares `generated` with the interpreter at the grid, edge and random
+/// points; returns the number of points checked.
+fn compare<const N: usize, const M: usize>(
+    spec: &Spec,
+    generated: impl Fn([f64; N]) -> [Interval; M],
+    random: usize,
+) -> usize {
+    assert_eq!(spec.model().inputs.len(), N);
+    assert_eq!(spec.model().outputs.len(), M);
+    let mut scratch = fuzzy_dsl::Scratch::default();
+    let mut want = [Interval::ZERO; M];
+    let mut checked = 0;
+    let mut check = |x: [f64; N]| {
+        spec.eval_with(&mut scratch, &x, &mut want).unwrap();
+        let got = generated(x);
+        assert!(same(&got, &want), "inputs {x:?}: generated {got:?} vs interpreter {want:?}");
+        assert!(got.iter().all(|y| y.lo.is_finite() && y.hi.is_finite()), "{x:?}: {got:?}");
+        checked += 1;
+    };
+    // Grid: 41 points per universe (ends included) plus specials, all combinations (N ≤ 2).
+    let axes: Vec<Vec<f64>> = (0..N)
+        .map(|i| {
+            let u = spec.model().inputs[i].universe;
+            let mut a: Vec<f64> = (0..41).map(|k| u.sample(k, 41)).collect();
+            a.extend_from_slice(&SPECIAL);
+            a
+        })
+        .collect();
+    let mut idx = [0usize; N];
+    loop {
+        let mut x = [0.0; N];
+        for i in 0..N {
+            x[i] = axes[i][idx[i]];
+        }
+        check(x);
+        let mut i = 0;
+        while i < N {
+            idx[i] += 1;
+            if idx[i] < axes[i].len() {
+                break;
+            }
+            idx[i] = 0;
+            i += 1;
+        }
+        if i == N {
+            break;
+        }
+    }
+    let edges: Vec<Vec<f64>> = (0..N).map(|i| edges(spec, i)).collect();
+    // Every edge of each input against a random value of the others.
+    let mut rng = Rng(0x5EED_0F_F2_2026 ^ (N as u64) << 40 ^ M as u64);
+    for i in 0..N {
+        for &e in &edges[i] {
+            let mut x = [0.0; N];
+            for (j, xj) in x.iter_mut().enumerate() {
+                *xj = if j == i { e } else { sample(&mut rng, spec, j, &edges[j]) };
+            }
+            check(x);
+        }
+    }
+    for _ in 0..random {
+        let mut x = [0.0; N];
+        for (j, xj) in x.iter_mut().enumerate() {
+            *xj = sample(&mut rng, spec, j, &edges[j]);
+        }
+        check(x);
+    }
+    checked
+}
+
+#[test]
+fn flc_rt_matches_the_interpreter_bit_for_bit() {
+    let n = compare(&interpreter("specs/flc_rt.fzl"), FlcRt::infer_array, 100_000);
+    assert!(n > 100_000);
+}
+
+#[test]
+fn flc_ro_matches_the_interpreter_bit_for_bit() {
+    let n = compare(&interpreter("specs/flc_ro.fzl"), FlcRo::infer_array, 100_000);
+    assert!(n > 100_000);
+}
+
+#[test]
+fn flc_rt_centroid_matches_the_interpreter_bit_for_bit() {
+    let spec = interpreter_with("specs/flc_rt.fzl", &[("type_reduction", "centroid")]);
+    compare(&spec, FlcRtCentroid::infer_array, 100_000);
+}
+
+#[test]
+fn every_algorithm_matches_the_interpreter_bit_for_bit() {
+    let rt = |alg| interpreter_with("specs/flc_rt.fzl", &[("algorithm", alg)]);
+    compare(&rt("ekm"), RtEkm::infer_array, 20_000);
+    compare(&rt("eiasc"), RtEiasc::infer_array, 20_000);
+    compare(&rt("wu_mendel"), RtWm::infer_array, 20_000);
+    compare(&rt("nie_tan"), RtNt::infer_array, 20_000);
+    let ro = interpreter_with(
+        "specs/flc_ro.fzl",
+        &[
+            ("type_reduction", "centroid"),
+            ("and", "product"),
+            ("algorithm", "eiasc"),
+            ("resolution", "51"),
+        ],
+    );
+    compare(&ro, RoCentroidProduct::infer_array, 20_000);
+}
+
+#[test]
+fn entry_points_agree() {
+    let d = [0.0, 0.3, 1.0, 2.5, 7.0, f64::NAN, f64::INFINITY, -1.0];
+    let th = [-3.0, -0.7, 0.0, 0.2, 1.6, 3.1, f64::NEG_INFINITY];
+    let mut out = [integration_tests::FlcRtOutput::default(); 10];
+    // Mismatched lengths: the common length (7) is processed, the rest untouched.
+    let sentinel = integration_tests::FlcRtOutput { v_r: -1.0, v_l: -1.0 };
+    out.fill(sentinel);
+    assert_eq!(FlcRt::infer_batch(&d, &th, &mut out), 7);
+    for k in 0..7 {
+        let iv = FlcRt::infer_interval(d[k], th[k]);
+        let y = FlcRt::infer(d[k], th[k]);
+        assert_eq!(out[k], y);
+        assert_eq!(y, iv.midpoint());
+        assert_eq!(FlcRt::infer_array([d[k], th[k]]), iv.to_array());
+        assert_eq!(y.to_array(), [iv.v_r.midpoint(), iv.v_l.midpoint()]);
+    }
+    assert!(out[7..].iter().all(|o| *o == sentinel));
+    assert_eq!(FlcRt::infer_batch(&d, &th, &mut []), 0);
+    assert_eq!(FlcRt::infer_batch(&[], &th, &mut out), 0);
+}
+
+#[test]
+fn constants_describe_the_spec() {
+    let spec = interpreter("specs/flc_rt.fzl");
+    let m = spec.model();
+    assert_eq!(FlcRt::NAME, m.name);
+    assert_eq!(FlcRt::INPUTS, ["d_rt", "theta_rt"]);
+    assert_eq!(FlcRt::OUTPUTS, ["v_r", "v_l"]);
+    assert_eq!(FlcRt::RULES, m.rules.len());
+    assert_eq!(FlcRt::INPUT_UNITS, [Some("m"), Some("rad")]);
+    assert_eq!(FlcRt::OUTPUT_UNITS, [Some("m/s"), Some("m/s")]);
+    for (u, v) in FlcRt::INPUT_UNIVERSES.iter().zip(&m.inputs) {
+        assert_eq!(*u, v.universe);
+    }
+    for (u, v) in FlcRt::OUTPUT_UNIVERSES.iter().zip(&m.outputs) {
+        assert_eq!(*u, v.universe);
+    }
+    assert_eq!(FlcRt::OUTPUT_DEFAULTS, [0.0, 0.0]);
+    assert!(FlcRt::SPEC_PATH.ends_with("specs/flc_rt.fzl"), "{}", FlcRt::SPEC_PATH);
+}
