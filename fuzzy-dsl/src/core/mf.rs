@@ -103,7 +103,7 @@ fn trap(x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
 
 impl Mf {
     /// The membership degree of `x` (0 for NaN).
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
         if x.is_nan() {
             return 0.0;
@@ -194,7 +194,7 @@ impl It2Set {
     }
 
     /// The membership interval `[LMF(x), UMF(x)]` (`[0, 0]` for NaN).
-    #[inline]
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> Interval {
         Interval { lo: self.lower.eval(x), hi: self.upper.eval(x) }
     }

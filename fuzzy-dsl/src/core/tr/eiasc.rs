@@ -9,6 +9,7 @@ use super::Side;
 /// Left end: start from all-lower weights and move the switch point right one
 /// point at a time, giving that point its upper weight, until the mean is at
 /// most the next point. Right end: the mirror image from the right. Exact.
+#[inline]
 pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
     let mut a = 0.0;

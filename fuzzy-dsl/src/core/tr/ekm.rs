@@ -9,6 +9,7 @@ use super::{Side, km::km, switch_count, switched_sums};
 /// end, `round(n / 1.7)` for the right) and in updating the sums
 /// incrementally over the points whose weight changes. Exact: it stops at the
 /// same switch point as KM, so the result equals KM's up to rounding.
+#[inline]
 pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
     let start = match side {

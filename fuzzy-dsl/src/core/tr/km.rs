@@ -12,6 +12,7 @@ use super::{Side, switch_count, switched_sums};
 /// by `n + 2` anyway.
 ///
 /// Requires `x` ascending and `Σ up > 0` (see [`super::reduce`]).
+#[inline]
 pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
     // (lo + up) without halving: the ratio is the same, and for a type-1

@@ -9,6 +9,7 @@
 /// the Nie–Tan output `Σ ((x_l + x_r)/2)(lo + up) / Σ (lo + up)` (the two
 /// sums share the denominator). Under centroid type reduction both ends are
 /// the same number.
+#[inline]
 pub fn nie_tan(x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let mut num = 0.0;
     let mut den = 0.0;

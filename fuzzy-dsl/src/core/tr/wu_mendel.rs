@@ -26,6 +26,7 @@ use crate::core::Interval;
 /// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
 /// is returned instead.
+#[inline]
 pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     match bounds(side, x, lo, up) {
         Some(b) => b.midpoint(),
