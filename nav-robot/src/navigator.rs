@@ -4,18 +4,26 @@
 //!
 //! Modes:
 //! - **Goal**: FLC-RT on `(D_RT, θ_RT)`.
-//! - **Avoid**: FLC-RO on `(D_RO, θ_RO)`. Entered when `D_RO < switch_on`
-//!   and the obstacle is nearer than the target (`D_RO < D_RT`: a target in
-//!   front of an obstacle is still approached, which the paper's test 1
-//!   needs); left when `D_RO > switch_off` (hysteresis).
+//! - **Avoid**: FLC-RO on `(D_RO, θ_RO)`. Entered when the nearest
+//!   obstacle is inside the front sector (`|θ_RO| < front_sector_deg`: a
+//!   wall alongside does not block), nearer than the target (`D_RO < D_RT`:
+//!   a target in front of an obstacle is still approached, which the
+//!   paper's test 1 needs), and either `D_RO < switch_on` with the way
+//!   toward the target blocked ([`target_clear`]) or `D_RO < follow_guard`
+//!   (too close whatever the target). Left when `D_RO > switch_off`, the
+//!   target is nearer than the obstacle, or the way toward the target is
+//!   clear to `switch_off` (hysteresis: `switch_off > switch_on`).
 //! - **Follow**: entered from Goal/Avoid when the robot has made no progress
 //!   (the best `D_RT` so far has not improved by `progress_eps` for
 //!   `stuck_time` seconds, with at least one avoidance in that window): a
-//!   local minimum. The robot keeps the obstacle on its left (FLC-RO's
-//!   "obstacle ahead → Z/F" turns it right, so that is the side it ends up
-//!   on) by steering FLC-RT toward a virtual target 1 m ahead along the wall
-//!   tangent, corrected to hold `follow_distance`; closer than `switch_on`
-//!   FLC-RO takes over as in Avoid. Bug2 leave rule: the robot leaves when
+//!   local minimum. The robot keeps the obstacle on its right (circling it
+//!   clockwise) by steering FLC-RT toward a virtual target 1 m ahead along
+//!   the wall tangent, corrected to hold `follow_distance`. The right-hand
+//!   side is chosen because Table 1's PB column (F/UM) turns the robot left
+//!   even for a target far on its right: following with the wall on the
+//!   right, the robot meets the M-line with the target on its left, where
+//!   FLC-RT turns toward it. Closer than
+//!   `follow_guard` FLC-RO takes over. Bug2 leave rule: the robot leaves when
 //!   it is back on the M-line (the line from where following began to the
 //!   target) nearer the target than where it began by `leave_margin`, and
 //!   the sonars toward the target are clear.
@@ -42,6 +50,11 @@ pub struct NavigatorConfig {
     pub escape: bool,
     /// Sonar reading to hold on the wall side while following, metres.
     pub follow_distance: f64,
+    /// While following, D_RO below which FLC-RO takes over, metres.
+    pub follow_guard: f64,
+    /// Obstacles hand control to FLC-RO only inside this front sector
+    /// (|θ_RO| below it), degrees: a wall beside the robot does not block it.
+    pub front_sector_deg: f64,
     /// While following, a nearest reading beyond this means the wall was
     /// lost (an outer corner): turn toward it.
     pub follow_lost: f64,
@@ -55,12 +68,14 @@ pub struct NavigatorConfig {
 impl Default for NavigatorConfig {
     fn default() -> Self {
         NavigatorConfig {
-            switch_on: 0.5,
-            switch_off: 0.75,
+            switch_on: 0.7,
+            switch_off: 1.1,
             stuck_time: 8.0,
             progress_eps: 0.1,
             escape: true,
-            follow_distance: 0.55,
+            follow_distance: 0.7,
+            follow_guard: 0.45,
+            front_sector_deg: 60.0,
             follow_lost: 1.3,
             leave_margin: 0.3,
             mline_tolerance: 0.12,
@@ -142,6 +157,20 @@ pub fn target_errors(pose: Pose, target: Vec2) -> (f64, f64) {
     (d, wrap_angle(pose.theta - theta_t))
 }
 
+/// Is the way toward the target free? Every sonar whose axis is within 45°
+/// of the target's bearing reads more than `min(d_rt, need)`. `theta_rt` is
+/// clockwise (the controllers' convention). A target outside the ring's
+/// field of view (beyond ±120°, i.e. more than 15° behind the side
+/// sonars' beam edges) is not known to be clear.
+pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
+    let bearing = -theta_rt;
+    if bearing.abs() > 120f64.to_radians() {
+        return false;
+    }
+    let need = d_rt.min(need);
+    (0..N_SONARS).all(|i| (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 45f64.to_radians() || scan.ranges[i] > need)
+}
+
 /// The switching navigator.
 #[derive(Debug)]
 pub struct Navigator {
@@ -215,7 +244,10 @@ impl Navigator {
             self.t_best = t;
             self.avoided_since_best = false;
         }
-        let obstacle_near = scan.d_ro < c.switch_on && scan.d_ro < d_rt;
+        let ahead = scan.d_ro < d_rt && scan.theta_ro.abs() < c.front_sector_deg.to_radians();
+        let obstacle_near = ahead
+            && ((scan.d_ro < c.switch_on && !target_clear(scan, theta_rt, d_rt, c.switch_on)) || scan.d_ro < c.follow_guard);
+        let avoid_done = scan.d_ro > c.switch_off || scan.d_ro >= d_rt || target_clear(scan, theta_rt, d_rt, c.switch_off);
         let stuck = c.escape && self.avoided_since_best && t - self.t_best > c.stuck_time;
         let leave = self.mode == Mode::Follow && self.may_leave(pose, target, d_rt, theta_rt, scan);
         let current = self.mode;
@@ -227,7 +259,7 @@ impl Navigator {
                 Mode::Follow
             }
             Mode::Goal if obstacle_near => Mode::Avoid,
-            Mode::Avoid if scan.d_ro > c.switch_off || scan.d_ro >= d_rt => Mode::Goal,
+            Mode::Avoid if avoid_done => Mode::Goal,
             Mode::Follow if leave => {
                 self.best_d = d_rt;
                 self.t_best = t;
@@ -246,7 +278,7 @@ impl Navigator {
                 let (r, l) = self.controllers.ro.wheel_speeds(scan.d_ro, scan.theta_ro);
                 (r, l, Active::RO)
             }
-            Mode::Follow => self.follow(pose, scan),
+            Mode::Follow => self.follow(scan),
         };
         if let Some(prev) = self.last_active {
             if prev != active {
@@ -257,28 +289,30 @@ impl Navigator {
         Command { v_r, v_l, active, mode: self.mode }
     }
 
-    /// Wall following with the obstacle on the left, through FLC-RT toward a
-    /// virtual target (FLC-RO when too close).
-    fn follow(&self, pose: Pose, scan: &Scan) -> (f64, f64, Active) {
+    /// Wall following with the obstacle on the right, through FLC-RT toward
+    /// a virtual target (FLC-RO when too close).
+    fn follow(&self, scan: &Scan) -> (f64, f64, Active) {
         let c = self.config;
-        if scan.d_ro < c.switch_on {
+        if scan.d_ro < c.follow_guard {
             let (r, l) = self.controllers.ro.wheel_speeds(scan.d_ro, scan.theta_ro);
             return (r, l, Active::RO);
         }
         // Desired heading change, counter-clockwise, relative to the heading.
         let turn = if scan.d_ro > c.follow_lost {
-            0.6 // wall lost: curve left, toward where it was
+            -0.6 // wall lost (outer corner): curve right, toward where it was
         } else {
-            // Bearing of the wall (ccw, relative); tangent with the wall on
-            // the left is bearing − 90°; correct toward/away from the wall.
+            // Bearing of the wall (ccw, relative); the tangent with the wall
+            // on the right is bearing + 90°; steer toward the wall when too
+            // far, away when too near.
             let bearing = -scan.theta_ro;
             let corr = (1.2 * (scan.d_ro - c.follow_distance)).clamp(-0.7, 0.7);
-            wrap_angle(bearing - std::f64::consts::FRAC_PI_2 + corr)
+            wrap_angle(bearing + std::f64::consts::FRAC_PI_2 - corr)
         };
-        // FLC-RT on a virtual target 1 m away in that direction; clockwise
-        // angle convention: θ = −turn.
-        let (r, l) = self.controllers.rt.wheel_speeds(1.0, -turn);
-        let _ = pose;
+        // FLC-RT on a virtual target 1 m away in that direction (clockwise
+        // convention: θ = −turn). Right turns are kept out of Table 1's PB
+        // column, which turns left (F/UM).
+        let theta = (-turn).clamp(-1.5, 0.75);
+        let (r, l) = self.controllers.rt.wheel_speeds(1.0, theta);
         (r, l, Active::RT)
     }
 
@@ -294,14 +328,7 @@ impl Navigator {
         if side.abs() > c.mline_tolerance && !crossed {
             return false;
         }
-        // The target must be ahead-ish and the sonars toward it clear.
-        let bearing = -theta_rt; // ccw, relative
-        if bearing.abs() > 100f64.to_radians() {
-            return false;
-        }
-        let need = d_rt.min(1.0);
-        (0..N_SONARS).all(|i| {
-            (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 25f64.to_radians() || scan.ranges[i] > need
-        })
+        // The sonars toward the target must be clear.
+        target_clear(scan, theta_rt, d_rt, 1.0)
     }
 }

@@ -125,7 +125,7 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
         let mut rays = Vec::new();
         for &k in &moments {
             let r = &ep.records[k];
-            for i in 0..N_SONARS {
+            for i in (0..N_SONARS).filter(|&i| r.ranges[i] < sc.sonar.max_range) {
                 let (a, b) = sonar_segment(r.pose, i, r.ranges[i]);
                 rays.push(PathElement::new(vec![a, b], RGBColor(255, 127, 14).mix(0.7)));
             }

@@ -3,7 +3,9 @@
 //! Each of the eight sonars is a cone sampled by a few rays; the reading is
 //! the nearest echo among the rays that are not lost to specular reflection
 //! (a ray meeting a surface farther than the incidence cutoff from its
-//! normal returns nothing). Gaussian range noise (constant + proportional)
+//! normal returns nothing), or the nearest polygon vertex inside the beam
+//! and in line of sight (corners and edges diffract sound back from any
+//! direction, so a corner pointing at the robot is still seen). Gaussian range noise (constant + proportional)
 //! and random dropouts (a dropped reading reports the maximum range) come
 //! from a seeded ChaCha RNG; every sonar draws the same number of random
 //! numbers every step whatever it sees, so runs are reproducible.
@@ -51,6 +53,9 @@ pub struct SonarConfig {
     /// Rays meeting a surface more than this many degrees away from its
     /// normal are lost (specular reflection). 40 by default; see the README.
     pub incidence_cutoff_deg: f64,
+    /// Polygon vertices inside the beam and in line of sight echo whatever
+    /// the incidence (diffraction at edges and corners). Default true.
+    pub corner_echoes: bool,
     /// Constant part of the range noise standard deviation, metres.
     pub noise_sigma: f64,
     /// Proportional part of the range noise standard deviation (σ += k·r).
@@ -67,6 +72,7 @@ impl Default for SonarConfig {
             min_range: 0.1,
             max_range: 5.0,
             incidence_cutoff_deg: 40.0,
+            corner_echoes: true,
             noise_sigma: 0.01,
             noise_prop: 0.01,
             dropout: 0.01,
@@ -132,6 +138,13 @@ impl SonarRing {
                 if cos_inc >= self.cos_cutoff {
                     best = h.t;
                 }
+            }
+        }
+        if c.corner_echoes {
+            let (s, co) = axis.sin_cos();
+            let cos_half = (c.cone_deg.to_radians() / 2.0).cos();
+            if let Some(d) = world.corner_echo(origin, [co, s], cos_half, best) {
+                best = d;
             }
         }
         best.max(c.min_range)

@@ -153,18 +153,48 @@ impl World {
     pub fn cast_ray(&self, origin: Vec2, dir: Vec2, t_max: f64) -> Option<RayHit> {
         let mut best: Option<RayHit> = None;
         let mut t_best = t_max;
-        let shapes = self
-            .statics
-            .iter()
-            .map(|o| (o, [0.0, 0.0]))
-            .chain(self.movers.iter().zip(&self.offsets).map(|(m, off)| (&m.shape, *off)));
-        for (o, off) in shapes {
+        for (o, off) in self.shapes() {
             if let Some(h) = o.polygon.cast_ray(origin, dir, t_best, off) {
                 t_best = h.t;
                 best = Some(h);
             }
         }
         best
+    }
+
+    /// Corner echo: the distance to the nearest polygon vertex that lies
+    /// inside the beam (angle to `axis` at most `acos(cos_half)`), nearer
+    /// than `t_max` and in line of sight from `origin`. Vertices diffract
+    /// sound back whatever the incidence (Kuc & Siegel), which is how a real
+    /// sonar sees a corner pointing at it when both faces are specular.
+    pub fn corner_echo(&self, origin: Vec2, axis: Vec2, cos_half: f64, t_max: f64) -> Option<f64> {
+        let mut best = t_max;
+        let mut found = false;
+        for (o, off) in self.shapes() {
+            let b = &o.polygon.aabb;
+            let dx = (b.mins.x + off[0] - origin[0]).max(origin[0] - b.maxs.x - off[0]).max(0.0);
+            let dy = (b.mins.y + off[1] - origin[1]).max(origin[1] - b.maxs.y - off[1]).max(0.0);
+            if dx * dx + dy * dy >= best * best {
+                continue;
+            }
+            for v in &o.polygon.vertices {
+                let rel = [v[0] + off[0] - origin[0], v[1] + off[1] - origin[1]];
+                let d2 = rel[0] * rel[0] + rel[1] * rel[1];
+                if d2 >= best * best || d2 == 0.0 {
+                    continue;
+                }
+                let d = d2.sqrt();
+                if (rel[0] * axis[0] + rel[1] * axis[1]) < cos_half * d {
+                    continue;
+                }
+                let dir = [rel[0] / d, rel[1] / d];
+                if self.cast_ray(origin, dir, d * (1.0 - 1e-9) - 1e-9).is_none() {
+                    best = d;
+                    found = true;
+                }
+            }
+        }
+        found.then_some(best)
     }
 
     fn shapes(&self) -> impl Iterator<Item = (&Obstacle, Vec2)> + '_ {
