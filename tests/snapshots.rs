@@ -1,0 +1,33 @@
+//! The generated code of both paper controllers, formatted with prettyplease
+//! (`tests/snapshots/snapshots__*.snap`). These snapshots are documentation:
+//! they show exactly what `controller!(pub FlcRt = "specs/flc_rt.fzl")` expands
+//! to (minus the `include_str!` line, whose path depends on the machine).
+//! Review changes with `cargo insta review`.
+#![allow(clippy::unwrap_used)]
+
+use fuzzy_dsl::codegen::{Options, generate_pretty};
+
+fn generated(relative: &str, type_name: &str) -> String {
+    let spec = integration_tests::interpreter(relative);
+    generate_pretty(spec.model(), &Options::new(type_name).spec_path(relative)).unwrap()
+}
+
+#[test]
+fn flc_rt_generated_code() {
+    insta::assert_snapshot!("flc_rt", generated("specs/flc_rt.fzl", "FlcRt"));
+}
+
+#[test]
+fn flc_ro_generated_code() {
+    insta::assert_snapshot!("flc_ro", generated("specs/flc_ro.fzl", "FlcRo"));
+}
+
+#[test]
+fn flc_rt_centroid_generated_code_is_the_centroid_pipeline() {
+    let spec = integration_tests::interpreter_with(
+        "specs/flc_rt.fzl",
+        &[("type_reduction", "centroid"), ("resolution", "11")],
+    );
+    let code = generate_pretty(spec.model(), &Options::new("FlcRtCentroid")).unwrap();
+    insta::assert_snapshot!("flc_rt_centroid11", code);
+}
