@@ -1,1 +1,29 @@
+//! A `#![no_std]` library that expands both paper controllers: it builds
+//! only if the generated code needs nothing but `core` and `fuzzy-dsl`'s
+//! numeric core (the dependency has `default-features = false`, so the
+//! parser, interpreter and `std` are not even compiled). Part of
+//! `cargo test --workspace`, which builds every member.
 #![no_std]
+
+fuzzy_macros::controller!(pub FlcRt = "../../../specs/flc_rt.fzl");
+fuzzy_macros::controller!(pub FlcRo = "../../../specs/flc_ro.fzl");
+fuzzy_macros::controller!(
+    pub FlcRtCentroid = "../../../specs/flc_rt.fzl",
+    type_reduction = centroid
+);
+
+/// Both controllers on one input pair, in a `no_std` context.
+pub fn demo(d: f64, theta: f64) -> [f64; 4] {
+    let a = FlcRt::infer(d, theta);
+    let b = FlcRo::infer(d, theta);
+    [a.v_r, a.v_l, b.v_r, b.v_l]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn runs() {
+        assert!(super::demo(1.0, 0.2).iter().all(|v| v.is_finite()));
+        assert!(super::FlcRtCentroid::infer(f64::NAN, 0.0).v_r == 0.0);
+    }
+}

@@ -1,0 +1,89 @@
+//! A counting global allocator proves that generated inference allocates
+//! nothing: per call of `infer`, `infer_interval`, `infer_array` and per
+//! `infer_batch` over 1024 inputs, for every paper controller, including
+//! NaN and infinite inputs. (Its own test binary: a `#[global_allocator]`
+//! is per binary.)
+// A global allocator needs `unsafe impl GlobalAlloc`; it only forwards to
+// `System` and counts.
+#![allow(unsafe_code)]
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use integration_tests::{
+    FlcRo, FlcRoOutput, FlcRt, FlcRtCentroid, FlcRtCentroidOutput, FlcRtOutput,
+};
+
+struct Counting;
+
+thread_local! {
+    // Per thread, so that the test harness's own threads do not count.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    ALLOCATIONS.with(|c| c.set(c.get() + 1));
+}
+
+// SAFETY: forwards every call to `System` unchanged.
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        // SAFETY: the caller's contract is passed through.
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        // SAFETY: the caller's contract is passed through.
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        // SAFETY: the caller's contract is passed through.
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+/// Allocations made while running `f`.
+fn allocations(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(Cell::get);
+    f();
+    ALLOCATIONS.with(Cell::get) - before
+}
+
+const XS: [f64; 9] = [0.0, 0.3, 1.0, 2.5, 7.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+
+#[test]
+fn generated_inference_never_allocates() {
+    // The counter works (so a zero below means something).
+    assert!(allocations(|| drop(std::hint::black_box(vec![1u8; 16]))) >= 1);
+
+    let d: Vec<f64> = (0..1024).map(|k| XS[k % XS.len()] * 1.7).collect();
+    let th: Vec<f64> = (0..1024).map(|k| XS[(k / 9) % XS.len()] - 1.0).collect();
+    let mut rt = vec![FlcRtOutput::default(); 1024];
+    let mut ro = vec![FlcRoOutput::default(); 1024];
+    let mut rc = vec![FlcRtCentroidOutput::default(); 1024];
+    let mut sink = 0.0;
+    let n = allocations(|| {
+        for &a in &XS {
+            for &b in &XS {
+                sink += FlcRt::infer(a, b).v_r + FlcRt::infer_interval(a, b).v_l.hi;
+                sink += FlcRt::infer_array([a, b])[0].lo;
+                sink += FlcRo::infer(a, b).v_l + FlcRo::infer_interval(a, b).v_r.lo;
+                sink += FlcRtCentroid::infer(a, b).v_r;
+            }
+        }
+    });
+    assert_eq!(n, 0, "allocations per inference");
+    let n = allocations(|| {
+        assert_eq!(FlcRt::infer_batch(&d, &th, &mut rt), 1024);
+        assert_eq!(FlcRo::infer_batch(&d, &th, &mut ro), 1024);
+        assert_eq!(FlcRtCentroid::infer_batch(&d, &th, &mut rc), 1024);
+    });
+    assert_eq!(n, 0, "allocations per batch");
+    assert!(sink.is_finite());
+    assert!(rt.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
+    assert!(ro.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
+}
