@@ -130,7 +130,8 @@ pub fn main_with(cli: Cli) -> i32 {
     } else {
         print!("{}", table(&rows));
     }
-    let missed: Vec<&str> = rows.iter().filter(|m| !m.reached).map(|m| m.scenario.as_str()).collect();
+    let missed: Vec<&str> =
+        rows.iter().filter(|m| !m.reached).map(|m| m.scenario.as_str()).collect();
     if !missed.is_empty() {
         eprintln!("did not reach the target: {}", missed.join(", "));
         if code == 0 {

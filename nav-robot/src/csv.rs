@@ -32,6 +32,13 @@ pub fn to_csv(ep: &Episode) -> String {
         );
     }
     let p = ep.final_pose;
-    let _ = writeln!(s, "{:.3},{:.6},{:.6},{:.6},,,,,,", ep.metrics.time_s, p.x, p.y, crate::geometry::wrap_angle(p.theta));
+    let _ = writeln!(
+        s,
+        "{:.3},{:.6},{:.6},{:.6},,,,,,",
+        ep.metrics.time_s,
+        p.x,
+        p.y,
+        crate::geometry::wrap_angle(p.theta)
+    );
     s
 }

@@ -105,8 +105,10 @@ impl Polygon {
         let mut best: Option<RayHit> = None;
         let mut t_best = t_max;
         for (a, b) in self.edges() {
-            if let Some(t) = ray_segment(o, dir, a, b) {
-                if t < t_best {
+            if let Some(t) = ray_segment(o, dir, a, b)
+                && t < t_best
+            {
+                {
                     t_best = t;
                     let e = [b[0] - a[0], b[1] - a[1]];
                     let len = (e[0] * e[0] + e[1] * e[1]).sqrt();
@@ -123,9 +125,7 @@ impl Polygon {
 
     /// Distance from a point to the polygon boundary.
     pub fn boundary_distance(&self, p: Vec2) -> f64 {
-        self.edges()
-            .map(|(a, b)| point_segment_distance(p, a, b))
-            .fold(f64::INFINITY, f64::min)
+        self.edges().map(|(a, b)| point_segment_distance(p, a, b)).fold(f64::INFINITY, f64::min)
     }
 }
 
@@ -202,6 +202,7 @@ pub fn signed_line_distance(p: Vec2, a: Vec2, b: Vec2) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -226,6 +227,9 @@ mod tests {
     fn wrap_and_line_distance() {
         assert!((wrap_angle(2.0 * PI + 0.1) - 0.1).abs() < 1e-12);
         assert!((signed_line_distance([0.0, 1.0], [0.0, 0.0], [1.0, 0.0]) - 1.0).abs() < 1e-12);
-        assert!((point_segment_distance([2.0, 1.0], [0.0, 0.0], [1.0, 0.0]) - 2f64.sqrt()).abs() < 1e-12);
+        assert!(
+            (point_segment_distance([2.0, 1.0], [0.0, 0.0], [1.0, 0.0]) - 2f64.sqrt()).abs()
+                < 1e-12
+        );
     }
 }

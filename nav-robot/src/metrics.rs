@@ -87,7 +87,8 @@ impl MetricsAcc {
         final_distance_m: f64,
         straight_m: f64,
     ) -> Metrics {
-        let spl = if reached && straight_m > 0.0 { straight_m / self.path.max(straight_m) } else { 0.0 };
+        let spl =
+            if reached && straight_m > 0.0 { straight_m / self.path.max(straight_m) } else { 0.0 };
         Metrics {
             scenario: scenario.to_string(),
             reached,
@@ -109,12 +110,30 @@ impl MetricsAcc {
 pub fn table(rows: &[Metrics]) -> String {
     let mut s = format!(
         "{:<12} {:>7} {:>9} {:>8} {:>6} {:>8} {:>9} {:>8} {:>8} {:>6}\n",
-        "scenario", "reached", "collision", "time_s", "steps", "path_m", "clear_m", "switches", "turn_rad", "spl"
+        "scenario",
+        "reached",
+        "collision",
+        "time_s",
+        "steps",
+        "path_m",
+        "clear_m",
+        "switches",
+        "turn_rad",
+        "spl"
     );
     for m in rows {
         s.push_str(&format!(
             "{:<12} {:>7} {:>9} {:>8.1} {:>6} {:>8.2} {:>9.3} {:>8} {:>8.2} {:>6.3}\n",
-            m.scenario, m.reached, m.collision, m.time_s, m.steps, m.path_length_m, m.min_clearance_m, m.switches, m.total_turn_rad, m.spl
+            m.scenario,
+            m.reached,
+            m.collision,
+            m.time_s,
+            m.steps,
+            m.path_length_m,
+            m.min_clearance_m,
+            m.switches,
+            m.total_turn_rad,
+            m.spl
         ));
     }
     s

@@ -168,7 +168,10 @@ pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
         return false;
     }
     let need = d_rt.min(need);
-    (0..N_SONARS).all(|i| (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 45f64.to_radians() || scan.ranges[i] > need)
+    (0..N_SONARS).all(|i| {
+        (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 45f64.to_radians()
+            || scan.ranges[i] > need
+    })
 }
 
 /// The switching navigator.
@@ -214,7 +217,11 @@ impl Navigator {
         let config = self.config;
         let controllers = std::mem::replace(
             &mut self.controllers,
-            Controllers { rt: Box::new(|_: f64, _: f64| (0.0, 0.0)), ro: Box::new(|_: f64, _: f64| (0.0, 0.0)), source: String::new() },
+            Controllers {
+                rt: Box::new(|_: f64, _: f64| (0.0, 0.0)),
+                ro: Box::new(|_: f64, _: f64| (0.0, 0.0)),
+                source: String::new(),
+            },
         );
         *self = Navigator::new(config, controllers);
     }
@@ -246,8 +253,11 @@ impl Navigator {
         }
         let ahead = scan.d_ro < d_rt && scan.theta_ro.abs() < c.front_sector_deg.to_radians();
         let obstacle_near = ahead
-            && ((scan.d_ro < c.switch_on && !target_clear(scan, theta_rt, d_rt, c.switch_on)) || scan.d_ro < c.follow_guard);
-        let avoid_done = scan.d_ro > c.switch_off || scan.d_ro >= d_rt || target_clear(scan, theta_rt, d_rt, c.switch_off);
+            && ((scan.d_ro < c.switch_on && !target_clear(scan, theta_rt, d_rt, c.switch_on))
+                || scan.d_ro < c.follow_guard);
+        let avoid_done = scan.d_ro > c.switch_off
+            || scan.d_ro >= d_rt
+            || target_clear(scan, theta_rt, d_rt, c.switch_off);
         let stuck = c.escape && self.avoided_since_best && t - self.t_best > c.stuck_time;
         let leave = self.mode == Mode::Follow && self.may_leave(pose, target, d_rt, theta_rt, scan);
         let current = self.mode;
@@ -280,10 +290,8 @@ impl Navigator {
             }
             Mode::Follow => self.follow(scan),
         };
-        if let Some(prev) = self.last_active {
-            if prev != active {
-                self.switches += 1;
-            }
+        if self.last_active.is_some_and(|prev| prev != active) {
+            self.switches += 1;
         }
         self.last_active = Some(active);
         Command { v_r, v_l, active, mode: self.mode }
@@ -317,7 +325,14 @@ impl Navigator {
     }
 
     /// Bug2 leave rule.
-    fn may_leave(&mut self, pose: Pose, target: Vec2, d_rt: f64, theta_rt: f64, scan: &Scan) -> bool {
+    fn may_leave(
+        &mut self,
+        pose: Pose,
+        target: Vec2,
+        d_rt: f64,
+        theta_rt: f64,
+        scan: &Scan,
+    ) -> bool {
         let c = self.config;
         let side = signed_line_distance([pose.x, pose.y], self.hit, target);
         let crossed = side * self.prev_side < 0.0;

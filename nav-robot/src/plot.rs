@@ -68,7 +68,13 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
         let title = format!(
             "{}: {} in {:.1} s, path {:.2} m, clearance {:.2} m",
             sc.name,
-            if m.reached { "reached" } else if m.collision { "COLLISION" } else { "NOT reached" },
+            if m.reached {
+                "reached"
+            } else if m.collision {
+                "COLLISION"
+            } else {
+                "NOT reached"
+            },
             m.time_s,
             m.path_length_m,
             m.min_clearance_m
@@ -80,10 +86,21 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
             .y_label_area_size(50)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(err)?;
-        chart.configure_mesh().x_desc("x (m)").y_desc("y (m)").light_line_style(WHITE.mix(0.0)).draw().map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("x (m)")
+            .y_desc("y (m)")
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(err)?;
 
         // Obstacles.
-        let polys = world.statics.iter().map(|o| Polygon::new(o.polygon.vertices.iter().map(|v| (v[0], v[1])).collect::<Vec<_>>(), OBST.filled()));
+        let polys = world.statics.iter().map(|o| {
+            Polygon::new(
+                o.polygon.vertices.iter().map(|v| (v[0], v[1])).collect::<Vec<_>>(),
+                OBST.filled(),
+            )
+        });
         chart
             .draw_series(polys)
             .map_err(err)?
@@ -93,13 +110,26 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
         // Moving obstacles: trail and the shape at a few moments.
         for (mv, trail) in world.movers.iter().zip(&ep.mover_trails) {
             chart
-                .draw_series(std::iter::once(PathElement::new(trail.iter().map(|p| (p[0], p[1])).collect::<Vec<_>>(), MOVER.mix(0.6).stroke_width(1))))
+                .draw_series(std::iter::once(PathElement::new(
+                    trail.iter().map(|p| (p[0], p[1])).collect::<Vec<_>>(),
+                    MOVER.mix(0.6).stroke_width(1),
+                )))
                 .map_err(err)?
                 .label("moving obstacle (trail, shape every 5 s)")
-                .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], MOVER.mix(0.5).filled()));
+                .legend(|(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], MOVER.mix(0.5).filled())
+                });
             let every = ((5.0 / sc.dt).round() as usize).max(1);
             let shapes = trail.iter().step_by(every).map(|p| {
-                Polygon::new(mv.shape.polygon.vertices.iter().map(|v| (v[0] + p[0], v[1] + p[1])).collect::<Vec<_>>(), MOVER.mix(0.35).filled())
+                Polygon::new(
+                    mv.shape
+                        .polygon
+                        .vertices
+                        .iter()
+                        .map(|v| (v[0] + p[0], v[1] + p[1]))
+                        .collect::<Vec<_>>(),
+                    MOVER.mix(0.35).filled(),
+                )
             });
             chart.draw_series(shapes).map_err(err)?;
         }
@@ -121,7 +151,8 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
 
         // Sonar rays at six moments.
         let n = ep.records.len();
-        let moments: Vec<usize> = if n == 0 { vec![] } else { (0..6).map(|k| k * (n - 1) / 5).collect() };
+        let moments: Vec<usize> =
+            if n == 0 { vec![] } else { (0..6).map(|k| k * (n - 1) / 5).collect() };
         let mut rays = Vec::new();
         for &k in &moments {
             let r = &ep.records[k];
@@ -137,23 +168,36 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], RGBColor(255, 127, 14)));
 
         // Path by controller.
-        for (label, col) in [("path: FLC-RT to target", RT_GOAL), ("path: FLC-RO", RO), ("path: FLC-RT wall following", RT_FOLLOW)] {
-            let segs = ep.records.windows(2).filter(|w| colour(w[0].active, w[0].mode) == col).map(|w| {
-                PathElement::new(vec![(w[0].pose.x, w[0].pose.y), (w[1].pose.x, w[1].pose.y)], col.stroke_width(3))
-            });
+        for (label, col) in [
+            ("path: FLC-RT to target", RT_GOAL),
+            ("path: FLC-RO", RO),
+            ("path: FLC-RT wall following", RT_FOLLOW),
+        ] {
+            let segs =
+                ep.records.windows(2).filter(|w| colour(w[0].active, w[0].mode) == col).map(|w| {
+                    PathElement::new(
+                        vec![(w[0].pose.x, w[0].pose.y), (w[1].pose.x, w[1].pose.y)],
+                        col.stroke_width(3),
+                    )
+                });
             let last = ep.records.last().filter(|r| colour(r.active, r.mode) == col).map(|r| {
-                PathElement::new(vec![(r.pose.x, r.pose.y), (ep.final_pose.x, ep.final_pose.y)], col.stroke_width(3))
+                PathElement::new(
+                    vec![(r.pose.x, r.pose.y), (ep.final_pose.x, ep.final_pose.y)],
+                    col.stroke_width(3),
+                )
             });
-            chart
-                .draw_series(segs.chain(last))
-                .map_err(err)?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], col.stroke_width(3)));
+            chart.draw_series(segs.chain(last)).map_err(err)?.label(label).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 14, y)], col.stroke_width(3))
+            });
         }
 
         // Start, target and tolerance.
         chart
-            .draw_series(std::iter::once(TriangleMarker::new((sc.start.x, sc.start.y), 9, BLACK.filled())))
+            .draw_series(std::iter::once(TriangleMarker::new(
+                (sc.start.x, sc.start.y),
+                9,
+                BLACK.filled(),
+            )))
             .map_err(err)?
             .label("start")
             .legend(|(x, y)| TriangleMarker::new((x + 7, y), 6, BLACK.filled()));

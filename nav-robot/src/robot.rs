@@ -88,11 +88,13 @@ impl RobotParams {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use std::f64::consts::PI;
 
-    const P: RobotParams = RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
+    const P: RobotParams =
+        RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
 
     #[test]
     fn straight_line() {

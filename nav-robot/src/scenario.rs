@@ -145,10 +145,13 @@ impl Scenario {
     /// Reads and validates a scenario file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
         let path = path.as_ref();
-        let src = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io { path: path.to_path_buf(), source })?;
+        let src = std::fs::read_to_string(path)
+            .map_err(|source| ScenarioError::Io { path: path.to_path_buf(), source })?;
         let mut s = Scenario::from_str_at(&src, path)?;
         if s.name.is_empty() {
-            s.name = path.file_stem().map_or_else(|| "scenario".to_string(), |n| n.to_string_lossy().into_owned());
+            s.name = path
+                .file_stem()
+                .map_or_else(|| "scenario".to_string(), |n| n.to_string_lossy().into_owned());
         }
         Ok(s)
     }
@@ -166,14 +169,26 @@ impl Scenario {
     pub fn from_str_at(src: &str, path: &Path) -> Result<Scenario, ScenarioError> {
         let s: Scenario = toml::from_str(src).map_err(|e| {
             let (line, col) = e.span().map_or((0, 0), |sp| line_col(src, sp.start));
-            ScenarioError::Parse { path: path.to_path_buf(), line, col, message: e.message().to_string() }
+            ScenarioError::Parse {
+                path: path.to_path_buf(),
+                line,
+                col,
+                message: e.message().to_string(),
+            }
         })?;
-        s.validate().map_err(|message| ScenarioError::Invalid { path: path.to_path_buf(), message })?;
+        s.validate()
+            .map_err(|message| ScenarioError::Invalid { path: path.to_path_buf(), message })?;
         Ok(s)
     }
 
     fn validate(&self) -> Result<(), String> {
-        let pos = |v: f64, what: &str| if v.is_finite() && v > 0.0 { Ok(()) } else { Err(format!("`{what}` must be positive, got {v}")) };
+        let pos = |v: f64, what: &str| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(format!("`{what}` must be positive, got {v}"))
+            }
+        };
         pos(self.dt, "dt")?;
         pos(self.time_limit, "time_limit")?;
         pos(self.tolerance, "tolerance")?;
@@ -189,10 +204,12 @@ impl Scenario {
             return Err("`navigator.switch_off` must be ≥ `switch_on` (hysteresis)".to_string());
         }
         for (i, o) in self.obstacles.iter().enumerate() {
-            Polygon::new(o.vertices.clone()).ok_or_else(|| format!("obstacle {} needs ≥ 3 finite vertices", i + 1))?;
+            Polygon::new(o.vertices.clone())
+                .ok_or_else(|| format!("obstacle {} needs ≥ 3 finite vertices", i + 1))?;
         }
         for (i, m) in self.moving.iter().enumerate() {
-            Polygon::new(m.vertices.clone()).ok_or_else(|| format!("moving obstacle {} needs ≥ 3 finite vertices", i + 1))?;
+            Polygon::new(m.vertices.clone())
+                .ok_or_else(|| format!("moving obstacle {} needs ≥ 3 finite vertices", i + 1))?;
             if m.waypoints.is_empty() || !(m.speed >= 0.0) {
                 return Err(format!("moving obstacle {} needs waypoints and a speed ≥ 0", i + 1));
             }
@@ -210,7 +227,8 @@ impl Scenario {
 
     /// Builds the world.
     pub fn world(&self) -> World {
-        let statics = self.obstacles.iter().filter_map(|o| Polygon::new(o.vertices.clone())).collect();
+        let statics =
+            self.obstacles.iter().filter_map(|o| Polygon::new(o.vertices.clone())).collect();
         let movers = self
             .moving
             .iter()

@@ -71,7 +71,19 @@ impl Sim {
         let nav = Navigator::new(scenario.navigator, controllers);
         let pose = scenario.start_pose();
         let robot = scenario.robot;
-        let mut s = Sim { scenario, robot, world, ring, nav, pose, t: 0.0, steps: 0, acc: MetricsAcc::default(), reached: false, collision: false };
+        let mut s = Sim {
+            scenario,
+            robot,
+            world,
+            ring,
+            nav,
+            pose,
+            t: 0.0,
+            steps: 0,
+            acc: MetricsAcc::default(),
+            reached: false,
+            collision: false,
+        };
         s.reached = s.distance_to_target() < s.scenario.tolerance;
         s
     }
@@ -135,7 +147,11 @@ impl Sim {
         self.t = self.steps as f64 * dt;
         self.world.set_time(self.t);
         self.collision = self.world.footprint_collides(&self.robot, self.pose);
-        let clearance = if self.collision { 0.0 } else { self.world.clearance(&self.robot, self.pose, self.acc.clearance()) };
+        let clearance = if self.collision {
+            0.0
+        } else {
+            self.world.clearance(&self.robot, self.pose, self.acc.clearance())
+        };
         self.acc.add(moved, next.theta - rec.pose.theta, 0.5 * (v_r + v_l), dt, clearance);
         self.reached = !self.collision && self.distance_to_target() < self.scenario.tolerance;
         Some(rec)
@@ -146,14 +162,24 @@ impl Sim {
         let s = self.scenario.start;
         let tg = self.scenario.target;
         let straight = ((tg[0] - s.x).powi(2) + (tg[1] - s.y).powi(2)).sqrt();
-        self.acc.finish(&self.scenario.name, self.reached, self.collision, self.t, self.steps, self.nav.switches(), self.distance_to_target(), straight)
+        self.acc.finish(
+            &self.scenario.name,
+            self.reached,
+            self.collision,
+            self.t,
+            self.steps,
+            self.nav.switches(),
+            self.distance_to_target(),
+            straight,
+        )
     }
 
     /// Runs the episode to the end.
     pub fn run(&mut self) -> Episode {
         let cap = (self.scenario.time_limit / self.scenario.dt).ceil() as usize + 1;
         let mut records = Vec::with_capacity(cap);
-        let mut mover_trails: Vec<Vec<Vec2>> = self.world.movers.iter().map(|_| Vec::with_capacity(cap)).collect();
+        let mut mover_trails: Vec<Vec<Vec2>> =
+            self.world.movers.iter().map(|_| Vec::with_capacity(cap)).collect();
         loop {
             for (trail, p) in mover_trails.iter_mut().zip(self.world.mover_offsets()) {
                 trail.push(*p);

@@ -117,7 +117,12 @@ impl SonarRing {
         } else {
             (0..n).map(|k| -half + 2.0 * half * k as f64 / (n - 1) as f64).collect()
         };
-        SonarRing { config, offsets, cos_cutoff: config.incidence_cutoff_deg.to_radians().cos(), rng: ChaCha8Rng::seed_from_u64(seed) }
+        SonarRing {
+            config,
+            offsets,
+            cos_cutoff: config.incidence_cutoff_deg.to_radians().cos(),
+            rng: ChaCha8Rng::seed_from_u64(seed),
+        }
     }
 
     /// The noise-free range of sonar `i` at `pose`: nearest non-specular
@@ -202,12 +207,20 @@ pub fn derive(ranges: [f64; N_SONARS], max_range: f64) -> Scan {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::geometry::Polygon;
 
     fn wall_x(x: f64) -> World {
-        World::new(vec![Polygon::new(vec![[x, -10.0], [x + 0.2, -10.0], [x + 0.2, 10.0], [x, 10.0]]).unwrap()], vec![], None)
+        World::new(
+            vec![
+                Polygon::new(vec![[x, -10.0], [x + 0.2, -10.0], [x + 0.2, 10.0], [x, 10.0]])
+                    .unwrap(),
+            ],
+            vec![],
+            None,
+        )
     }
 
     fn quiet() -> SonarConfig {
@@ -240,7 +253,8 @@ mod tests {
         // (0.166 + 1.8357 cos 10°, 0.027 + 1.8357 sin 10°) = (1.9739, 0.3458):
         // atan2 = 9.94°, clockwise convention → −9.937° (obstacle left of the heading).
         assert_eq!(s.nearest, Some(3));
-        let p = [0.166 + expect * 10f64.to_radians().cos(), 0.027 + expect * 10f64.to_radians().sin()];
+        let p =
+            [0.166 + expect * 10f64.to_radians().cos(), 0.027 + expect * 10f64.to_radians().sin()];
         assert!((s.theta_ro + p[1].atan2(p[0])).abs() < 1e-12);
         assert!(s.theta_ro < 0.0);
     }
@@ -275,8 +289,14 @@ mod tests {
         let far = wall_x(8.0);
         assert_eq!(ring.ideal_range(&far, Pose { x: 0.0, y: 0.0, theta: 0.0 }, 3), 5.0);
         let noisy = SonarConfig { noise_sigma: 0.05, dropout: 0.2, ..SonarConfig::default() };
-        let a: Vec<Scan> = { let mut r = SonarRing::new(noisy, 7); (0..20).map(|_| r.scan(&wall_x(2.0), Pose { x: 0.0, y: 0.0, theta: 0.0 })).collect() };
-        let b: Vec<Scan> = { let mut r = SonarRing::new(noisy, 7); (0..20).map(|_| r.scan(&wall_x(2.0), Pose { x: 0.0, y: 0.0, theta: 0.0 })).collect() };
+        let a: Vec<Scan> = {
+            let mut r = SonarRing::new(noisy, 7);
+            (0..20).map(|_| r.scan(&wall_x(2.0), Pose { x: 0.0, y: 0.0, theta: 0.0 })).collect()
+        };
+        let b: Vec<Scan> = {
+            let mut r = SonarRing::new(noisy, 7);
+            (0..20).map(|_| r.scan(&wall_x(2.0), Pose { x: 0.0, y: 0.0, theta: 0.0 })).collect()
+        };
         assert_eq!(a, b);
         assert!(a.windows(2).any(|p| p[0].ranges != p[1].ranges));
     }

@@ -33,7 +33,8 @@ pub struct Obstacle {
 impl Obstacle {
     /// Wraps a polygon.
     pub fn new(polygon: Polygon) -> Obstacle {
-        let pts: Vec<Point<f64>> = polygon.vertices.iter().map(|v| Point::new(v[0], v[1])).collect();
+        let pts: Vec<Point<f64>> =
+            polygon.vertices.iter().map(|v| Point::new(v[0], v[1])).collect();
         let n = pts.len() as u32;
         let idx: Vec<[u32; 2]> = (0..n).map(|i| [i, (i + 1) % n]).collect();
         let polyline = Polyline::new(pts, Some(idx));
@@ -72,7 +73,8 @@ impl MovingObstacle {
         if w.len() < 2 || self.speed <= 0.0 {
             return w.first().copied().unwrap_or([0.0, 0.0]);
         }
-        let seg = |i: usize, j: usize| ((w[j][0] - w[i][0]).powi(2) + (w[j][1] - w[i][1]).powi(2)).sqrt();
+        let seg =
+            |i: usize, j: usize| ((w[j][0] - w[i][0]).powi(2) + (w[j][1] - w[i][1]).powi(2)).sqrt();
         let open: f64 = (0..w.len() - 1).map(|i| seg(i, i + 1)).sum();
         let mut s = self.speed * t;
         let n = w.len();
@@ -117,7 +119,11 @@ pub const BOUND_WALL: f64 = 0.05;
 impl World {
     /// Builds a world; `bounds = [x_min, y_min, x_max, y_max]` adds four thin
     /// walls just outside the rectangle.
-    pub fn new(statics: Vec<Polygon>, movers: Vec<MovingObstacle>, bounds: Option<[f64; 4]>) -> World {
+    pub fn new(
+        statics: Vec<Polygon>,
+        movers: Vec<MovingObstacle>,
+        bounds: Option<[f64; 4]>,
+    ) -> World {
         let mut st: Vec<Obstacle> = statics.into_iter().map(Obstacle::new).collect();
         if let Some([x0, y0, x1, y1]) = bounds {
             let w = BOUND_WALL;
@@ -260,11 +266,13 @@ fn aabb_gap(a: &Aabb, b: &Aabb, off: Vec2) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
     fn square(cx: f64, cy: f64, h: f64) -> Polygon {
-        Polygon::new(vec![[cx - h, cy - h], [cx + h, cy - h], [cx + h, cy + h], [cx - h, cy + h]]).unwrap()
+        Polygon::new(vec![[cx - h, cy - h], [cx + h, cy - h], [cx + h, cy + h], [cx - h, cy + h]])
+            .unwrap()
     }
 
     #[test]

@@ -16,8 +16,10 @@ impl Interpreted {
     /// Loads and checks a spec: two inputs (distance, angle, in that
     /// declaration order) and outputs named `v_r` and `v_l`.
     pub fn load(path: &Path) -> Result<Interpreted, ControllerError> {
-        let spec = Spec::from_file(path)
-            .map_err(|e| ControllerError::Load { path: path.to_path_buf(), message: e.to_string() })?;
+        let spec = Spec::from_file(path).map_err(|e| ControllerError::Load {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })?;
         let m = spec.model();
         let shape = |message: String| ControllerError::Shape { path: path.to_path_buf(), message };
         if m.inputs.len() != 2 {

@@ -8,8 +8,14 @@
 //! **clockwise** from the heading (positive = on the robot's right) and
 //! return `(v_r, v_l)` in m/s; see the README's sign convention.
 
+// `generated.rs` (added when the code generator is ready) holds
+// `fuzzy_macros::controller!(pub FlcRt = "../../../specs/flc_rt.fzl")` and the
+// same for `FlcRo`; build.rs sets `has_generated` when it exists. It is
+// spliced in with `include!` so that rustfmt does not need the file.
 #[cfg(has_generated)]
-mod generated;
+mod generated {
+    include!("generated.rs");
+}
 #[cfg(feature = "interp")]
 mod interp;
 
