@@ -12,7 +12,7 @@
 // `fuzzy_macros::controller!(pub FlcRt = "../../../specs/flc_rt.fzl")` and the
 // same for `FlcRo`; build.rs sets `has_generated` when it exists. It is
 // spliced in with `include!` so that rustfmt does not need the file.
-#[cfg(has_generated)]
+#[cfg(all(has_generated, feature = "generated"))]
 mod generated {
     include!("generated.rs");
 }
@@ -84,11 +84,11 @@ impl Controllers {
     /// The default controllers: generated at compile time when this build
     /// has them, else the workspace specs interpreted at run time.
     pub fn default_pair() -> Result<Controllers, ControllerError> {
-        #[cfg(has_generated)]
+        #[cfg(all(has_generated, feature = "generated"))]
         {
             Ok(generated_pair())
         }
-        #[cfg(not(has_generated))]
+        #[cfg(not(all(has_generated, feature = "generated")))]
         {
             Controllers::from_specs_dir(&workspace_specs_dir())
         }
@@ -112,7 +112,7 @@ impl Controllers {
     }
 }
 
-#[cfg(has_generated)]
+#[cfg(all(has_generated, feature = "generated"))]
 fn generated_pair() -> Controllers {
     Controllers {
         rt: Box::new(|d: f64, t: f64| {
