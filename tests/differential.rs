@@ -148,7 +148,7 @@ fn compare<const N: usize, const M: usize>(
     }
     let edges: Vec<Vec<f64>> = (0..N).map(|i| edges(spec, i)).collect();
     // Every edge of each input against a random value of the others.
-    let mut rng = Rng(0x5EED_0F_F2_2026 ^ (N as u64) << 40 ^ M as u64);
+    let mut rng = Rng(0x5EED_0FF2_2026 ^ ((N as u64) << 40) ^ M as u64);
     for i in 0..N {
         for &e in &edges[i] {
             let mut x = [0.0; N];

@@ -147,10 +147,10 @@ fn generated_code_reproduces_pyit2fls() {
                 };
                 close(row, columns(f(x)), &[0, 1, 2, 3, 4, 5], false);
                 // Exact EKM equals the KM rows.
-                if row.alg == "KM" {
-                    if let Some(ekm) = find(&row.method, "EKM", row.n, &row.t) {
-                        close(row, columns(ekm(x)), &[0, 1, 2, 3, 4, 5], false);
-                    }
+                if row.alg == "KM"
+                    && let Some(ekm) = find(&row.method, "EKM", row.n, &row.t)
+                {
+                    close(row, columns(ekm(x)), &[0, 1, 2, 3, 4, 5], false);
                 }
             }
             "WM" => {

@@ -64,7 +64,7 @@ fn inference(c: &mut Criterion) {
     bench_pair(c, "flc_rt_centroid101", &centroid, FlcRtCentroid::infer_array);
 
     let n = 1024;
-    let xs = inputs([0.0, -3.14], [6.0, 3.14], n);
+    let xs = inputs([0.0, -std::f64::consts::PI], [6.0, std::f64::consts::PI], n);
     let d: Vec<f64> = xs.iter().map(|x| x[0]).collect();
     let th: Vec<f64> = xs.iter().map(|x| x[1]).collect();
     let mut out = vec![FlcRtOutput::default(); n];

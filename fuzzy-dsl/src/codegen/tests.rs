@@ -1,6 +1,8 @@
 //! Unit tests of the generator on hand-built models (the front end is
 //! exercised by the workspace tests).
 
+#![allow(clippy::unwrap_used)]
+
 use super::*;
 use crate::core::{It2Set, Mf, Universe};
 use crate::model::{Location, Rule, Term, Variable};
