@@ -102,9 +102,3 @@ fn overrides_are_checked() {
     assert!(apply_setting(&mut s, "resolution", "1").is_err());
     assert!(apply_setting(&mut s, "colour", "red").unwrap_err().contains("unknown setting"));
 }
-
-#[test]
-#[ignore]
-fn print() {
-    println!("{}", generate_pretty(&model(), &Options::new("Demo")).unwrap());
-}
