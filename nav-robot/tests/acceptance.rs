@@ -43,14 +43,18 @@ fn same_seed_same_csv_bytes() {
 
 #[test]
 fn interpreted_specs_give_the_same_trajectory_as_the_default() {
-    let p = &paper_scenarios()[0];
-    let sc = Scenario::from_file(p).unwrap();
+    // Generated (compile time) and interpreted (run time) controllers agree
+    // bit for bit, so every paper scenario gives a byte-identical CSV.
     let dir = nav_robot::controllers::workspace_specs_dir();
-    let a = nav_robot::csv::to_csv(
-        &Sim::new(sc.clone(), Controllers::from_specs_dir(&dir).unwrap()).run(),
-    );
-    let b = nav_robot::csv::to_csv(&Sim::new(sc, Controllers::default_pair().unwrap()).run());
-    assert_eq!(a, b);
+    for p in paper_scenarios() {
+        let sc = Scenario::from_file(&p).unwrap();
+        let interpreted = Controllers::from_specs_dir(&dir).unwrap();
+        let generated = Controllers::default_pair().unwrap();
+        assert_eq!(generated.source, "generated");
+        let a = nav_robot::csv::to_csv(&Sim::new(sc.clone(), interpreted).run());
+        let b = nav_robot::csv::to_csv(&Sim::new(sc, generated).run());
+        assert_eq!(a, b, "{}", p.display());
+    }
 }
 
 fn nav() -> Navigator {

@@ -1,23 +1,18 @@
 //! The wheel-speed controllers the navigator drives: FLC-RT (robot → target)
 //! and FLC-RO (robot → obstacle), either generated at compile time from
-//! `specs/*.fzl` by `fuzzy_macros::controller!` (the default, when
-//! `generated.rs` is present) or interpreted from `.fzl` files at run time
-//! (`--specs DIR`).
+//! `specs/*.fzl` by `fuzzy_macros::controller!` (the default) or
+//! interpreted from `.fzl` files at run time (`--specs DIR`), so that an
+//! edited rule table can be tried without recompiling. Both give the same
+//! trajectory (tested).
 //!
 //! Both take `(distance in m, angle in rad)` with the angle measured
 //! **clockwise** from the heading (positive = on the robot's right) and
 //! return `(v_r, v_l)` in m/s; see the README's sign convention.
 
-// `generated.rs` (added when the code generator is ready) holds
-// `fuzzy_macros::controller!(pub FlcRt = "../../../specs/flc_rt.fzl")` and the
-// same for `FlcRo`; build.rs sets `has_generated` when it exists. It is
-// spliced in with `include!` so that rustfmt does not need the file.
-#[cfg(all(has_generated, feature = "generated"))]
-mod generated {
-    include!("generated.rs");
-}
-#[cfg(feature = "interp")]
+mod generated;
 mod interp;
+
+pub use generated::{FlcRo, FlcRt};
 
 use std::path::{Path, PathBuf};
 
@@ -53,9 +48,6 @@ pub enum ControllerError {
         /// What is wrong.
         message: String,
     },
-    /// Run-time specs were requested but the `interp` feature is off.
-    #[error("this build has no interpreter (feature `interp`)")]
-    NoInterpreter,
 }
 
 /// The pair of controllers a navigator uses.
@@ -81,38 +73,22 @@ pub fn workspace_specs_dir() -> PathBuf {
 }
 
 impl Controllers {
-    /// The default controllers: generated at compile time when this build
-    /// has them, else the workspace specs interpreted at run time.
+    /// The default controllers: generated at compile time from
+    /// `specs/flc_rt.fzl` and `specs/flc_ro.fzl`.
     pub fn default_pair() -> Result<Controllers, ControllerError> {
-        #[cfg(all(has_generated, feature = "generated"))]
-        {
-            Ok(generated_pair())
-        }
-        #[cfg(not(all(has_generated, feature = "generated")))]
-        {
-            Controllers::from_specs_dir(&workspace_specs_dir())
-        }
+        Ok(generated_pair())
     }
 
     /// Loads `flc_rt.fzl` and `flc_ro.fzl` from `dir` and interprets them.
     pub fn from_specs_dir(dir: &Path) -> Result<Controllers, ControllerError> {
-        #[cfg(feature = "interp")]
-        {
-            Ok(Controllers {
-                rt: Box::new(interp::Interpreted::load(&dir.join("flc_rt.fzl"))?),
-                ro: Box::new(interp::Interpreted::load(&dir.join("flc_ro.fzl"))?),
-                source: dir.display().to_string(),
-            })
-        }
-        #[cfg(not(feature = "interp"))]
-        {
-            let _ = dir;
-            Err(ControllerError::NoInterpreter)
-        }
+        Ok(Controllers {
+            rt: Box::new(interp::Interpreted::load(&dir.join("flc_rt.fzl"))?),
+            ro: Box::new(interp::Interpreted::load(&dir.join("flc_ro.fzl"))?),
+            source: dir.display().to_string(),
+        })
     }
 }
 
-#[cfg(all(has_generated, feature = "generated"))]
 fn generated_pair() -> Controllers {
     Controllers {
         rt: Box::new(|d: f64, t: f64| {
