@@ -65,27 +65,52 @@ pub fn aggregate(
     out_lo: &mut [f64],
     out_up: &mut [f64],
 ) {
-    let n = out_lo.len();
-    for v in out_lo.iter_mut() {
-        *v = 0.0;
+    // One loop per t-norm, so that the inner loop has no match in it.
+    match t {
+        TNorm::Min => aggregate_with(
+            |a, b| if a < b { a } else { b },
+            term_firing,
+            lower,
+            upper,
+            out_lo,
+            out_up,
+        ),
+        TNorm::Product => aggregate_with(|a, b| a * b, term_firing, lower, upper, out_lo, out_up),
     }
-    for v in out_up.iter_mut() {
-        *v = 0.0;
-    }
+}
+
+#[inline(always)]
+fn aggregate_with(
+    t: impl Fn(f64, f64) -> f64,
+    term_firing: &[Interval],
+    lower: &[f64],
+    upper: &[f64],
+    out_lo: &mut [f64],
+    out_up: &mut [f64],
+) {
+    let n = out_lo.len().min(out_up.len());
+    let (out_lo, out_up) = (&mut out_lo[..n], &mut out_up[..n]);
+    out_lo.fill(0.0);
+    out_up.fill(0.0);
     for (ti, f) in term_firing.iter().enumerate() {
         if !(f.hi > 0.0) {
             continue;
         }
-        let lo_row = &lower[ti * n..ti * n + n];
-        let up_row = &upper[ti * n..ti * n + n];
-        for k in 0..n {
-            let l = t.apply(lo_row[k], f.lo);
-            if l > out_lo[k] {
-                out_lo[k] = l;
+        let (Some(lo_row), Some(up_row)) =
+            (lower.get(ti * n..ti * n + n), upper.get(ti * n..ti * n + n))
+        else {
+            return;
+        };
+        for (o, &m) in out_lo.iter_mut().zip(lo_row) {
+            let l = t(m, f.lo);
+            if l > *o {
+                *o = l;
             }
-            let u = t.apply(up_row[k], f.hi);
-            if u > out_up[k] {
-                out_up[k] = u;
+        }
+        for (o, &m) in out_up.iter_mut().zip(up_row) {
+            let u = t(m, f.hi);
+            if u > *o {
+                *o = u;
             }
         }
     }

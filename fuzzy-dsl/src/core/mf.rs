@@ -88,16 +88,35 @@ fn gauss(x: f64, mean: f64, sigma: f64) -> f64 {
     libm::exp(-0.5 * z * z)
 }
 
+/// The unit trapezoid: the smaller of the rising and the falling edge,
+/// clamped to [0, 1]. Written without branches on `x`, and with each slope
+/// as a multiplication by `1 / width`: where the parameters are constants
+/// (generated code) the reciprocal is folded at compile time, so evaluation
+/// costs no division. A zero-width edge (`a == b` or `c == d`) is a
+/// shoulder: full membership up to and including the edge point.
 #[inline(always)]
 fn trap(x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
-    if x < a || x > d {
-        0.0
-    } else if x < b {
-        (x - a) / (b - a)
-    } else if x <= c {
+    let rise = if b > a {
+        (x - a) * (1.0 / (b - a))
+    } else if x >= a {
         1.0
     } else {
-        (d - x) / (d - c)
+        0.0
+    };
+    let fall = if d > c {
+        (d - x) * (1.0 / (d - c))
+    } else if x <= d {
+        1.0
+    } else {
+        0.0
+    };
+    let m = if rise < fall { rise } else { fall };
+    if m >= 1.0 {
+        1.0
+    } else if m > 0.0 {
+        m
+    } else {
+        0.0
     }
 }
 

@@ -9,6 +9,8 @@ use super::Side;
 /// Left end: start from all-lower weights and move the switch point right one
 /// point at a time, giving that point its upper weight, until the mean is at
 /// most the next point. Right end: the mirror image from the right. Exact.
+/// The stop test is `a ≤ x_{l+1} · b` (no division until the end); returns
+/// NaN when `Σ up = 0`.
 #[inline]
 pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
@@ -24,11 +26,8 @@ pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
                 let d = up[l] - lo[l];
                 a += x[l] * d;
                 b += d;
-                if b > 0.0 {
-                    let y = a / b;
-                    if y <= x[l + 1] {
-                        return y;
-                    }
+                if b > 0.0 && a <= x[l + 1] * b {
+                    return a / b;
                 }
             }
             let d = up[n - 1] - lo[n - 1];
@@ -39,11 +38,8 @@ pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
                 let d = up[r] - lo[r];
                 a += x[r] * d;
                 b += d;
-                if b > 0.0 {
-                    let y = a / b;
-                    if y >= x[r - 1] {
-                        return y;
-                    }
+                if b > 0.0 && a >= x[r - 1] * b {
+                    return a / b;
                 }
             }
             let d = up[0] - lo[0];

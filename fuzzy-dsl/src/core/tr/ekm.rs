@@ -1,14 +1,15 @@
 //! The enhanced Karnik–Mendel algorithm (Wu & Mendel, "Enhanced Karnik–Mendel
 //! algorithms", IEEE TFS 17(4), 2009).
 
-use super::{Side, km::km, switch_count, switched_sums};
+use super::{Side, delta_sums, km::km, switch_count, switched_sums};
 
 /// One end of the type-reduced interval by EKM.
 ///
 /// Differs from KM in its start (switch point `round(n / 2.4)` for the left
-/// end, `round(n / 1.7)` for the right) and in updating the sums
-/// incrementally over the points whose weight changes. Exact: it stops at the
-/// same switch point as KM, so the result equals KM's up to rounding.
+/// end, `round(n / 1.7)` for the right); like our KM it updates the sums
+/// incrementally over the points whose weight changes and compares
+/// `x_i · den ≤ num` instead of dividing. Exact: it stops at the same switch
+/// point as KM, so the result equals KM's up to rounding.
 #[inline]
 pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
@@ -23,24 +24,15 @@ pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
         // with sparse firing): KM's start never does.
         return km(side, x, lo, up);
     }
-    let mut y = a / b;
     for _ in 0..n + 2 {
-        let k_new = switch_count(x, y);
+        let k_new = switch_count(x, a, b);
         if k_new == k {
             break;
         }
-        // Points between the old and the new switch point change weight.
         let (from, to) = if k_new > k { (k, k_new) } else { (k_new, k) };
-        let mut da = 0.0;
-        let mut db = 0.0;
-        for i in from..to {
-            let d = up[i] - lo[i];
-            da += x[i] * d;
-            db += d;
-        }
+        let (da, db) = delta_sums(x, lo, up, from, to);
         // Left: points moving left of the switch gain (up − lo); right: they lose it.
-        let grow = (k_new > k) == (side == Side::Left);
-        if grow {
+        if (k_new > k) == (side == Side::Left) {
             a += da;
             b += db;
         } else {
@@ -51,7 +43,6 @@ pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
         if !(b > 0.0) {
             return km(side, x, lo, up);
         }
-        y = a / b;
     }
-    y
+    a / b
 }

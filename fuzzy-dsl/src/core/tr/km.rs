@@ -1,7 +1,7 @@
 //! The Karnik–Mendel algorithm (Karnik & Mendel 2001; Mendel, *Uncertain
 //! Rule-Based Fuzzy Systems*, 2nd ed., §7.3).
 
-use super::{Side, switch_count, switched_sums};
+use super::{Side, delta_sums, switch_count};
 
 /// One end of the type-reduced interval by KM iterations.
 ///
@@ -11,37 +11,64 @@ use super::{Side, switch_count, switched_sums};
 /// longer changes. Converges in at most `n` iterations; the loop is bounded
 /// by `n + 2` anyway.
 ///
-/// Requires `x` ascending and `Σ up > 0` (see [`super::reduce`]).
+/// Two implementation choices make it fast without changing the sequence of
+/// switch points: the means are kept as `num / den` and compared as
+/// `x_i · den ≤ num` (one division, at the end), and the sums are written as
+/// all-lower-weight totals plus the change `Σ x_i (up_i − lo_i)` over the
+/// points on the upper side of the switch, which each iteration updates only
+/// over the points whose side changed.
+///
+/// Requires `x` ascending; returns NaN when `Σ up = 0`.
 #[inline]
 pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
-    // (lo + up) without halving: the ratio is the same, and for a type-1
-    // input (lo = up) every term is exactly doubled, so the result equals the
-    // classic weighted mean bit for bit.
-    let mut num = 0.0;
-    let mut den = 0.0;
+    let (mut slx, mut sl, mut sux, mut su) = (0.0, 0.0, 0.0, 0.0);
     for i in 0..n {
-        let w = lo[i] + up[i];
-        num += x[i] * w;
-        den += w;
+        slx += x[i] * lo[i];
+        sl += lo[i];
+        sux += x[i] * up[i];
+        su += up[i];
     }
-    let mut y = num / den;
-    let mut k = usize::MAX;
+    if !(su > 0.0) {
+        return f64::NAN;
+    }
+    // The start: weights lo + up (the halving cancels in the ratio).
+    let k0 = switch_count(x, slx + sux, sl + su);
+    // The points on the upper side of switch point k: [0, k) on the left
+    // end, [k, n) on the right end.
+    let (mut ux, mut ud) = match side {
+        Side::Left => delta_sums(x, lo, up, 0, k0),
+        Side::Right => delta_sums(x, lo, up, k0, n),
+    };
+    let mut k = k0;
+    let (mut num, mut den) = (slx + ux, sl + ud);
+    if !(den > 0.0) {
+        // Right end only: no weight right of the start mean, which is then
+        // the largest weighted point and the answer.
+        return (slx + sux) / (sl + su);
+    }
     for _ in 0..n + 2 {
-        let k_new = switch_count(x, y);
+        let k_new = switch_count(x, num, den);
         if k_new == k {
             break;
         }
-        k = k_new;
-        let (num, den) = switched_sums(side, x, lo, up, k);
-        // On the left end den > 0 always: y is a mean with positive weights,
-        // so some x_i ≤ y has up_i > 0. On the right end den = 0 only when no
-        // point right of y carries weight, and then y is already the answer.
-        if den > 0.0 {
-            y = num / den;
+        let (from, to) = if k_new > k { (k, k_new) } else { (k_new, k) };
+        let (dx, dd) = delta_sums(x, lo, up, from, to);
+        // Left: moving the switch right puts more points on the upper side.
+        if (k_new > k) == (side == Side::Left) {
+            ux += dx;
+            ud += dd;
         } else {
+            ux -= dx;
+            ud -= dd;
+        }
+        k = k_new;
+        let (n2, d2) = (slx + ux, sl + ud);
+        if !(d2 > 0.0) {
             break;
         }
+        num = n2;
+        den = d2;
     }
-    y
+    num / den
 }

@@ -77,7 +77,8 @@ impl TrAlgorithm {
 /// One end of the type-reduced interval with the chosen algorithm.
 ///
 /// `x` ascending; `lo`, `up` the same length with `0 ≤ lo_i ≤ up_i`.
-/// Returns NaN when `Σ up_i = 0` or the slices are empty.
+/// Returns NaN when `Σ up_i = 0` or the slices are empty or of different
+/// lengths.
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
@@ -93,9 +94,10 @@ impl TrAlgorithm {
 #[inline]
 pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
-    if n == 0 || lo.len() != n || up.len() != n || !(sum(up) > 0.0) {
+    if n == 0 || lo.len() != n || up.len() != n {
         return f64::NAN;
     }
+    // Each algorithm returns NaN itself when Σ up = 0 (nothing fired).
     match alg {
         TrAlgorithm::Km => km::km(side, x, lo, up),
         TrAlgorithm::Ekm => ekm::ekm(side, x, lo, up),
@@ -105,27 +107,42 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
     }
 }
 
-/// `Σ v_i`, left to right.
+/// The switch point for the mean `y = num / den` (`den > 0`): the number of
+/// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
+/// need no division (one division gives the final end). `x` ascending.
 #[inline]
-pub(crate) fn sum(v: &[f64]) -> f64 {
-    let mut s = 0.0;
-    for &a in v {
-        s += a;
+pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
+    if x.len() <= 16 {
+        // Branch-free count: small n (centre of sets) is the common case.
+        let mut k = 0;
+        for &xi in x {
+            k += (xi * den <= num) as usize;
+        }
+        k
+    } else {
+        // partition_point is a binary search: O(log n), no allocation.
+        x.partition_point(|&xi| xi * den <= num)
     }
-    s
 }
 
-/// The number of points `x_i ≤ y` (x ascending): the switch point for `y`.
+/// `(Σ x_i (up_i − lo_i), Σ (up_i − lo_i))` over `i ∈ [from, to)`: what the
+/// sums change by when the points `from..to` swap their lower weight for
+/// their upper one.
 #[inline]
-pub(crate) fn switch_count(x: &[f64], y: f64) -> usize {
-    // partition_point is a binary search: O(log n), no allocation.
-    x.partition_point(|&xi| xi <= y)
+pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usize) -> (f64, f64) {
+    let mut a = 0.0;
+    let mut b = 0.0;
+    for i in from..to {
+        let d = up[i] - lo[i];
+        a += x[i] * d;
+        b += d;
+    }
+    (a, b)
 }
 
 /// The weighted mean for switch point `k`: on [`Side::Left`] the first `k`
 /// points take `up` and the rest `lo`; on [`Side::Right`] the reverse.
-/// Returns `(Σ x w, Σ w)`.
-#[inline]
+/// Returns `(Σ x w, Σ w)`, summed left to right.
 pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: usize) -> (f64, f64) {
     let (first, rest) = match side {
         Side::Left => (up, lo),
