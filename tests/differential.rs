@@ -191,6 +191,7 @@ fn every_algorithm_matches_the_interpreter_bit_for_bit() {
     let rt = |alg| interpreter_with("specs/flc_rt.fzl", &[("algorithm", alg)]);
     compare(&rt("ekm"), RtEkm::infer_array, 20_000);
     compare(&rt("eiasc"), RtEiasc::infer_array, 20_000);
+    compare(&rt("exhaustive"), integration_tests::FlcRtExhaustive::infer_array, 20_000);
     compare(&rt("wu_mendel"), RtWm::infer_array, 20_000);
     compare(&rt("nie_tan"), RtNt::infer_array, 20_000);
     let ro = interpreter_with(

@@ -20,6 +20,11 @@ fuzzy_macros::controller!(
     resolution = 101
 );
 
+fuzzy_macros::controller!(
+    pub FlcRtExhaustive = "../specs/flc_rt.fzl",
+    algorithm = exhaustive
+);
+
 /// The workspace root (the parent of this crate's directory).
 pub fn workspace_root() -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));

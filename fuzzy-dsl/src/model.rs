@@ -25,6 +25,9 @@ pub enum TypeReduction {
 }
 
 impl TypeReduction {
+    /// Both methods, in documentation order.
+    pub const ALL: [TypeReduction; 2] = [TypeReduction::CentreOfSets, TypeReduction::Centroid];
+
     /// The spelling used in `.fzl` files.
     pub const fn keyword(self) -> &'static str {
         match self {

@@ -44,7 +44,7 @@ const COS_OUTPUTS: &str = "L = tri(0, 0.25, 0.5); H = tri(0.5, 0.75, 1);";
 
 #[test]
 fn centre_of_sets_exact_algorithms() {
-    for alg in ["km", "ekm", "eiasc"] {
+    for alg in ["km", "ekm", "eiasc", "exhaustive"] {
         let s = spec(&format!("algorithm = {alg};"), COS_OUTPUTS);
         let y = interval(&s, 0.25);
         assert_close(y.lo, 9.0 / 28.0, alg);
@@ -86,7 +86,7 @@ const CENTROID_OUTPUTS: &str = "L = tri(0, 0, 1); H = tri(0, 1, 1);";
 
 #[test]
 fn centroid_min_exact_algorithms() {
-    for alg in ["km", "ekm", "eiasc"] {
+    for alg in ["km", "ekm", "eiasc", "exhaustive"] {
         let s = spec(
             &format!("type_reduction = centroid; resolution = 3; algorithm = {alg};"),
             CENTROID_OUTPUTS,

@@ -54,7 +54,7 @@ fn check_outputs(spec: &Spec, x: &[f64]) -> Result<(), TestCaseError> {
         prop_assert!(c.is_finite(), "{}: {x:?} → {y:?}", spec.model().name);
         let exact = matches!(
             spec.model().settings.algorithm,
-            TrAlgorithm::Km | TrAlgorithm::Ekm | TrAlgorithm::Eiasc
+            TrAlgorithm::Km | TrAlgorithm::Ekm | TrAlgorithm::Eiasc | TrAlgorithm::Exhaustive
         );
         if exact {
             let eps = 1e-9 * (u.hi - u.lo);

@@ -2,8 +2,41 @@
 //! brute-force enumeration of every switch point.
 #![allow(clippy::unwrap_used)]
 
-use fuzzy_dsl::core::tr::{Side, TrAlgorithm, exhaustive, reduce, wu_mendel};
+use fuzzy_dsl::core::tr::{Side, TrAlgorithm, reduce, wu_mendel};
 use proptest::prelude::*;
+
+/// The exact end by brute force, independent of the library: every switch
+/// point `k = 0..=n`, each sum computed from scratch (O(n²)), the ratio
+/// divided out and compared.
+fn brute_force(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let mut best = f64::NAN;
+    for k in 0..=x.len() {
+        let (mut num, mut den) = (0.0, 0.0);
+        for i in 0..x.len() {
+            let upper = match side {
+                Side::Left => i < k,
+                Side::Right => i >= k,
+            };
+            let w = if upper { up[i] } else { lo[i] };
+            num += x[i] * w;
+            den += w;
+        }
+        if den > 0.0 {
+            let y = num / den;
+            let better = match side {
+                Side::Left => !(best <= y),
+                Side::Right => !(best >= y),
+            };
+            if better {
+                best = y;
+            }
+        }
+    }
+    best
+}
+
+const EXACT: [TrAlgorithm; 4] =
+    [TrAlgorithm::Km, TrAlgorithm::Ekm, TrAlgorithm::Eiasc, TrAlgorithm::Exhaustive];
 
 /// Relative-or-absolute closeness for values in a bounded universe.
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -22,7 +55,7 @@ const UP: [f64; 2] = [0.75, 0.25];
 
 #[test]
 fn exact_algorithms_match_hand_computation() {
-    for alg in [TrAlgorithm::Km, TrAlgorithm::Ekm, TrAlgorithm::Eiasc] {
+    for alg in EXACT {
         let yl = reduce(alg, Side::Left, &X, &LO, &UP);
         let yr = reduce(alg, Side::Right, &X, &LO, &UP);
         assert!(close(yl, 9.0 / 28.0, 1e-15), "{alg:?} y_l = {yl}");
@@ -99,10 +132,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(4000))]
 
     #[test]
-    fn km_ekm_eiasc_equal_brute_force((x, lo, up) in problem()) {
+    fn exact_algorithms_equal_brute_force((x, lo, up) in problem()) {
         for side in [Side::Left, Side::Right] {
-            let truth = exhaustive(side, &x, &lo, &up);
-            for alg in [TrAlgorithm::Km, TrAlgorithm::Ekm, TrAlgorithm::Eiasc] {
+            let truth = brute_force(side, &x, &lo, &up);
+            for alg in EXACT {
                 let y = reduce(alg, side, &x, &lo, &up);
                 prop_assert!(close(y, truth, 1e-12), "{alg:?} {side:?}: {y} vs {truth}");
             }
@@ -112,7 +145,7 @@ proptest! {
     #[test]
     fn wu_mendel_bounds_bracket_km((x, lo, up) in problem()) {
         for side in [Side::Left, Side::Right] {
-            let exact = exhaustive(side, &x, &lo, &up);
+            let exact = brute_force(side, &x, &lo, &up);
             if let Some(b) = wu_mendel::bounds(side, &x, &lo, &up) {
                 let slack = 1e-12 * (1.0 + exact.abs());
                 prop_assert!(b.lo - slack <= exact && exact <= b.hi + slack,

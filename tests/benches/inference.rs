@@ -6,8 +6,10 @@
 //!   outputs, centre of sets, KM), cycling through 64 fixed inputs;
 //! - `inference/flc_rt_centroid101/{generated,interpreted}`: centroid type
 //!   reduction over 101 samples (KM);
-//! - `inference/flc_rt/batch1024/generated`: `infer_batch` over 1024
-//!   inputs (throughput reported per inference).
+//! - `inference/flc_rt_exhaustive/{generated,interpreted}`: the same
+//!   controller with `algorithm = exhaustive`;
+//! - `inference/flc_rt/batch1024{,_exhaustive}/generated`: `infer_batch`
+//!   over 1024 inputs (throughput reported per inference).
 #![allow(clippy::unwrap_used, missing_docs)]
 
 use std::hint::black_box;
@@ -15,7 +17,9 @@ use std::time::Duration;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fuzzy_dsl::core::Interval;
-use integration_tests::{FlcRo, FlcRt, FlcRtCentroid, FlcRtOutput, interpreter, interpreter_with};
+use integration_tests::{
+    FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtOutput, interpreter, interpreter_with,
+};
 
 /// 64 inputs spread over the universes (deterministic).
 fn inputs(lo: [f64; 2], hi: [f64; 2], n: usize) -> Vec<[f64; 2]> {
@@ -62,6 +66,8 @@ fn inference(c: &mut Criterion) {
     bench_pair(c, "flc_ro", &interpreter("specs/flc_ro.fzl"), FlcRo::infer_array);
     let centroid = interpreter_with("specs/flc_rt.fzl", &[("type_reduction", "centroid")]);
     bench_pair(c, "flc_rt_centroid101", &centroid, FlcRtCentroid::infer_array);
+    let exhaustive = interpreter_with("specs/flc_rt.fzl", &[("algorithm", "exhaustive")]);
+    bench_pair(c, "flc_rt_exhaustive", &exhaustive, FlcRtExhaustive::infer_array);
 
     let n = 1024;
     let xs = inputs([0.0, -std::f64::consts::PI], [6.0, std::f64::consts::PI], n);
@@ -72,6 +78,9 @@ fn inference(c: &mut Criterion) {
     g.throughput(Throughput::Elements(n as u64));
     g.bench_function("batch1024/generated", |b| {
         b.iter(|| FlcRt::infer_batch(black_box(&d), black_box(&th), &mut out))
+    });
+    g.bench_function("batch1024_exhaustive/generated", |b| {
+        b.iter(|| FlcRtExhaustive::infer_batch(black_box(&d), black_box(&th), &mut out))
     });
     g.finish();
 }

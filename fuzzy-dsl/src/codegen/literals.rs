@@ -117,6 +117,7 @@ pub fn algorithm(a: TrAlgorithm) -> TokenStream {
         TrAlgorithm::Km => quote!(fz::TrAlgorithm::Km),
         TrAlgorithm::Ekm => quote!(fz::TrAlgorithm::Ekm),
         TrAlgorithm::Eiasc => quote!(fz::TrAlgorithm::Eiasc),
+        TrAlgorithm::Exhaustive => quote!(fz::TrAlgorithm::Exhaustive),
         TrAlgorithm::WuMendel => quote!(fz::TrAlgorithm::WuMendel),
         TrAlgorithm::NieTan => quote!(fz::TrAlgorithm::NieTan),
     }

@@ -142,7 +142,7 @@ pub fn stub(options: &Options) -> TokenStream {
 /// Applies one `key = value` setting override (as accepted by
 /// `controller!(… , key = value)` and written in `.fzl` settings):
 /// `and = min | product`, `type_reduction = centre_of_sets | centroid`,
-/// `algorithm = km | ekm | eiasc | wu_mendel | nie_tan`,
+/// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`,
 /// `resolution = N` (an integer ≥ 2).
 ///
 /// ```
@@ -173,7 +173,11 @@ pub fn apply_setting(settings: &mut Settings, key: &str, value: &str) -> Result<
         }
         "algorithm" => match TrAlgorithm::ALL.iter().find(|a| a.keyword() == value) {
             Some(&a) => settings.algorithm = a,
-            None => return bad("one of `km`, `ekm`, `eiasc`, `wu_mendel`, `nie_tan`"),
+            None => {
+                let names: Vec<String> =
+                    TrAlgorithm::ALL.iter().map(|a| format!("`{}`", a.keyword())).collect();
+                return bad(&format!("one of {}", names.join(", ")));
+            }
         },
         "resolution" => match value.parse::<usize>() {
             Ok(n) if (2..=100_001).contains(&n) => settings.resolution = n,

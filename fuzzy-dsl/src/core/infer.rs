@@ -136,7 +136,7 @@ pub fn finish(y: Interval, default: f64) -> Interval {
 /// let y = reduce_interval(TrAlgorithm::Eiasc, &x, &lo, &up, &x, &lo, &up);
 /// assert!((y.lo - 1.0 / 3.0).abs() < 1e-15 && (y.hi - 2.0 / 3.0).abs() < 1e-15);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn reduce_interval(
     alg: super::TrAlgorithm,
     xl: &[f64],

@@ -32,6 +32,9 @@ impl TNorm {
         }
     }
 
+    /// Both t-norms, in documentation order.
+    pub const ALL: [TNorm; 2] = [TNorm::Min, TNorm::Product];
+
     /// The spelling used in `.fzl` files (`min`, `product`).
     pub const fn keyword(self) -> &'static str {
         match self {

@@ -13,17 +13,6 @@ pub const NAMES: [&str; 4] = ["and", "type_reduction", "algorithm", "resolution"
 /// Largest accepted `resolution`.
 pub const MAX_RESOLUTION: f64 = 1_000_000.0;
 
-const T_NORMS: [(&str, TNorm); 2] = [("min", TNorm::Min), ("product", TNorm::Product)];
-const REDUCTIONS: [(&str, TypeReduction); 2] =
-    [("centre_of_sets", TypeReduction::CentreOfSets), ("centroid", TypeReduction::Centroid)];
-const ALGORITHMS: [(&str, TrAlgorithm); 5] = [
-    ("km", TrAlgorithm::Km),
-    ("ekm", TrAlgorithm::Ekm),
-    ("eiasc", TrAlgorithm::Eiasc),
-    ("wu_mendel", TrAlgorithm::WuMendel),
-    ("nie_tan", TrAlgorithm::NieTan),
-];
-
 /// The settings of a controller (defaults for those not given).
 pub(crate) fn resolve(ctx: &mut Ctx<'_>, items: &[Item]) -> Settings {
     let mut s = Settings::default();
@@ -46,17 +35,29 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, items: &[Item]) -> Settings {
         seen.insert(name, setting.name.span);
         match name {
             "and" => {
-                if let Some(v) = keyword(ctx, setting, "t-norm", &T_NORMS) {
+                if let Some(v) =
+                    keyword(ctx, setting, "t-norm", &TNorm::ALL.map(|v| (v.keyword(), v)))
+                {
                     s.t_norm = v;
                 }
             }
             "type_reduction" => {
-                if let Some(v) = keyword(ctx, setting, "type reduction", &REDUCTIONS) {
+                if let Some(v) = keyword(
+                    ctx,
+                    setting,
+                    "type reduction",
+                    &TypeReduction::ALL.map(|v| (v.keyword(), v)),
+                ) {
                     s.type_reduction = v;
                 }
             }
             "algorithm" => {
-                if let Some(v) = keyword(ctx, setting, "type-reduction algorithm", &ALGORITHMS) {
+                if let Some(v) = keyword(
+                    ctx,
+                    setting,
+                    "type-reduction algorithm",
+                    &TrAlgorithm::ALL.map(|v| (v.keyword(), v)),
+                ) {
                     s.algorithm = v;
                 }
             }

@@ -106,7 +106,7 @@ fn unknown_setting_value() {
   |
 2 |     algorithm = ekmm;
   |                 ^^^^
-  = help: did you mean `ekm`? (one of: km, ekm, eiasc, wu_mendel, nie_tan)"#;
+  = help: did you mean `ekm`? (one of: km, ekm, eiasc, exhaustive, wu_mendel, nie_tan)"#;
     assert_eq!(render(&src), expected);
 }
 

@@ -19,7 +19,7 @@ use super::{Side, delta_sums, switch_count};
 /// over the points whose side changed.
 ///
 /// Requires `x` ascending; returns NaN when `Σ up = 0`.
-#[inline]
+#[inline(always)]
 pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
     let (mut slx, mut sl, mut sux, mut su) = (0.0, 0.0, 0.0, 0.0);

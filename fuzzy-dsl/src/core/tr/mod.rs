@@ -13,7 +13,8 @@
 //! y_r = max_k (Σ_{i<k} x_i lo_i + Σ_{i≥k} x_i up_i) / (Σ_{i<k} lo_i + Σ_{i≥k} up_i)
 //! ```
 //!
-//! [`km`], [`ekm`] and [`eiasc`] compute them exactly (up to rounding);
+//! [`km`], [`ekm`], [`eiasc`] and [`exhaustive`] compute them exactly (up
+//! to rounding);
 //! [`wu_mendel`] approximates them by the midpoints of its uncertainty bounds;
 //! [`nie_tan`] is a closed-form replacement whose crisp midpoint is the
 //! Nie–Tan output.
@@ -23,6 +24,7 @@
 
 pub mod eiasc;
 pub mod ekm;
+pub mod exhaustive;
 pub mod km;
 pub mod nie_tan;
 pub mod wu_mendel;
@@ -45,6 +47,9 @@ pub enum TrAlgorithm {
     Ekm,
     /// Enhanced iterative algorithm with stop condition (Wu & Nie 2011; exact).
     Eiasc,
+    /// Every switch point evaluated in one branch-free pass (exact); the
+    /// fastest for the few points of centre-of-sets, see [`exhaustive`].
+    Exhaustive,
     /// Wu–Mendel uncertainty bounds (2002): each end is the midpoint of its
     /// inner and outer bound (approximate, closed form).
     WuMendel,
@@ -59,16 +64,18 @@ impl TrAlgorithm {
             TrAlgorithm::Km => "km",
             TrAlgorithm::Ekm => "ekm",
             TrAlgorithm::Eiasc => "eiasc",
+            TrAlgorithm::Exhaustive => "exhaustive",
             TrAlgorithm::WuMendel => "wu_mendel",
             TrAlgorithm::NieTan => "nie_tan",
         }
     }
 
     /// All algorithms, in declaration order.
-    pub const ALL: [TrAlgorithm; 5] = [
+    pub const ALL: [TrAlgorithm; 6] = [
         TrAlgorithm::Km,
         TrAlgorithm::Ekm,
         TrAlgorithm::Eiasc,
+        TrAlgorithm::Exhaustive,
         TrAlgorithm::WuMendel,
         TrAlgorithm::NieTan,
     ];
@@ -91,7 +98,7 @@ impl TrAlgorithm {
 /// let yr = reduce(TrAlgorithm::Km, Side::Right, &x, &lo, &up);
 /// assert!((yl - 1.0 / 3.0).abs() < 1e-15 && (yr - 2.0 / 3.0).abs() < 1e-15);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
@@ -102,6 +109,7 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
         TrAlgorithm::Km => km::km(side, x, lo, up),
         TrAlgorithm::Ekm => ekm::ekm(side, x, lo, up),
         TrAlgorithm::Eiasc => eiasc::eiasc(side, x, lo, up),
+        TrAlgorithm::Exhaustive => exhaustive::exhaustive(side, x, lo, up),
         TrAlgorithm::WuMendel => wu_mendel::wu_mendel(side, x, lo, up),
         TrAlgorithm::NieTan => nie_tan::nie_tan(x, lo, up),
     }
@@ -110,7 +118,7 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
 /// The switch point for the mean `y = num / den` (`den > 0`): the number of
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
-#[inline]
+#[inline(always)]
 pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
     if x.len() <= 16 {
         // Branch-free count: small n (centre of sets) is the common case.
@@ -128,7 +136,7 @@ pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
 /// `(Σ x_i (up_i − lo_i), Σ (up_i − lo_i))` over `i ∈ [from, to)`: what the
 /// sums change by when the points `from..to` swap their lower weight for
 /// their upper one.
-#[inline]
+#[inline(always)]
 pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usize) -> (f64, f64) {
     let mut a = 0.0;
     let mut b = 0.0;
@@ -156,22 +164,4 @@ pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: us
         den += w;
     }
     (num, den)
-}
-
-/// The exact end by enumerating every switch point `k = 0..=n` (O(n²)).
-/// Slow; for tests and for checking the iterative algorithms.
-pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
-    let mut best = f64::NAN;
-    for k in 0..=x.len() {
-        let (num, den) = switched_sums(side, x, lo, up, k);
-        if den > 0.0 {
-            let y = num / den;
-            best = match side {
-                Side::Left if !(best <= y) => y,
-                Side::Right if !(best >= y) => y,
-                _ => best,
-            };
-        }
-    }
-    best
 }

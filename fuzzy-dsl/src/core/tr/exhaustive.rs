@@ -1,0 +1,52 @@
+//! Exact type reduction by enumerating every switch point, in one pass.
+
+use super::Side;
+
+/// One end of the type-reduced interval by evaluating all `n + 1` switch
+/// points (`algorithm = exhaustive`).
+///
+/// The sums for switch point `k + 1` follow from those for `k` by one
+/// update (`+ x_k (up_k − lo_k)`), and candidates are compared by cross
+/// multiplication (`N_k · D_best < N_best · D_k`), so the whole end costs
+/// O(n) multiply-adds, one division and no data-dependent branches: for the
+/// few points of centre-of-sets type reduction it beats KM's iterations,
+/// which branch on the data. Exact: it returns the minimum (left) or maximum
+/// (right) over all switch points, the value KM converges to, up to
+/// rounding. Returns NaN when `Σ up = 0`.
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{exhaustive::exhaustive, Side};
+/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// // y_l = (0.25·0.75 + 0.75·0.125) / 0.875 = 9/28
+/// assert!((exhaustive(Side::Left, &x, &lo, &up) - 9.0 / 28.0).abs() < 1e-15);
+/// ```
+#[inline(always)]
+pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let n = x.len().min(lo.len()).min(up.len());
+    // Switch point 0 (left) / n (right): every point at its lower weight.
+    let (mut num, mut den) = (0.0, 0.0);
+    for i in 0..n {
+        num += x[i] * lo[i];
+        den += lo[i];
+    }
+    let (mut best_n, mut best_d) = (num, den);
+    let mut consider = |i: usize, better: fn(f64, f64) -> bool| {
+        let d = up[i] - lo[i];
+        num += x[i] * d;
+        den += d;
+        // A candidate with no weight is no candidate; the first one with
+        // weight always is.
+        let take = den > 0.0 && (!(best_d > 0.0) || better(num * best_d, best_n * den));
+        if take {
+            best_n = num;
+            best_d = den;
+        }
+    };
+    match side {
+        // Left: the points left of the switch take their upper weight.
+        Side::Left => (0..n).for_each(|i| consider(i, |a, b| a < b)),
+        // Right: the points right of the switch take their upper weight.
+        Side::Right => (0..n).rev().for_each(|i| consider(i, |a, b| a > b)),
+    }
+    best_n / best_d
+}
