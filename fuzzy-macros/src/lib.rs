@@ -1,10 +1,14 @@
 //! # fuzzy-macros: `.fzl` interval type-2 fuzzy controllers compiled to Rust
 //!
-//! ```ignore
-//! fuzzy_macros::controller!(pub FlcRt = "../specs/flc_rt.fzl");
+//! ```
+//! // The path is relative to the invoking file (here fuzzy-macros/src/lib.rs).
+//! fuzzy_macros::controller!(pub FlcRt = "../../specs/flc_rt.fzl");
 //!
+//! let (d_rt, theta_rt) = (1.2, -0.5); // target 1.2 m away, 0.5 rad to the left
 //! let out = FlcRt::infer(d_rt, theta_rt); // FlcRtOutput { v_r, v_l }
-//! let iv = FlcRt::infer_interval(d_rt, theta_rt); // FlcRtInterval { v_r: Interval, v_l: Interval }
+//! assert!(out.v_r > out.v_l); // turn left, toward it
+//! let iv = FlcRt::infer_interval(d_rt, theta_rt); // [y_l, y_r] per output
+//! assert!(iv.v_r.lo <= out.v_r && out.v_r <= iv.v_r.hi);
 //! ```
 //!
 //! `controller!(VIS NAME = "PATH" [, KEY = VALUE]*)` reads, validates and
@@ -29,7 +33,8 @@
 //!
 //! `KEY = VALUE` overrides a setting of the spec: `and = min | product`,
 //! `type_reduction = centre_of_sets | centroid`,
-//! `algorithm = km | ekm | eiasc | wu_mendel | nie_tan`, `resolution = N`
+//! `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`,
+//! `resolution = N`
 //! (e.g. to compile one spec under several reference configurations).
 //!
 //! ## Paths and rebuilds
@@ -68,9 +73,20 @@ use syn::{Ident, LitStr, Token, Visibility};
 /// Compiles a `.fzl` spec into an allocation-free `no_std` controller; see
 /// the [crate documentation](crate).
 ///
-/// ```ignore
-/// fuzzy_macros::controller!(pub FlcRt = "../specs/flc_rt.fzl");
-/// fuzzy_macros::controller!(pub(crate) RefEiasc = "ref.fzl", algorithm = eiasc, resolution = 1001);
+/// ```
+/// // One spec under two configurations (paths relative to fuzzy-macros/src/lib.rs).
+/// fuzzy_macros::controller!(pub FlcRo = "../../specs/flc_ro.fzl");
+/// fuzzy_macros::controller!(
+///     pub(crate) FlcRoCentroid = "../../specs/flc_ro.fzl",
+///     type_reduction = centroid,
+///     algorithm = eiasc,
+///     resolution = 201
+/// );
+/// // An obstacle close ahead-left (θ_RO < 0, clockwise convention): turn right.
+/// let a = FlcRo::infer(0.3, -0.3);
+/// let b = FlcRoCentroid::infer(0.3, -0.3);
+/// assert!(a.v_l > a.v_r && b.v_l > b.v_r);
+/// assert_eq!(FlcRo::INPUTS, ["d_ro", "theta_ro"]);
 /// ```
 #[proc_macro]
 pub fn controller(input: TokenStream) -> TokenStream {

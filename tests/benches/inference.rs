@@ -79,8 +79,9 @@ fn inference(c: &mut Criterion) {
     g.bench_function("batch1024/generated", |b| {
         b.iter(|| FlcRt::infer_batch(black_box(&d), black_box(&th), &mut out))
     });
+    let mut out_exhaustive = vec![integration_tests::FlcRtExhaustiveOutput::default(); n];
     g.bench_function("batch1024_exhaustive/generated", |b| {
-        b.iter(|| FlcRtExhaustive::infer_batch(black_box(&d), black_box(&th), &mut out))
+        b.iter(|| FlcRtExhaustive::infer_batch(black_box(&d), black_box(&th), &mut out_exhaustive))
     });
     g.finish();
 }
