@@ -73,40 +73,14 @@ configs! {
 
 const TOL: f64 = 1e-12;
 
-struct Row {
-    point: String,
-    d: f64,
-    theta: f64,
-    method: String,
-    alg: String,
-    n: usize,
-    t: String,
-    /// v_r, v_l, v_r_yl, v_r_yr, v_l_yl, v_l_yr
-    values: [f64; 6],
-}
+#[path = "data/pyit2fls_csv.rs"]
+mod pyit2fls_csv;
+use pyit2fls_csv::Row;
 
 fn rows() -> Vec<Row> {
-    let path = integration_tests::workspace_root().join("tests/data/pyit2fls_flc_rt_points.csv");
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let num = |s: &str| if s == "nan" { f64::NAN } else { s.parse::<f64>().unwrap() };
-    text.lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|line| {
-            let f: Vec<&str> = line.split(',').collect();
-            assert_eq!(f.len(), 13, "{line}");
-            Row {
-                point: f[0].to_string(),
-                d: num(f[1]),
-                theta: num(f[2]),
-                method: f[3].to_string(),
-                alg: f[4].to_string(),
-                n: f[5].parse().unwrap(),
-                t: f[6].to_string(),
-                values: std::array::from_fn(|i| num(f[7 + i])),
-            }
-        })
-        .collect()
+    pyit2fls_csv::rows(
+        &integration_tests::workspace_root().join("tests/data/pyit2fls_flc_rt_points.csv"),
+    )
 }
 
 fn columns(y: [Interval; 2]) -> [f64; 6] {
@@ -186,7 +160,7 @@ fn every_configuration_matches_the_interpreter_bit_for_bit() {
             "specs/reference/pyit2fls_flc_rt.fzl",
             &[("type_reduction", tr), ("algorithm", a), ("resolution", &n.to_string()), ("and", t)],
         );
-        for row in rows.iter().filter(|r| r.point.len() < 3) {
+        for row in &rows {
             let want = spec.eval_interval(&[row.d, row.theta]).unwrap();
             let got = f([row.d, row.theta]);
             for (g, w) in got.iter().zip(&want) {

@@ -24,55 +24,29 @@ use fuzzy_dsl::model::TypeReduction;
 
 const TOL: f64 = 1e-12;
 
-struct Row {
-    point: u32,
-    d: f64,
-    theta: f64,
-    method: TypeReduction,
-    algorithm: &'static str,
-    n: usize,
-    t_norm: TNorm,
-    /// v_r, v_l, v_r_yl, v_r_yr, v_l_yl, v_l_yr
-    values: [f64; 6],
-}
+#[path = "../../tests/data/pyit2fls_csv.rs"]
+mod pyit2fls_csv;
+use pyit2fls_csv::Row;
 
 fn rows() -> Vec<Row> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../tests/data/pyit2fls_flc_rt_points.csv");
-    let text = std::fs::read_to_string(path).expect("reference CSV");
-    text.lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|line| {
-            let f: Vec<&str> = line.split(',').collect();
-            assert_eq!(f.len(), 13, "{line}");
-            let num = |s: &str| -> f64 { if s == "nan" { f64::NAN } else { s.parse().unwrap() } };
-            Row {
-                point: f[0].parse().unwrap(),
-                d: num(f[1]),
-                theta: num(f[2]),
-                method: match f[3] {
-                    "Centroid" => TypeReduction::Centroid,
-                    "CoSet" => TypeReduction::CentreOfSets,
-                    m => panic!("method {m}"),
-                },
-                algorithm: match f[4] {
-                    "KM" => "KM",
-                    "EKM" => "EKM",
-                    "EIASC" => "EIASC",
-                    "WM" => "WM",
-                    "NT" => "NT",
-                    a => panic!("algorithm {a}"),
-                },
-                n: f[5].parse().unwrap(),
-                t_norm: match f[6] {
-                    "min" => TNorm::Min,
-                    "product" => TNorm::Product,
-                    t => panic!("t-norm {t}"),
-                },
-                values: [num(f[7]), num(f[8]), num(f[9]), num(f[10]), num(f[11]), num(f[12])],
-            }
-        })
-        .collect()
+    pyit2fls_csv::rows(std::path::Path::new(path))
+}
+
+fn method(row: &Row) -> TypeReduction {
+    match row.method.as_str() {
+        "Centroid" => TypeReduction::Centroid,
+        "CoSet" => TypeReduction::CentreOfSets,
+        m => panic!("method {m}"),
+    }
+}
+
+fn t_norm(row: &Row) -> TNorm {
+    match row.t.as_str() {
+        "min" => TNorm::Min,
+        "product" => TNorm::Product,
+        t => panic!("t-norm {t}"),
+    }
 }
 
 fn spec_for(base: &Spec, method: TypeReduction, alg: TrAlgorithm, n: usize, t: TNorm) -> Spec {
@@ -106,9 +80,9 @@ fn check(row: &Row, got: [f64; 6], want: [f64; 6], columns: std::ops::Range<usiz
             "point {} {:?} {} N={} {:?} column {c}: ours {} vs PyIT2FLS {}",
             row.point,
             row.method,
-            row.algorithm,
+            row.alg,
             row.n,
-            row.t_norm,
+            row.t,
             got[c],
             want[c]
         );
@@ -124,14 +98,14 @@ fn km_eiasc_wm_nt_rows_are_reproduced() {
     assert_eq!(rows.len(), 22 * 25);
     let mut checked = 0;
     for row in &rows {
-        let alg = match row.algorithm {
+        let alg = match row.alg.as_str() {
             "KM" => TrAlgorithm::Km,
             "EIASC" => TrAlgorithm::Eiasc,
             "WM" => TrAlgorithm::WuMendel,
             "NT" => TrAlgorithm::NieTan,
             _ => continue,
         };
-        let spec = spec_for(&base, row.method, alg, row.n, row.t_norm);
+        let spec = spec_for(&base, method(row), alg, row.n, t_norm(row));
         let got = ours(&spec, row.d, row.theta);
         match alg {
             // NT: crisp columns only.
@@ -168,8 +142,8 @@ fn exact_ekm_reproduces_the_km_rows() {
     let base = base();
     let rows = rows();
     let mut checked = 0;
-    for row in rows.iter().filter(|r| r.algorithm == "KM") {
-        let spec = spec_for(&base, row.method, TrAlgorithm::Ekm, row.n, row.t_norm);
+    for row in rows.iter().filter(|r| r.alg == "KM") {
+        let spec = spec_for(&base, method(row), TrAlgorithm::Ekm, row.n, t_norm(row));
         checked += check(row, ours(&spec, row.d, row.theta), row.values, 0..6);
     }
     assert!(checked >= 7 * 25 * 6, "only {checked} values compared");
