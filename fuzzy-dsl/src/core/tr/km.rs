@@ -1,7 +1,7 @@
 //! The Karnik–Mendel algorithm (Karnik & Mendel 2001; Mendel, *Uncertain
 //! Rule-Based Fuzzy Systems*, 2nd ed., §7.3).
 
-use super::{Side, delta_sums, switch_count};
+use super::{Side, delta_sums, iterate, switch_count};
 
 /// One end of the type-reduced interval by KM iterations.
 ///
@@ -33,42 +33,19 @@ pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
         return f64::NAN;
     }
     // The start: weights lo + up (the halving cancels in the ratio).
-    let k0 = switch_count(x, slx + sux, sl + su);
-    // The points on the upper side of switch point k: [0, k) on the left
-    // end, [k, n) on the right end.
-    let (mut ux, mut ud) = match side {
-        Side::Left => delta_sums(x, lo, up, 0, k0),
-        Side::Right => delta_sums(x, lo, up, k0, n),
+    let k = switch_count(x, slx + sux, sl + su);
+    // All-lower totals plus the change over the points on the upper side of
+    // switch point k: [0, k) on the left end, [k, n) on the right end.
+    let (ux, ud) = match side {
+        Side::Left => delta_sums(x, lo, up, 0, k),
+        Side::Right => delta_sums(x, lo, up, k, n),
     };
-    let mut k = k0;
-    let (mut num, mut den) = (slx + ux, sl + ud);
+    let (num, den) = (slx + ux, sl + ud);
     if !(den > 0.0) {
         // Right end only: no weight right of the start mean, which is then
         // the largest weighted point and the answer.
         return (slx + sux) / (sl + su);
     }
-    for _ in 0..n + 2 {
-        let k_new = switch_count(x, num, den);
-        if k_new == k {
-            break;
-        }
-        let (from, to) = if k_new > k { (k, k_new) } else { (k_new, k) };
-        let (dx, dd) = delta_sums(x, lo, up, from, to);
-        // Left: moving the switch right puts more points on the upper side.
-        if (k_new > k) == (side == Side::Left) {
-            ux += dx;
-            ud += dd;
-        } else {
-            ux -= dx;
-            ud -= dd;
-        }
-        k = k_new;
-        let (n2, d2) = (slx + ux, sl + ud);
-        if !(d2 > 0.0) {
-            break;
-        }
-        num = n2;
-        den = d2;
-    }
+    let (num, den) = iterate(side, x, lo, up, k, num, den);
     num / den
 }

@@ -148,6 +148,45 @@ pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usi
     (a, b)
 }
 
+/// KM-style iterations from switch point `k`, whose sums are `(num, den)`
+/// (`den > 0`): move the switch to where the mean `num / den` falls, update
+/// the sums over the points that changed side, repeat until the switch stays
+/// (at most `n + 2` rounds). Returns the final `(num, den)`. A configuration
+/// with no weight can only arise on the right end when no point right of the
+/// mean carries weight, and then the mean already is the answer: the last
+/// configuration with weight is kept.
+#[inline(always)]
+pub(crate) fn iterate(
+    side: Side,
+    x: &[f64],
+    lo: &[f64],
+    up: &[f64],
+    mut k: usize,
+    mut num: f64,
+    mut den: f64,
+) -> (f64, f64) {
+    for _ in 0..x.len() + 2 {
+        let k_new = switch_count(x, num, den);
+        if k_new == k {
+            break;
+        }
+        let (from, to) = if k_new > k { (k, k_new) } else { (k_new, k) };
+        let (dx, dd) = delta_sums(x, lo, up, from, to);
+        // Left: moving the switch right puts more points on their upper
+        // weight; right: fewer.
+        let (n2, d2) = if (k_new > k) == (side == Side::Left) {
+            (num + dx, den + dd)
+        } else {
+            (num - dx, den - dd)
+        };
+        if !(d2 > 0.0) {
+            break;
+        }
+        (k, num, den) = (k_new, n2, d2);
+    }
+    (num, den)
+}
+
 /// The weighted mean for switch point `k`: on [`Side::Left`] the first `k`
 /// points take `up` and the rest `lo`; on [`Side::Right`] the reverse.
 /// Returns `(Σ x w, Σ w)`, summed left to right.
