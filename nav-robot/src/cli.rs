@@ -1,4 +1,5 @@
-//! The command line: `nav-robot run [SCENARIO.toml ...]`.
+//! The command line: `nav-robot run [SCENARIO.toml ...]` and
+//! `nav-robot sweep [SCENARIO.toml ...] --seeds 1..50`.
 
 use crate::controllers::Controllers;
 use crate::metrics::{Metrics, table};
@@ -22,6 +23,31 @@ pub struct Cli {
 pub enum Command {
     /// Run scenarios and print their metrics (default: the paper's three).
     Run(RunArgs),
+    /// Run every (scenario, seed) pair in parallel and print per-scenario
+    /// success / collision / timeout rates.
+    Sweep(SweepArgs),
+}
+
+/// Options of `sweep`.
+#[derive(Debug, clap::Args)]
+pub struct SweepArgs {
+    /// Scenario files (default: specs/scenarios/paper-1, paper-2, paper-2b).
+    pub scenarios: Vec<PathBuf>,
+    /// Seeds: `A..B` (inclusive), `A..=B`, `N`, or a comma-separated mix.
+    #[arg(long, default_value = "1..50")]
+    pub seeds: String,
+    /// Multiply the sonar noise (σ, proportional σ, dropout rate) by X.
+    #[arg(long, value_name = "X", default_value_t = 1.0)]
+    pub noise_scale: f64,
+    /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time.
+    #[arg(long, value_name = "DIR")]
+    pub specs: Option<PathBuf>,
+    /// Print the summaries as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Disable the wall-following escape (the paper's bare Fig. 4 switching).
+    #[arg(long)]
+    pub no_escape: bool,
 }
 
 /// Options of `run`.
@@ -59,7 +85,75 @@ fn controllers(specs: Option<&Path>) -> Result<Controllers, String> {
 /// scenario did not reach its target, 2 a scenario or spec failed to load
 /// or an output could not be written).
 pub fn main_with(cli: Cli) -> i32 {
-    let Command::Run(args) = cli.command;
+    match cli.command {
+        Command::Run(args) => run(args),
+        Command::Sweep(args) => sweep(args),
+    }
+}
+
+fn load_all(paths: &[PathBuf], code: &mut i32) -> Vec<Scenario> {
+    let paths = if paths.is_empty() { paper_scenarios() } else { paths.to_vec() };
+    let mut out = Vec::new();
+    for p in &paths {
+        match Scenario::from_file(p) {
+            Ok(s) => out.push(s),
+            Err(e) => {
+                eprintln!("error: {e}");
+                *code = 2;
+            }
+        }
+    }
+    out
+}
+
+/// `sweep`: exit 0 when every run reached its target, 1 when some did not,
+/// 2 on a load error or a bad option.
+fn sweep(args: SweepArgs) -> i32 {
+    let seeds = match crate::sweep::parse_seeds(&args.seeds) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: --seeds: {e}");
+            return 2;
+        }
+    };
+    if !(args.noise_scale.is_finite() && args.noise_scale >= 0.0) {
+        eprintln!("error: --noise-scale must be ≥ 0");
+        return 2;
+    }
+    let mut code = 0;
+    let mut scenarios = load_all(&args.scenarios, &mut code);
+    if code != 0 {
+        return code;
+    }
+    for s in &mut scenarios {
+        crate::sweep::scale_noise(s, args.noise_scale);
+        if args.no_escape {
+            s.navigator.escape = false;
+        }
+    }
+    let results = match crate::sweep::run_all(&scenarios, &seeds, args.specs.as_deref()) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
+    let rows = crate::sweep::summarise(&results);
+    if args.json {
+        match serde_json::to_string_pretty(&rows) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return 2;
+            }
+        }
+    } else {
+        print!("{}", crate::sweep::summary_table(&rows));
+    }
+    if results.iter().all(|(_, m)| m.reached) { 0 } else { 1 }
+}
+
+fn run(args: RunArgs) -> i32 {
     let paths = if args.scenarios.is_empty() { paper_scenarios() } else { args.scenarios.clone() };
     let mut code = 0;
     let mut scenarios = Vec::new();

@@ -25,4 +25,5 @@ pub mod robot;
 pub mod scenario;
 pub mod sim;
 pub mod sonar;
+pub mod sweep;
 pub mod world;

@@ -63,6 +63,19 @@ pub struct NavigatorConfig {
     pub leave_margin: f64,
     /// Distance to the M-line that counts as "on it", metres.
     pub mline_tolerance: f64,
+    /// To leave wall following, the sonars toward the target must read
+    /// more than `min(D_RT, leave_clear)`, metres; a target nearer than
+    /// this in plain view is left for off the M-line too.
+    pub leave_clear: f64,
+    /// Speed governor: the forward speed is scaled down linearly as the
+    /// nearest of the six front sonars (±10, ±30, ±50°) falls from
+    /// `slow_distance` to `stop_distance`, metres; the turn rate is kept.
+    pub slow_distance: f64,
+    /// See `slow_distance`: at or below it the robot only turns on the spot.
+    pub stop_distance: f64,
+    /// Wall following that lasts longer than this (seconds) gives up and
+    /// returns to Goal mode with a fresh progress record.
+    pub follow_timeout: f64,
 }
 
 impl Default for NavigatorConfig {
@@ -79,6 +92,10 @@ impl Default for NavigatorConfig {
             follow_lost: 1.3,
             leave_margin: 0.3,
             mline_tolerance: 0.12,
+            leave_clear: 2.5,
+            slow_distance: 0.45,
+            stop_distance: 0.2,
+            follow_timeout: 45.0,
         }
     }
 }
@@ -174,6 +191,30 @@ pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
     })
 }
 
+/// The speed governor: keeps the controllers' turn rate `v_r − v_l` and
+/// scales the forward speed `(v_r + v_l)/2` by
+/// `clamp((f − stop)/(slow − stop), 0, 1)`, `f` the nearest of the six
+/// front sonars. FLC-RO's row S never stops (its slowest cell, Z/M, still
+/// moves the centre at 0.1 m/s; Z/F at 0.18 m/s): within ~0.3 m of a wall
+/// ahead, turning while creeping forward swept the body's front corners
+/// (0.334 m from the axle) into it.
+///
+/// ```
+/// use nav_robot::navigator::{NavigatorConfig, govern};
+/// use nav_robot::sonar::derive;
+/// let c = NavigatorConfig::default();
+/// let s = derive([5.0, 5.0, 5.0, 0.15, 5.0, 5.0, 5.0, 5.0], 5.0);
+/// let (r, l) = govern(&c, &s, 0.0, 0.35);
+/// assert!((r + l).abs() < 1e-12 && l > r); // turns on the spot, same rate
+/// ```
+pub fn govern(c: &NavigatorConfig, scan: &Scan, v_r: f64, v_l: f64) -> (f64, f64) {
+    let f = scan.ranges[1..N_SONARS - 1].iter().copied().fold(f64::INFINITY, f64::min);
+    let span = (c.slow_distance - c.stop_distance).max(1e-9);
+    let k = ((f - c.stop_distance) / span).clamp(0.0, 1.0);
+    let (v, w) = (0.5 * (v_r + v_l), 0.5 * (v_r - v_l));
+    (k * v + w, k * v - w)
+}
+
 /// The switching navigator.
 #[derive(Debug)]
 pub struct Navigator {
@@ -189,6 +230,8 @@ pub struct Navigator {
     d_hit: f64,
     /// Follow mode: side of the M-line at the previous step.
     prev_side: f64,
+    /// Follow mode: when it began.
+    t_follow: f64,
     /// Switches between FLC-RT and FLC-RO so far.
     switches: u32,
     last_active: Option<Active>,
@@ -207,6 +250,7 @@ impl Navigator {
             hit: [0.0, 0.0],
             d_hit: 0.0,
             prev_side: 0.0,
+            t_follow: 0.0,
             switches: 0,
             last_active: None,
         }
@@ -252,20 +296,23 @@ impl Navigator {
             self.avoided_since_best = false;
         }
         let ahead = scan.d_ro < d_rt && scan.theta_ro.abs() < c.front_sector_deg.to_radians();
-        let obstacle_near = ahead
+        let obstacle_near = (ahead
             && ((scan.d_ro < c.switch_on && !target_clear(scan, theta_rt, d_rt, c.switch_on))
-                || scan.d_ro < c.follow_guard);
+                || scan.d_ro < c.follow_guard));
         let avoid_done = scan.d_ro > c.switch_off
             || scan.d_ro >= d_rt
             || target_clear(scan, theta_rt, d_rt, c.switch_off);
         let stuck = c.escape && self.avoided_since_best && t - self.t_best > c.stuck_time;
-        let leave = self.mode == Mode::Follow && self.may_leave(pose, target, d_rt, theta_rt, scan);
+        let leave = self.mode == Mode::Follow
+            && (self.may_leave(pose, target, d_rt, theta_rt, scan)
+                || t - self.t_follow > c.follow_timeout);
         let current = self.mode;
         self.mode = match current {
             Mode::Goal | Mode::Avoid if stuck => {
                 self.hit = [pose.x, pose.y];
                 self.d_hit = d_rt;
                 self.prev_side = 0.0;
+                self.t_follow = t;
                 Mode::Follow
             }
             Mode::Goal if obstacle_near => Mode::Avoid,
@@ -279,6 +326,12 @@ impl Navigator {
             m => m,
         };
         let (v_r, v_l, active) = match self.mode {
+            Mode::Goal if self.turns_into(scan, d_rt, theta_rt) => {
+                // FLC-RT would turn into a near obstacle: FLC-RO for this step.
+                self.avoided_since_best = true;
+                let (r, l) = self.controllers.ro.wheel_speeds(scan.d_ro, scan.theta_ro);
+                (r, l, Active::RO)
+            }
             Mode::Goal => {
                 let (r, l) = self.controllers.rt.wheel_speeds(d_rt, theta_rt);
                 (r, l, Active::RT)
@@ -290,11 +343,27 @@ impl Navigator {
             }
             Mode::Follow => self.follow(scan),
         };
+        let (v_r, v_l) = govern(&c, scan, v_r, v_l);
         if self.last_active.is_some_and(|prev| prev != active) {
             self.switches += 1;
         }
         self.last_active = Some(active);
         Command { v_r, v_l, active, mode: self.mode }
+    }
+
+    /// Would FLC-RT, at `(d_rt, θ_rt)`, turn the robot toward an obstacle
+    /// nearer than `follow_guard` on that side (whatever its bearing)? The
+    /// front sector test lets a wall alongside pass; this catches FLC-RT
+    /// turning into it (Table 1's PB column turns left for a target behind
+    /// on the right, even with a wall on the left).
+    fn turns_into(&self, scan: &Scan, d_rt: f64, theta_rt: f64) -> bool {
+        if scan.d_ro >= 0.3 || scan.d_ro >= d_rt {
+            return false;
+        }
+        let (r, l) = self.controllers.rt.wheel_speeds(d_rt, theta_rt);
+        // Left turn (v_r > v_l) toward an obstacle on the left (θ_RO < 0),
+        // or right turn toward one on the right.
+        (r - l) * scan.theta_ro < 0.0 && (r - l).abs() > 0.02
     }
 
     /// Wall following with the obstacle on the right, through FLC-RT toward
@@ -340,10 +409,12 @@ impl Navigator {
         if d_rt > self.d_hit - c.leave_margin {
             return false;
         }
-        if side.abs() > c.mline_tolerance && !crossed {
-            return false;
-        }
-        // The sonars toward the target must be clear.
-        target_clear(scan, theta_rt, d_rt, 1.0)
+        // The sonars toward the target must be clear all the way to it (up
+        // to `leave_clear`), not just nearby: a leave point in the mouth of
+        // the U with the back wall ahead drove the robot back into the trap.
+        let clear = target_clear(scan, theta_rt, d_rt, c.leave_clear);
+        // Off the M-line, leave only when the target itself is in plain view.
+        let on_line = side.abs() <= c.mline_tolerance || crossed;
+        clear && (on_line || d_rt <= c.leave_clear)
     }
 }

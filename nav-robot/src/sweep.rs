@@ -1,0 +1,232 @@
+//! Seed sweeps: every (scenario, seed) pair run in parallel with rayon, then
+//! summarised per scenario (success / collision / timeout rates, mean time
+//! and path length of the successful runs, smallest clearance). The result
+//! does not depend on thread scheduling: rayon's indexed `collect` keeps the
+//! input order, and the summaries are folded sequentially in that order.
+
+use crate::controllers::{ControllerError, Controllers};
+use crate::metrics::Metrics;
+use crate::scenario::Scenario;
+use crate::sim::Sim;
+use rayon::prelude::*;
+use serde::Serialize;
+use std::path::Path;
+
+/// Parses a seed list: `A..B` or `A..=B` (both inclusive: `1..50` is fifty
+/// seeds), a single `N`, or a comma-separated mix of those.
+///
+/// ```
+/// use nav_robot::sweep::parse_seeds;
+/// assert_eq!(parse_seeds("1..3").unwrap(), vec![1, 2, 3]);
+/// assert_eq!(parse_seeds("7,9..=10").unwrap(), vec![7, 9, 10]);
+/// assert!(parse_seeds("5..2").is_err());
+/// ```
+pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
+    let num = |t: &str| t.trim().parse::<u64>().map_err(|e| format!("bad seed `{t}`: {e}"));
+    let mut out = Vec::new();
+    for part in s.split(',').filter(|p| !p.trim().is_empty()) {
+        if let Some((a, b)) = part.split_once("..") {
+            let (a, b) = (num(a)?, num(b.strip_prefix('=').unwrap_or(b))?);
+            if b < a {
+                return Err(format!("empty seed range `{part}`"));
+            }
+            out.extend(a..=b);
+        } else {
+            out.push(num(part)?);
+        }
+    }
+    if out.is_empty() {
+        return Err("no seeds".to_string());
+    }
+    Ok(out)
+}
+
+/// Multiplies a scenario's sonar noise (constant and proportional σ, and
+/// the dropout probability, capped at 1) by `k`.
+pub fn scale_noise(sc: &mut Scenario, k: f64) {
+    sc.sonar.noise_sigma *= k;
+    sc.sonar.noise_prop *= k;
+    sc.sonar.dropout = (sc.sonar.dropout * k).min(1.0);
+}
+
+/// How one run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Outcome {
+    /// Reached the target.
+    Success,
+    /// Touched an obstacle.
+    Collision,
+    /// Neither within the time limit.
+    Timeout,
+}
+
+impl Outcome {
+    /// The outcome of an episode's metrics.
+    pub fn of(m: &Metrics) -> Outcome {
+        if m.reached {
+            Outcome::Success
+        } else if m.collision {
+            Outcome::Collision
+        } else {
+            Outcome::Timeout
+        }
+    }
+}
+
+/// Per-scenario summary of a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Number of runs (seeds).
+    pub runs: usize,
+    /// Fraction that reached the target.
+    pub success_rate: f64,
+    /// Fraction that collided.
+    pub collision_rate: f64,
+    /// Fraction that ran out of time.
+    pub timeout_rate: f64,
+    /// Mean time of the successful runs, seconds (0 if none).
+    pub mean_time_s: f64,
+    /// Mean path length of the successful runs, metres (0 if none).
+    pub mean_path_m: f64,
+    /// Smallest clearance over all runs, metres.
+    pub min_clearance_m: f64,
+    /// Mean over runs of each run's smallest clearance, metres.
+    pub mean_min_clearance_m: f64,
+    /// Seeds that collided, ascending.
+    pub collision_seeds: Vec<u64>,
+    /// Seeds that timed out, ascending.
+    pub timeout_seeds: Vec<u64>,
+}
+
+/// Runs every (scenario, seed) pair in parallel and returns the metrics in
+/// input order: scenario-major, seeds in the given order. `specs`: load
+/// the controllers from that directory (interpreted) instead of the
+/// generated ones.
+pub fn run_all(
+    scenarios: &[Scenario],
+    seeds: &[u64],
+    specs: Option<&Path>,
+) -> Result<Vec<(u64, Metrics)>, ControllerError> {
+    let make = || match specs {
+        Some(d) => Controllers::from_specs_dir(d),
+        None => Controllers::default_pair(),
+    };
+    make()?; // fail once, up front, on a bad spec
+    let jobs: Vec<(&Scenario, u64)> =
+        scenarios.iter().flat_map(|sc| seeds.iter().map(move |&s| (sc, s))).collect();
+    jobs.into_par_iter()
+        .map(|(sc, seed)| {
+            let mut sc = sc.clone();
+            sc.seed = seed;
+            Ok((seed, Sim::new(sc, make()?).run().metrics))
+        })
+        .collect()
+}
+
+/// Summarises `run_all`'s output per scenario, in order of first appearance.
+pub fn summarise(results: &[(u64, Metrics)]) -> Vec<Summary> {
+    let mut names: Vec<&str> = Vec::new();
+    for (_, m) in results {
+        if !names.contains(&m.scenario.as_str()) {
+            names.push(&m.scenario);
+        }
+    }
+    names
+        .into_iter()
+        .map(|name| {
+            let runs: Vec<&(u64, Metrics)> =
+                results.iter().filter(|(_, m)| m.scenario == name).collect();
+            let n = runs.len().max(1) as f64;
+            let seeds_of = |o: Outcome| -> Vec<u64> {
+                let mut v: Vec<u64> =
+                    runs.iter().filter(|(_, m)| Outcome::of(m) == o).map(|(s, _)| *s).collect();
+                v.sort_unstable();
+                v
+            };
+            let ok: Vec<&Metrics> = runs.iter().map(|(_, m)| m).filter(|m| m.reached).collect();
+            let mean = |f: fn(&Metrics) -> f64| {
+                if ok.is_empty() {
+                    0.0
+                } else {
+                    ok.iter().map(|m| f(m)).sum::<f64>() / ok.len() as f64
+                }
+            };
+            let collision_seeds = seeds_of(Outcome::Collision);
+            let timeout_seeds = seeds_of(Outcome::Timeout);
+            Summary {
+                scenario: name.to_string(),
+                runs: runs.len(),
+                success_rate: ok.len() as f64 / n,
+                collision_rate: collision_seeds.len() as f64 / n,
+                timeout_rate: timeout_seeds.len() as f64 / n,
+                mean_time_s: mean(|m| m.time_s),
+                mean_path_m: mean(|m| m.path_length_m),
+                min_clearance_m: runs
+                    .iter()
+                    .map(|(_, m)| m.min_clearance_m)
+                    .fold(f64::INFINITY, f64::min),
+                mean_min_clearance_m: runs.iter().map(|(_, m)| m.min_clearance_m).sum::<f64>() / n,
+                collision_seeds,
+                timeout_seeds,
+            }
+        })
+        .collect()
+}
+
+fn seed_list(v: &[u64]) -> String {
+    if v.is_empty() {
+        "-".to_string()
+    } else {
+        v.iter().map(u64::to_string).collect::<Vec<_>>().join(",")
+    }
+}
+
+/// A plain-text table of summaries, one row per scenario.
+pub fn summary_table(rows: &[Summary]) -> String {
+    let mut s = format!(
+        "{:<12} {:>5} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}  failures (c: collision, t: timeout)\n",
+        "scenario",
+        "runs",
+        "success",
+        "collision",
+        "timeout",
+        "time_s",
+        "path_m",
+        "min_clr",
+        "mean_clr"
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "{:<12} {:>5} {:>8.3} {:>9.3} {:>8.3} {:>8.1} {:>8.2} {:>9.3} {:>9.3}  c: {}  t: {}\n",
+            r.scenario,
+            r.runs,
+            r.success_rate,
+            r.collision_rate,
+            r.timeout_rate,
+            r.mean_time_s,
+            r.mean_path_m,
+            r.min_clearance_m,
+            r.mean_min_clearance_m,
+            seed_list(&r.collision_seeds),
+            seed_list(&r.timeout_seeds),
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seeds_parse() {
+        assert_eq!(parse_seeds("3").unwrap(), vec![3]);
+        assert_eq!(parse_seeds("1..50").unwrap().len(), 50);
+        assert!(parse_seeds("x").is_err());
+        assert!(parse_seeds("").is_err());
+    }
+}
