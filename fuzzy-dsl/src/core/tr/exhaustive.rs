@@ -35,12 +35,11 @@ pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
         num += x[i] * d;
         den += d;
         // A candidate with no weight is no candidate; the first one with
-        // weight always is.
-        let take = den > 0.0 && (!(best_d > 0.0) || better(num * best_d, best_n * den));
-        if take {
-            best_n = num;
-            best_d = den;
-        }
+        // weight always is. `&` and `|`, not `&&` and `||`: no branches, so
+        // the selects below compile to conditional moves.
+        let take = (den > 0.0) & (!(best_d > 0.0) | better(num * best_d, best_n * den));
+        best_n = if take { num } else { best_n };
+        best_d = if take { den } else { best_d };
     };
     match side {
         // Left: the points left of the switch take their upper weight.
