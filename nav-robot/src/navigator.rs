@@ -95,7 +95,7 @@ impl Default for NavigatorConfig {
             leave_clear: 2.5,
             slow_distance: 0.45,
             stop_distance: 0.2,
-            follow_timeout: 45.0,
+            follow_timeout: 50.0,
         }
     }
 }
@@ -190,6 +190,11 @@ pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
             || scan.ranges[i] > need
     })
 }
+
+/// D_RO below which FLC-RT may not turn toward the nearest obstacle's side
+/// (see `Navigator::turns_into`), metres. 0.45 (`follow_guard`) made
+/// paper-1 slower to escape; 0.3 is enough for the grazing cases.
+const TURN_INTO_GUARD: f64 = 0.3;
 
 /// The speed governor: keeps the controllers' turn rate `v_r − v_l` and
 /// scales the forward speed `(v_r + v_l)/2` by
@@ -296,9 +301,9 @@ impl Navigator {
             self.avoided_since_best = false;
         }
         let ahead = scan.d_ro < d_rt && scan.theta_ro.abs() < c.front_sector_deg.to_radians();
-        let obstacle_near = (ahead
+        let obstacle_near = ahead
             && ((scan.d_ro < c.switch_on && !target_clear(scan, theta_rt, d_rt, c.switch_on))
-                || scan.d_ro < c.follow_guard));
+                || scan.d_ro < c.follow_guard);
         let avoid_done = scan.d_ro > c.switch_off
             || scan.d_ro >= d_rt
             || target_clear(scan, theta_rt, d_rt, c.switch_off);
@@ -352,12 +357,12 @@ impl Navigator {
     }
 
     /// Would FLC-RT, at `(d_rt, θ_rt)`, turn the robot toward an obstacle
-    /// nearer than `follow_guard` on that side (whatever its bearing)? The
+    /// nearer than `TURN_INTO_GUARD` on that side (whatever its bearing)? The
     /// front sector test lets a wall alongside pass; this catches FLC-RT
     /// turning into it (Table 1's PB column turns left for a target behind
     /// on the right, even with a wall on the left).
     fn turns_into(&self, scan: &Scan, d_rt: f64, theta_rt: f64) -> bool {
-        if scan.d_ro >= 0.3 || scan.d_ro >= d_rt {
+        if scan.d_ro >= TURN_INTO_GUARD || scan.d_ro >= d_rt {
             return false;
         }
         let (r, l) = self.controllers.rt.wheel_speeds(d_rt, theta_rt);
