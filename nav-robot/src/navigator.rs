@@ -196,6 +196,38 @@ pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
 /// paper-1 slower to escape; 0.3 is enough for the grazing cases.
 const TURN_INTO_GUARD: f64 = 0.3;
 
+/// Index of the right side sonar (−90°).
+const SIDE_RIGHT: usize = N_SONARS - 1;
+
+/// Heading error (counter-clockwise, radians; positive = turned away to the
+/// left) relative to a straight wall on the right, from the −90° reading
+/// `r90` and the −50° reading `r50`. For a flat wall within ±15° of
+/// parallel the −90° cone reads the perpendicular distance `d`, and the
+/// −50° cone's edge ray nearest to the normal (at −65°) meets it at
+/// `25° + α` incidence: `r50 ≈ (d + 0.017)/cos(25° + α)` (0.017 m: the
+/// mounts' lateral offset). Beyond α = 15° the −65° ray passes the 40°
+/// incidence cutoff and the −50° sonar loses the wall: the error is then
+/// only known to exceed 15°, and it is capped at `ALPHA_MAX_DEG` = 30°
+/// (the same happens next to a small obstacle, which the −50° sonar misses
+/// at any heading; an uncapped estimate, up to 57°, steered hard into the
+/// moving triangle of paper-2b: one collision in seeds 1–50; 25°: six
+/// paper-1 timeouts, 35°: one). Lower clamp −25°: the −50° cone then holds
+/// the normal and the ratio saturates.
+///
+/// ```
+/// use nav_robot::navigator::wall_heading_error;
+/// let d = 0.7;
+/// let r50 = (d + 0.017) / 25f64.to_radians().cos();
+/// assert!(wall_heading_error(d, r50).abs() < 1e-9);
+/// assert!(wall_heading_error(d, 5.0) > 0.5); // turned away: the −50° sees nothing (capped)
+/// ```
+pub fn wall_heading_error(r90: f64, r50: f64) -> f64 {
+    let ratio = ((r90 + 0.017) / r50.max(1e-9)).clamp(0.0, 1.0);
+    (ratio.acos() - 25f64.to_radians()).clamp(-25f64.to_radians(), ALPHA_MAX_DEG.to_radians())
+}
+/// Cap of [`wall_heading_error`], degrees (see there).
+const ALPHA_MAX_DEG: f64 = 30.0;
+
 /// The speed governor: keeps the controllers' turn rate `v_r − v_l` and
 /// scales the forward speed `(v_r + v_l)/2` by
 /// `clamp((f − stop)/(slow − stop), 0, 1)`, `f` the nearest of the six
@@ -382,6 +414,17 @@ impl Navigator {
         // Desired heading change, counter-clockwise, relative to the heading.
         let turn = if scan.d_ro > c.follow_lost {
             -0.6 // wall lost (outer corner): curve right, toward where it was
+        } else if scan.nearest == Some(SIDE_RIGHT) {
+            // The wall is abeam on the right. The side sonar's axis says
+            // nothing about the wall's angle (its cone reads the
+            // perpendicular distance for any heading within ±15° of
+            // parallel), so the tangent from θ_RO would be "straight on"
+            // whatever the heading: distance-only steering, undamped, that
+            // drove away from the wall after a corner and lost it. The
+            // heading error comes from the −50° sonar instead.
+            let alpha = wall_heading_error(scan.ranges[SIDE_RIGHT], scan.ranges[SIDE_RIGHT - 1]);
+            let corr = (1.2 * (scan.d_ro - c.follow_distance)).clamp(-0.7, 0.7);
+            -alpha - corr
         } else {
             // Bearing of the wall (ccw, relative); the tangent with the wall
             // on the right is bearing + 90°; steer toward the wall when too

@@ -26,7 +26,7 @@ fn seeds_1_to_20_succeed_without_collisions() {
         .collect();
     assert!(crashed.is_empty(), "collisions: {crashed:?}");
     assert!(
-        ok >= 54,
+        ok >= 60,
         "only {ok} of 60 reached the target\n{}",
         summary_table(&summarise(&results))
     );
