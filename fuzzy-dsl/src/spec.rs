@@ -66,6 +66,9 @@ pub struct Spec {
     model: Model,
     plan: Plan,
     warnings: Diagnostics,
+    /// Per input, per term: the MF slopes' reciprocals (computed once here,
+    /// folded as constants in generated code; the same bits either way).
+    slopes: Vec<Vec<[[f64; 2]; 2]>>,
     /// Per rule: its antecedents as indices into the flat membership table
     /// (all terms of input 0, then input 1, …).
     antecedents: Vec<Vec<usize>>,
@@ -123,7 +126,9 @@ impl Spec {
                 concluding.collect()
             })
             .collect();
-        Spec { model, plan, warnings, antecedents, conclusions }
+        let slopes =
+            model.inputs.iter().map(|v| v.terms.iter().map(|t| t.set.slopes()).collect()).collect();
+        Spec { model, plan, warnings, slopes, antecedents, conclusions }
     }
 
     /// The same controller with other inference settings (t-norm, type
@@ -195,9 +200,11 @@ impl Spec {
             scratch;
         // 1. Memberships of every input term (NaN: [0, 0]).
         mu.clear();
-        for (v, &x) in m.inputs.iter().zip(inputs) {
+        for ((v, slopes), &x) in m.inputs.iter().zip(&self.slopes).zip(inputs) {
             match v.universe.clamp(x) {
-                Some(x) => mu.extend(v.terms.iter().map(|t| t.set.eval(x))),
+                Some(x) => {
+                    mu.extend(v.terms.iter().zip(slopes).map(|(t, s)| t.set.eval_with_slopes(x, s)))
+                }
                 None => mu.extend(v.terms.iter().map(|_| Interval::ZERO)),
             }
         }

@@ -89,22 +89,25 @@ fn gauss(x: f64, mean: f64, sigma: f64) -> f64 {
 }
 
 /// The unit trapezoid: the smaller of the rising and the falling edge,
-/// clamped to [0, 1]. Written without branches on `x`, and with each slope
-/// as a multiplication by `1 / width`: where the parameters are constants
-/// (generated code) the reciprocal is folded at compile time, so evaluation
-/// costs no division. A zero-width edge (`a == b` or `c == d`) is a
-/// shoulder: full membership up to and including the edge point.
+/// clamped to [0, 1], without branches on `x`. Each slope is a
+/// multiplication by its reciprocal `inv_rise = 1 / (b − a)`,
+/// `inv_fall = 1 / (d − c)` (see [`Mf::slopes`]): generated code folds them
+/// at compile time and the interpreter computes them once at load time, so
+/// evaluation costs no division and both get the same bits. A zero-width
+/// edge (`a == b` or `c == d`) is a shoulder: full membership up to and
+/// including the edge point (its infinite reciprocal is never used).
 #[inline(always)]
-fn trap(x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
+#[allow(clippy::too_many_arguments)]
+fn trap(x: f64, a: f64, b: f64, c: f64, d: f64, inv_rise: f64, inv_fall: f64) -> f64 {
     let rise = if b > a {
-        (x - a) * (1.0 / (b - a))
+        (x - a) * inv_rise
     } else if x >= a {
         1.0
     } else {
         0.0
     };
     let fall = if d > c {
-        (d - x) * (1.0 / (d - c))
+        (d - x) * inv_fall
     } else if x <= d {
         1.0
     } else {
@@ -124,12 +127,39 @@ impl Mf {
     /// The membership degree of `x` (0 for NaN).
     #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
+        self.eval_with_slopes(x, self.slopes())
+    }
+
+    /// The reciprocals of the rising and falling edges' widths of a
+    /// triangle or trapezoid (`[1/(b − a), 1/(c − b)]` or
+    /// `[1/(b − a), 1/(d − c)]`; infinite for a shoulder, unused), `[0, 0]`
+    /// for the other shapes. Input-independent: computed ahead of time.
+    #[inline(always)]
+    pub fn slopes(&self) -> [f64; 2] {
+        match *self {
+            Mf::Tri { a, b, c, .. } => [1.0 / (b - a), 1.0 / (c - b)],
+            Mf::Trap { a, b, c, d, .. } => [1.0 / (b - a), 1.0 / (d - c)],
+            _ => [0.0, 0.0],
+        }
+    }
+
+    /// [`Mf::eval`] with [`Mf::slopes`] precomputed (the interpreter keeps
+    /// them with each term; generated code has them folded as constants).
+    ///
+    /// ```
+    /// use fuzzy_dsl::core::Mf;
+    /// let m = Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 1.0 };
+    /// let s = m.slopes();
+    /// assert_eq!(m.eval_with_slopes(0.3, s).to_bits(), m.eval(0.3).to_bits());
+    /// ```
+    #[inline(always)]
+    pub fn eval_with_slopes(&self, x: f64, [inv_rise, inv_fall]: [f64; 2]) -> f64 {
         if x.is_nan() {
             return 0.0;
         }
         match *self {
-            Mf::Tri { a, b, c, h } => h * trap(x, a, b, b, c),
-            Mf::Trap { a, b, c, d, h } => h * trap(x, a, b, c, d),
+            Mf::Tri { a, b, c, h } => h * trap(x, a, b, b, c, inv_rise, inv_fall),
+            Mf::Trap { a, b, c, d, h } => h * trap(x, a, b, c, d, inv_rise, inv_fall),
             Mf::Gauss { mean, sigma, h } => h * gauss(x, mean, sigma),
             Mf::GaussPlateau { m1, m2, sigma, h } => {
                 if x < m1 {
@@ -216,6 +246,21 @@ impl It2Set {
     #[inline(always)]
     pub fn eval(&self, x: f64) -> Interval {
         Interval { lo: self.lower.eval(x), hi: self.upper.eval(x) }
+    }
+
+    /// [`It2Set::eval`] with the slopes of the upper and lower MF
+    /// precomputed ([`It2Set::slopes`]).
+    #[inline(always)]
+    pub fn eval_with_slopes(&self, x: f64, slopes: &[[f64; 2]; 2]) -> Interval {
+        Interval {
+            lo: self.lower.eval_with_slopes(x, slopes[1]),
+            hi: self.upper.eval_with_slopes(x, slopes[0]),
+        }
+    }
+
+    /// `[upper.slopes(), lower.slopes()]`.
+    pub fn slopes(&self) -> [[f64; 2]; 2] {
+        [self.upper.slopes(), self.lower.slopes()]
     }
 
     /// Whether the set is type-1 (lower = upper).
