@@ -8,7 +8,7 @@
 //! - centroid: the output samples `linspace(lo, hi, N)` and every term's
 //!   LMF/UMF on them.
 
-use crate::core::{Interval, TNorm, TrAlgorithm, Universe, reduce_interval};
+use crate::core::{Interval, TNorm, TrAlgorithm, Universe};
 use crate::model::{Model, TypeReduction};
 
 /// The precomputed data of one output variable.
@@ -83,7 +83,7 @@ impl Plan {
                 for term in &out.terms {
                     let lo: Vec<f64> = samples.iter().map(|&y| term.set.lower.eval(y)).collect();
                     let up: Vec<f64> = samples.iter().map(|&y| term.set.upper.eval(y)).collect();
-                    let c = reduce_interval(s.algorithm, &samples, &lo, &up, &samples, &lo, &up);
+                    let c = crate::core::tr::reduce_both(s.algorithm, &samples, &lo, &up);
                     // A term whose sampled UMF is 0 everywhere cannot occur
                     // in a validated spec; fall back to the universe midpoint.
                     centroids.push(crate::core::finish(c, u.midpoint()));

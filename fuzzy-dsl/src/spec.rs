@@ -246,7 +246,7 @@ impl Spec {
                     up_l.clear();
                     up_l.resize(n, 0.0);
                     aggregate(self.plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
-                    reduce_interval(alg, &op.samples, lo_l, up_l, &op.samples, lo_l, up_l)
+                    crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
                 }
             };
             // 5. Default when nothing fired.

@@ -222,7 +222,7 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
                 let mut lo = [0.0f64; #n];
                 let mut up = [0.0f64; #n];
                 fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &mut lo, &mut up);
-                fz::finish(fz::reduce_interval(#alg, &__Y, &lo, &up, &__Y, &lo, &up), #default)
+                fz::finish(fz::tr::reduce_both(#alg, &__Y, &lo, &up), #default)
             }
         }
     };

@@ -2,7 +2,7 @@
 //! "Comparison and practical implementation of type-reduction algorithms for
 //! type-2 fuzzy sets and systems", FUZZ-IEEE 2011).
 
-use super::Side;
+use super::{Side, Sums};
 
 /// One end of the type-reduced interval by EIASC.
 ///
@@ -13,13 +13,14 @@ use super::Side;
 /// NaN when `Σ up = 0`.
 #[inline]
 pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    eiasc_with(side, x, lo, up, &Sums::of(x, lo, up))
+}
+
+/// [`eiasc`] with the sums of the problem given ([`super::reduce_both`]).
+#[inline]
+pub fn eiasc_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
     let n = x.len();
-    let mut a = 0.0;
-    let mut b = 0.0;
-    for i in 0..n {
-        a += x[i] * lo[i];
-        b += lo[i];
-    }
+    let (mut a, mut b) = (s.x_lo, s.lo);
     match side {
         Side::Left => {
             for l in 0..n - 1 {

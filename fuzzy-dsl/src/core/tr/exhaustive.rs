@@ -1,6 +1,6 @@
 //! Exact type reduction by enumerating every switch point, in one pass.
 
-use super::Side;
+use super::{Side, Sums};
 
 /// One end of the type-reduced interval by evaluating all `n + 1` switch
 /// points (`algorithm = exhaustive`).
@@ -22,13 +22,15 @@ use super::Side;
 /// ```
 #[inline(always)]
 pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    exhaustive_with(side, x, lo, up, &Sums::of(x, lo, up))
+}
+
+/// [`exhaustive`] with the sums of the problem given ([`super::reduce_both`]).
+#[inline(always)]
+pub fn exhaustive_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
     let n = x.len().min(lo.len()).min(up.len());
     // Switch point 0 (left) / n (right): every point at its lower weight.
-    let (mut num, mut den) = (0.0, 0.0);
-    for i in 0..n {
-        num += x[i] * lo[i];
-        den += lo[i];
-    }
+    let (mut num, mut den) = (s.x_lo, s.lo);
     let (mut best_n, mut best_d) = (num, den);
     let mut consider = |i: usize, better: fn(f64, f64) -> bool| {
         let d = up[i] - lo[i];

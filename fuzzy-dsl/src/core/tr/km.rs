@@ -1,7 +1,7 @@
 //! The Karnik–Mendel algorithm (Karnik & Mendel 2001; Mendel, *Uncertain
 //! Rule-Based Fuzzy Systems*, 2nd ed., §7.3).
 
-use super::{Side, delta_sums, iterate, switch_count};
+use super::{Side, Sums, delta_sums, iterate, switch_count};
 
 /// One end of the type-reduced interval by KM iterations.
 ///
@@ -21,14 +21,14 @@ use super::{Side, delta_sums, iterate, switch_count};
 /// Requires `x` ascending; returns NaN when `Σ up = 0`.
 #[inline(always)]
 pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    km_with(side, x, lo, up, &Sums::of(x, lo, up))
+}
+
+/// [`km`] with the sums of the problem given ([`super::reduce_both`]).
+#[inline(always)]
+pub fn km_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
     let n = x.len();
-    let (mut slx, mut sl, mut sux, mut su) = (0.0, 0.0, 0.0, 0.0);
-    for i in 0..n {
-        slx += x[i] * lo[i];
-        sl += lo[i];
-        sux += x[i] * up[i];
-        su += up[i];
-    }
+    let (slx, sl, sux, su) = (s.x_lo, s.lo, s.x_up, s.up);
     if !(su > 0.0) {
         return f64::NAN;
     }

@@ -115,6 +115,71 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
     }
 }
 
+/// The all-lower and all-upper sums `Σ x lo`, `Σ lo`, `Σ x up`, `Σ up` of
+/// one problem (left to right). Centroid type reduction reduces both ends
+/// over the same points and weights, so [`reduce_both`] computes them once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sums {
+    /// `Σ x_i lo_i`.
+    pub x_lo: f64,
+    /// `Σ lo_i`.
+    pub lo: f64,
+    /// `Σ x_i up_i`.
+    pub x_up: f64,
+    /// `Σ up_i`.
+    pub up: f64,
+}
+
+impl Sums {
+    /// The four sums, in one pass.
+    #[inline(always)]
+    pub fn of(x: &[f64], lo: &[f64], up: &[f64]) -> Sums {
+        let mut s = Sums { x_lo: 0.0, lo: 0.0, x_up: 0.0, up: 0.0 };
+        for i in 0..x.len().min(lo.len()).min(up.len()) {
+            s.x_lo += x[i] * lo[i];
+            s.lo += lo[i];
+            s.x_up += x[i] * up[i];
+            s.up += up[i];
+        }
+        s
+    }
+}
+
+/// Both ends `[y_l, y_r]` over the same points and weights (centroid type
+/// reduction), sharing the sums of [`Sums::of`] between the two ends where
+/// the algorithm starts from them (KM, EIASC, exhaustive); the same result,
+/// bit for bit, as two calls of [`reduce`].
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{reduce, reduce_both, Side, TrAlgorithm};
+/// let (x, lo, up) = ([0.0, 0.5, 1.0], [0.375, 0.375, 0.125], [0.75, 0.5, 0.25]);
+/// for alg in TrAlgorithm::ALL {
+///     let y = reduce_both(alg, &x, &lo, &up);
+///     assert_eq!(y.lo.to_bits(), reduce(alg, Side::Left, &x, &lo, &up).to_bits());
+///     assert_eq!(y.hi.to_bits(), reduce(alg, Side::Right, &x, &lo, &up).to_bits());
+/// }
+/// ```
+#[inline(always)]
+pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate::core::Interval {
+    let n = x.len();
+    if n == 0 || lo.len() != n || up.len() != n {
+        return crate::core::Interval::new(f64::NAN, f64::NAN);
+    }
+    let both = |f: fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64| {
+        let s = Sums::of(x, lo, up);
+        crate::core::Interval::new(f(Side::Left, x, lo, up, &s), f(Side::Right, x, lo, up, &s))
+    };
+    match alg {
+        TrAlgorithm::Km => both(km::km_with),
+        TrAlgorithm::Eiasc => both(eiasc::eiasc_with),
+        TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with),
+        _ => crate::core::Interval::new(
+            reduce(alg, Side::Left, x, lo, up),
+            reduce(alg, Side::Right, x, lo, up),
+        ),
+    }
+}
+
 /// The switch point for the mean `y = num / den` (`den > 0`): the number of
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
