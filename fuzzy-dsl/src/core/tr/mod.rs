@@ -145,6 +145,9 @@ impl Sums {
     }
 }
 
+/// One end of an algorithm given the problem's [`Sums`].
+type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
+
 /// Both ends `[y_l, y_r]` over the same points and weights (centroid type
 /// reduction), sharing the sums of [`Sums::of`] between the two ends where
 /// the algorithm starts from them (KM, EIASC, exhaustive); the same result,
@@ -165,7 +168,7 @@ pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate
     if n == 0 || lo.len() != n || up.len() != n {
         return crate::core::Interval::new(f64::NAN, f64::NAN);
     }
-    let both = |f: fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64| {
+    let both = |f: EndWithSums| {
         let s = Sums::of(x, lo, up);
         crate::core::Interval::new(f(Side::Left, x, lo, up, &s), f(Side::Right, x, lo, up, &s))
     };
