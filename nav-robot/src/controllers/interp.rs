@@ -1,7 +1,9 @@
 //! FLC-RT / FLC-RO interpreted from `.fzl` files by `fuzzy_dsl::Spec`.
 
 use super::{ControllerError, WheelController};
-use fuzzy_dsl::Spec;
+use fuzzy_dsl::core::Interval;
+use fuzzy_dsl::{Scratch, Spec};
+use std::cell::RefCell;
 use std::path::Path;
 
 /// A two-input, two-output spec evaluated at run time.
@@ -10,6 +12,8 @@ pub struct Interpreted {
     spec: Spec,
     /// Indices of `v_r` and `v_l` among the spec's outputs.
     out: [usize; 2],
+    /// Evaluation buffers and outputs, reused: no allocation per step.
+    scratch: RefCell<(Scratch, Vec<Interval>)>,
 }
 
 impl Interpreted {
@@ -29,7 +33,8 @@ impl Interpreted {
         let (Some(r), Some(l)) = (find("v_r"), find("v_l")) else {
             return Err(shape("needs outputs named `v_r` and `v_l`".to_string()));
         };
-        Ok(Interpreted { spec, out: [r, l] })
+        let outputs = vec![Interval::ZERO; m.outputs.len()];
+        Ok(Interpreted { spec, out: [r, l], scratch: RefCell::new((Scratch::default(), outputs)) })
     }
 }
 
@@ -37,8 +42,10 @@ impl WheelController for Interpreted {
     fn wheel_speeds(&self, d: f64, theta: f64) -> (f64, f64) {
         // The input count was checked at load time, so eval cannot fail;
         // stop the robot if it ever does.
-        match self.spec.eval(&[d, theta]) {
-            Ok(y) => (y[self.out[0]], y[self.out[1]]),
+        let mut guard = self.scratch.borrow_mut();
+        let (scratch, y) = &mut *guard;
+        match self.spec.eval_with(scratch, &[d, theta], y) {
+            Ok(()) => (y[self.out[0]].midpoint(), y[self.out[1]].midpoint()),
             Err(_) => (0.0, 0.0),
         }
     }
