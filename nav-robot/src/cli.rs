@@ -1,7 +1,7 @@
 //! The command line: `nav-robot run [SCENARIO.toml ...]` and
 //! `nav-robot sweep [SCENARIO.toml ...] --seeds 1..50`.
 
-use crate::controllers::Controllers;
+use crate::controllers::ControllerChoice;
 use crate::metrics::{Metrics, table};
 use crate::scenario::{Scenario, paper_scenarios};
 use crate::sim::Sim;
@@ -42,6 +42,12 @@ pub struct SweepArgs {
     /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time.
     #[arg(long, value_name = "DIR")]
     pub specs: Option<PathBuf>,
+    /// Interpret FLC-RT from this spec file (overrides `--specs`).
+    #[arg(long, value_name = "FILE")]
+    pub rt: Option<PathBuf>,
+    /// Interpret FLC-RO from this spec file (overrides `--specs`).
+    #[arg(long, value_name = "FILE")]
+    pub ro: Option<PathBuf>,
     /// Print the summaries as JSON.
     #[arg(long)]
     pub json: bool,
@@ -65,6 +71,12 @@ pub struct RunArgs {
     /// instead of the compiled-in controllers.
     #[arg(long, value_name = "DIR")]
     pub specs: Option<PathBuf>,
+    /// Interpret FLC-RT from this spec file (overrides `--specs`).
+    #[arg(long, value_name = "FILE")]
+    pub rt: Option<PathBuf>,
+    /// Interpret FLC-RO from this spec file (overrides `--specs`).
+    #[arg(long, value_name = "FILE")]
+    pub ro: Option<PathBuf>,
     /// Override every scenario's seed.
     #[arg(long)]
     pub seed: Option<u64>,
@@ -73,12 +85,16 @@ pub struct RunArgs {
     pub no_escape: bool,
 }
 
-fn controllers(specs: Option<&Path>) -> Result<Controllers, String> {
-    match specs {
-        Some(d) => Controllers::from_specs_dir(d),
-        None => Controllers::default_pair(),
+/// `--specs DIR`, then `--rt FILE` / `--ro FILE` on top.
+fn choice(specs: Option<&Path>, rt: Option<&Path>, ro: Option<&Path>) -> ControllerChoice {
+    let mut c = specs.map(ControllerChoice::from_dir).unwrap_or_default();
+    if let Some(p) = rt {
+        c.rt = Some(p.to_path_buf());
     }
-    .map_err(|e| e.to_string())
+    if let Some(p) = ro {
+        c.ro = Some(p.to_path_buf());
+    }
+    c
 }
 
 /// Runs the command; returns the process exit code (0 all reached, 1 some
@@ -131,7 +147,11 @@ fn sweep(args: SweepArgs) -> i32 {
             s.navigator.escape = false;
         }
     }
-    let results = match crate::sweep::run_all(&scenarios, &seeds, args.specs.as_deref()) {
+    let results = match crate::sweep::run_all(
+        &scenarios,
+        &seeds,
+        &choice(args.specs.as_deref(), args.rt.as_deref(), args.ro.as_deref()),
+    ) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
@@ -175,14 +195,15 @@ fn run(args: RunArgs) -> i32 {
         }
     }
     // Check the controllers once, for a clean error.
-    if let Err(e) = controllers(args.specs.as_deref()) {
+    let choice = choice(args.specs.as_deref(), args.rt.as_deref(), args.ro.as_deref());
+    if let Err(e) = choice.build() {
         eprintln!("error: {e}");
         return 2;
     }
     let results: Vec<Result<(Metrics, String, String), String>> = scenarios
         .into_par_iter()
         .map(|sc| {
-            let ctl = controllers(args.specs.as_deref())?;
+            let ctl = choice.build().map_err(|e| e.to_string())?;
             let mut sim = Sim::new(sc.clone(), ctl);
             let ep = sim.run();
             let csv = crate::csv::to_csv(&ep);

@@ -4,13 +4,12 @@
 //! does not depend on thread scheduling: rayon's indexed `collect` keeps the
 //! input order, and the summaries are folded sequentially in that order.
 
-use crate::controllers::{ControllerError, Controllers};
+use crate::controllers::{ControllerChoice, ControllerError};
 use crate::metrics::Metrics;
 use crate::scenario::Scenario;
 use crate::sim::Sim;
 use rayon::prelude::*;
 use serde::Serialize;
-use std::path::Path;
 
 /// Parses a seed list: `A..B` or `A..=B` (both inclusive: `1..50` is fifty
 /// seeds), a single `N`, or a comma-separated mix of those.
@@ -102,18 +101,14 @@ pub struct Summary {
 }
 
 /// Runs every (scenario, seed) pair in parallel and returns the metrics in
-/// input order: scenario-major, seeds in the given order. `specs`: load
-/// the controllers from that directory (interpreted) instead of the
-/// generated ones.
+/// input order: scenario-major, seeds in the given order, with the
+/// controllers of `choice` (the compiled-in ones by default).
 pub fn run_all(
     scenarios: &[Scenario],
     seeds: &[u64],
-    specs: Option<&Path>,
+    choice: &ControllerChoice,
 ) -> Result<Vec<(u64, Metrics)>, ControllerError> {
-    let make = || match specs {
-        Some(d) => Controllers::from_specs_dir(d),
-        None => Controllers::default_pair(),
-    };
+    let make = || choice.build();
     make()?; // fail once, up front, on a bad spec
     let jobs: Vec<(&Scenario, u64)> =
         scenarios.iter().flat_map(|sc| seeds.iter().map(move |&s| (sc, s))).collect();

@@ -81,11 +81,54 @@ impl Controllers {
 
     /// Loads `flc_rt.fzl` and `flc_ro.fzl` from `dir` and interprets them.
     pub fn from_specs_dir(dir: &Path) -> Result<Controllers, ControllerError> {
-        Ok(Controllers {
-            rt: Box::new(interp::Interpreted::load(&dir.join("flc_rt.fzl"))?),
-            ro: Box::new(interp::Interpreted::load(&dir.join("flc_ro.fzl"))?),
-            source: dir.display().to_string(),
-        })
+        ControllerChoice::from_dir(dir).build()
+    }
+}
+
+/// Where each controller comes from: a `.fzl` file interpreted at run time,
+/// or (`None`) the one compiled in from `specs/`. Lets a user try one edited
+/// rule table without recompiling (`--rt FILE`, `--ro FILE`, `--specs DIR`).
+///
+/// ```
+/// use nav_robot::controllers::{ControllerChoice, workspace_specs_dir};
+/// let mirrored = workspace_specs_dir().join("variants/flc_rt_mirrored.fzl");
+/// let c = ControllerChoice { rt: Some(mirrored), ro: None }.build().unwrap();
+/// assert!(c.source.contains("flc_rt_mirrored.fzl") && c.source.contains("generated"));
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct ControllerChoice {
+    /// FLC-RT's spec file (`None`: compiled in).
+    pub rt: Option<PathBuf>,
+    /// FLC-RO's spec file (`None`: compiled in).
+    pub ro: Option<PathBuf>,
+}
+
+impl ControllerChoice {
+    /// `DIR/flc_rt.fzl` and `DIR/flc_ro.fzl`.
+    pub fn from_dir(dir: &Path) -> ControllerChoice {
+        ControllerChoice { rt: Some(dir.join("flc_rt.fzl")), ro: Some(dir.join("flc_ro.fzl")) }
+    }
+
+    /// Loads the chosen specs (typed errors with the diagnostics) and pairs
+    /// them with the compiled-in controllers for the rest.
+    pub fn build(&self) -> Result<Controllers, ControllerError> {
+        let generated = generated_pair();
+        let (rt, rt_src): (Box<dyn WheelController>, String) = match &self.rt {
+            Some(p) => (Box::new(interp::Interpreted::load(p)?), p.display().to_string()),
+            None => (generated.rt, "generated".to_string()),
+        };
+        let (ro, ro_src): (Box<dyn WheelController>, String) = match &self.ro {
+            Some(p) => (Box::new(interp::Interpreted::load(p)?), p.display().to_string()),
+            None => (generated.ro, "generated".to_string()),
+        };
+        let source = match (&self.rt, &self.ro) {
+            (None, None) => "generated".to_string(),
+            (Some(a), Some(b)) if a.parent().is_some() && a.parent() == b.parent() => {
+                a.parent().map(|d| d.display().to_string()).unwrap_or_default()
+            }
+            _ => format!("FLC-RT: {rt_src}, FLC-RO: {ro_src}"),
+        };
+        Ok(Controllers { rt, ro, source })
     }
 }
 
