@@ -7,7 +7,7 @@ use crate::scenario::{Scenario, paper_scenarios};
 use crate::sim::Sim;
 use clap::{Parser, Subcommand};
 use rayon::prelude::*;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Simulated Pioneer 3-DX navigating with the paper's two IT2 fuzzy controllers.
 #[derive(Debug, Parser)]
@@ -39,15 +39,9 @@ pub struct SweepArgs {
     /// Multiply the sonar noise (σ, proportional σ, dropout rate) by X.
     #[arg(long, value_name = "X", default_value_t = 1.0)]
     pub noise_scale: f64,
-    /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time.
-    #[arg(long, value_name = "DIR")]
-    pub specs: Option<PathBuf>,
-    /// Interpret FLC-RT from this spec file (overrides `--specs`).
-    #[arg(long, value_name = "FILE")]
-    pub rt: Option<PathBuf>,
-    /// Interpret FLC-RO from this spec file (overrides `--specs`).
-    #[arg(long, value_name = "FILE")]
-    pub ro: Option<PathBuf>,
+    /// Where the controllers come from.
+    #[command(flatten)]
+    pub controllers: ControllerArgs,
     /// Print the summaries as JSON.
     #[arg(long)]
     pub json: bool,
@@ -67,6 +61,20 @@ pub struct RunArgs {
     /// Directory for `<scenario>.csv` and `<scenario>.svg`.
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
+    /// Where the controllers come from.
+    #[command(flatten)]
+    pub controllers: ControllerArgs,
+    /// Override every scenario's seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Disable the wall-following escape (the paper's bare Fig. 4 switching).
+    #[arg(long)]
+    pub no_escape: bool,
+}
+
+/// The controller options of `run` and `sweep` (default: both compiled in).
+#[derive(Debug, clap::Args)]
+pub struct ControllerArgs {
     /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time (interpreter)
     /// instead of the compiled-in controllers.
     #[arg(long, value_name = "DIR")]
@@ -77,24 +85,20 @@ pub struct RunArgs {
     /// Interpret FLC-RO from this spec file (overrides `--specs`).
     #[arg(long, value_name = "FILE")]
     pub ro: Option<PathBuf>,
-    /// Override every scenario's seed.
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Disable the wall-following escape (the paper's bare Fig. 4 switching).
-    #[arg(long)]
-    pub no_escape: bool,
 }
 
-/// `--specs DIR`, then `--rt FILE` / `--ro FILE` on top.
-fn choice(specs: Option<&Path>, rt: Option<&Path>, ro: Option<&Path>) -> ControllerChoice {
-    let mut c = specs.map(ControllerChoice::from_dir).unwrap_or_default();
-    if let Some(p) = rt {
-        c.rt = Some(p.to_path_buf());
+impl ControllerArgs {
+    /// `--specs DIR`, then `--rt FILE` / `--ro FILE` on top.
+    pub fn choice(&self) -> ControllerChoice {
+        let mut c = self.specs.as_deref().map(ControllerChoice::from_dir).unwrap_or_default();
+        if let Some(p) = &self.rt {
+            c.rt = Some(p.clone());
+        }
+        if let Some(p) = &self.ro {
+            c.ro = Some(p.clone());
+        }
+        c
     }
-    if let Some(p) = ro {
-        c.ro = Some(p.to_path_buf());
-    }
-    c
 }
 
 /// Runs the command; returns the process exit code (0 all reached, 1 some
@@ -147,11 +151,7 @@ fn sweep(args: SweepArgs) -> i32 {
             s.navigator.escape = false;
         }
     }
-    let results = match crate::sweep::run_all(
-        &scenarios,
-        &seeds,
-        &choice(args.specs.as_deref(), args.rt.as_deref(), args.ro.as_deref()),
-    ) {
+    let results = match crate::sweep::run_all(&scenarios, &seeds, &args.controllers.choice()) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");
@@ -195,7 +195,7 @@ fn run(args: RunArgs) -> i32 {
         }
     }
     // Check the controllers once, for a clean error.
-    let choice = choice(args.specs.as_deref(), args.rt.as_deref(), args.ro.as_deref());
+    let choice = args.controllers.choice();
     if let Err(e) = choice.build() {
         eprintln!("error: {e}");
         return 2;
