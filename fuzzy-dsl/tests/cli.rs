@@ -1,4 +1,4 @@
-//! The `fzl` binary: `check` and `eval` (name=value, `--csv`, `--interval`).
+//! The `fzl` binary: `check`, `eval` (name=value, `--csv`, `--interval`) and `plot`.
 
 use std::io::Write;
 use std::path::PathBuf;
@@ -173,4 +173,30 @@ fn eval_csv_round_trip() {
     let out = fzl(&["eval", p, "--csv"], "a,c\n1,2\n");
     assert_eq!(out.status.code(), Some(2));
     assert!(text(&out.stderr).contains("unknown input `c`"));
+}
+
+#[test]
+fn plot_writes_one_svg_per_variable() {
+    let spec = write("plot_two.fzl", IT2);
+    let out = std::env::temp_dir().join(format!("fzl-plot-{}", std::process::id()));
+    let o = fzl(
+        &["plot", spec.to_str().expect("utf-8 path"), "--out", out.to_str().expect("utf-8")],
+        "",
+    );
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let listed: Vec<String> = text(&o.stdout).lines().map(str::to_string).collect();
+    assert_eq!(listed.len(), 4, "{listed:?}"); // inputs a, b and outputs x, y
+    for (name, terms) in [("two_a", ["S", "B"]), ("two_x", ["L", "H"])] {
+        let svg = std::fs::read_to_string(out.join(format!("{name}.svg"))).expect("svg written");
+        assert!(svg.starts_with("<svg"), "{name}: not an SVG");
+        for t in terms {
+            // The legend gives each term's definition as written.
+            assert!(svg.contains(&format!("{t} = ")), "{name}: no legend entry for {t}");
+        }
+    }
+    // A bad spec is reported, not plotted.
+    let bad = write("plot_bad.fzl", "controller x { input a [0, 1] { S = tri(0, 2, 1); } }");
+    let o = fzl(&["plot", bad.to_str().expect("utf-8")], "");
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stderr).contains("plot_bad.fzl:1:"), "{}", text(&o.stderr));
 }

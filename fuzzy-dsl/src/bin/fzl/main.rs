@@ -4,6 +4,7 @@
 //! fzl check FILE...                                  validate specs
 //! fzl eval FILE [--interval] NAME=VALUE...           evaluate once
 //! fzl eval FILE [--interval] --csv < in.csv > out.csv evaluate a CSV
+//! fzl plot FILE... [--out DIR]                       SVG of every variable's terms
 //! ```
 //!
 //! Exit codes: 0 success, 1 invalid or unreadable spec (or bad data), 2
@@ -14,10 +15,13 @@ use std::process::ExitCode;
 
 use fuzzy_dsl::{LoadError, Spec, validate};
 
+mod plot;
+
 const USAGE: &str = "usage:
   fzl check FILE...
   fzl eval FILE [--interval] NAME=VALUE...
-  fzl eval FILE [--interval] --csv   (CSV with a header of input names on stdin)";
+  fzl eval FILE [--interval] --csv   (CSV with a header of input names on stdin)
+  fzl plot FILE... [--out DIR]       (one SVG per variable, default DIR: out/)";
 
 /// A failure: message and exit code.
 struct Fail(String, u8);
@@ -31,6 +35,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("check") => check(&args[1..]),
         Some("eval") => eval(&args[1..]),
+        Some("plot") => plot_cmd(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
             Ok(())
@@ -47,6 +52,29 @@ fn main() -> ExitCode {
             ExitCode::from(code)
         }
     }
+}
+
+fn plot_cmd(args: &[String]) -> Result<(), Fail> {
+    let mut dir = std::path::PathBuf::from("out");
+    let mut files = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        if a == "--out" {
+            dir = it.next().ok_or_else(|| usage("`--out` needs a directory"))?.into();
+        } else {
+            files.push(a);
+        }
+    }
+    if files.is_empty() {
+        return Err(usage("`fzl plot` needs at least one file"));
+    }
+    for file in files {
+        let spec = load(file)?;
+        for path in plot::write_all(&spec, &dir).map_err(|e| Fail(format!("error: {e}"), 1))? {
+            println!("{path}");
+        }
+    }
+    Ok(())
 }
 
 fn check(files: &[String]) -> Result<(), Fail> {
