@@ -1,7 +1,8 @@
 //! A counting global allocator proves that generated inference allocates
 //! nothing: per call of `infer`, `infer_interval`, `infer_array` and per
 //! `infer_batch` over 1024 inputs, for every paper controller, including
-//! NaN and infinite inputs. (Its own test binary: a `#[global_allocator]`
+//! NaN and infinite inputs; and that the interpreter's `eval_with` allocates
+//! only on its first call with a scratch. (Its own test binary: a `#[global_allocator]`
 //! is per binary.)
 // A global allocator needs `unsafe impl GlobalAlloc`; it only forwards to
 // `System` and counts.
@@ -86,4 +87,29 @@ fn generated_inference_never_allocates() {
     assert!(sink.is_finite());
     assert!(rt.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
     assert!(ro.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
+}
+
+#[test]
+fn interpreter_eval_with_allocates_only_on_its_first_call() {
+    // `Spec::eval_with` documents that after the first call with a given
+    // scratch nothing allocates: the claim the nav-robot interpreted
+    // controllers rely on.
+    for (path, overrides) in [
+        ("specs/flc_rt.fzl", &[][..]),
+        ("specs/flc_ro.fzl", &[][..]),
+        ("specs/flc_rt.fzl", &[("type_reduction", "centroid")][..]),
+    ] {
+        let spec = integration_tests::interpreter_with(path, overrides);
+        let mut scratch = fuzzy_dsl::Scratch::default();
+        let mut out = [fuzzy_dsl::core::Interval::ZERO; 2];
+        assert!(allocations(|| spec.eval_with(&mut scratch, &[1.0, 0.2], &mut out).unwrap()) > 0);
+        let n = allocations(|| {
+            for &a in &XS {
+                for &b in &XS {
+                    spec.eval_with(&mut scratch, &[a, b], &mut out).unwrap();
+                }
+            }
+        });
+        assert_eq!(n, 0, "{path} {overrides:?}: allocations after the first call");
+    }
 }
