@@ -6,7 +6,7 @@
 //! is per binary.)
 // A global allocator needs `unsafe impl GlobalAlloc`; it only forwards to
 // `System` and counts.
-#![allow(unsafe_code)]
+#![allow(unsafe_code, clippy::unwrap_used)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
