@@ -1,6 +1,6 @@
 //! Rules: name resolution, rule lists, duplicate and contradictory rules,
 //! unused terms, outputs that no rule concludes. Rule tables are in
-//! [`tables`](super::tables).
+//! [`super::tables`].
 
 use std::collections::{HashMap, HashSet};
 
