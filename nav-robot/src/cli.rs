@@ -194,17 +194,18 @@ fn run(args: RunArgs) -> i32 {
             }
         }
     }
-    // Check the controllers once, for a clean error.
-    let choice = args.controllers.choice();
-    if let Err(e) = choice.build() {
-        eprintln!("error: {e}");
-        return 2;
-    }
+    // Load and check the controllers once, for a clean error.
+    let loaded = match args.controllers.choice().load() {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 2;
+        }
+    };
     let results: Vec<Result<(Metrics, String, String), String>> = scenarios
         .into_par_iter()
         .map(|sc| {
-            let ctl = choice.build().map_err(|e| e.to_string())?;
-            let mut sim = Sim::new(sc.clone(), ctl);
+            let mut sim = Sim::new(sc.clone(), loaded.controllers());
             let ep = sim.run();
             let csv = crate::csv::to_csv(&ep);
             let svg = crate::plot::render_svg(&sc, &ep).map_err(|e| e.to_string())?;

@@ -108,15 +108,15 @@ pub fn run_all(
     seeds: &[u64],
     choice: &ControllerChoice,
 ) -> Result<Vec<(u64, Metrics)>, ControllerError> {
-    let make = || choice.build();
-    make()?; // fail once, up front, on a bad spec
+    // Parse and check the specs once, up front (a bad spec fails here).
+    let loaded = choice.load()?;
     let jobs: Vec<(&Scenario, u64)> =
         scenarios.iter().flat_map(|sc| seeds.iter().map(move |&s| (sc, s))).collect();
     jobs.into_par_iter()
         .map(|(sc, seed)| {
             let mut sc = sc.clone();
             sc.seed = seed;
-            Ok((seed, Sim::new(sc, make()?).run().metrics))
+            Ok((seed, Sim::new(sc, loaded.controllers()).run().metrics))
         })
         .collect()
 }

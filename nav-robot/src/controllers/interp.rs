@@ -5,21 +5,30 @@ use fuzzy_dsl::core::Interval;
 use fuzzy_dsl::{Scratch, Spec};
 use std::cell::RefCell;
 use std::path::Path;
+use std::sync::Arc;
+
+/// A loaded and checked spec, shared (`Sync`) between the controllers made
+/// from it: parse and validate once, evaluate in every episode.
+#[derive(Debug, Clone)]
+pub struct Loaded {
+    spec: Arc<Spec>,
+    out: [usize; 2],
+}
 
 /// A two-input, two-output spec evaluated at run time.
 #[derive(Debug, Clone)]
 pub struct Interpreted {
-    spec: Spec,
+    spec: Arc<Spec>,
     /// Indices of `v_r` and `v_l` among the spec's outputs.
     out: [usize; 2],
     /// Evaluation buffers and outputs, reused: no allocation per step.
     scratch: RefCell<(Scratch, Vec<Interval>)>,
 }
 
-impl Interpreted {
+impl Loaded {
     /// Loads and checks a spec: two inputs (distance, angle, in that
     /// declaration order) and outputs named `v_r` and `v_l`.
-    pub fn load(path: &Path) -> Result<Interpreted, ControllerError> {
+    pub fn load(path: &Path) -> Result<Loaded, ControllerError> {
         let spec = Spec::from_file(path).map_err(|e| ControllerError::Load {
             path: path.to_path_buf(),
             message: e.to_string(),
@@ -33,8 +42,17 @@ impl Interpreted {
         let (Some(r), Some(l)) = (find("v_r"), find("v_l")) else {
             return Err(shape("needs outputs named `v_r` and `v_l`".to_string()));
         };
-        let outputs = vec![Interval::ZERO; m.outputs.len()];
-        Ok(Interpreted { spec, out: [r, l], scratch: RefCell::new((Scratch::default(), outputs)) })
+        Ok(Loaded { spec: Arc::new(spec), out: [r, l] })
+    }
+
+    /// A controller evaluating this spec, with its own buffers.
+    pub fn controller(&self) -> Interpreted {
+        let outputs = vec![Interval::ZERO; self.spec.model().outputs.len()];
+        Interpreted {
+            spec: Arc::clone(&self.spec),
+            out: self.out,
+            scratch: RefCell::new((Scratch::default(), outputs)),
+        }
     }
 }
 

@@ -109,26 +109,53 @@ impl ControllerChoice {
         ControllerChoice { rt: Some(dir.join("flc_rt.fzl")), ro: Some(dir.join("flc_ro.fzl")) }
     }
 
-    /// Loads the chosen specs (typed errors with the diagnostics) and pairs
-    /// them with the compiled-in controllers for the rest.
-    pub fn build(&self) -> Result<Controllers, ControllerError> {
-        let generated = generated_pair();
-        let (rt, rt_src): (Box<dyn WheelController>, String) = match &self.rt {
-            Some(p) => (Box::new(interp::Interpreted::load(p)?), p.display().to_string()),
-            None => (generated.rt, "generated".to_string()),
-        };
-        let (ro, ro_src): (Box<dyn WheelController>, String) = match &self.ro {
-            Some(p) => (Box::new(interp::Interpreted::load(p)?), p.display().to_string()),
-            None => (generated.ro, "generated".to_string()),
+    /// Loads and checks the chosen specs (typed errors with the
+    /// diagnostics), once; [`LoadedChoice::controllers`] then makes
+    /// controllers from them without parsing again.
+    pub fn load(&self) -> Result<LoadedChoice, ControllerError> {
+        let load = |p: &Option<PathBuf>| p.as_deref().map(interp::Loaded::load).transpose();
+        let (rt, ro) = (load(&self.rt)?, load(&self.ro)?);
+        let name = |p: &Option<PathBuf>| {
+            p.as_ref().map_or_else(|| "generated".to_string(), |p| p.display().to_string())
         };
         let source = match (&self.rt, &self.ro) {
             (None, None) => "generated".to_string(),
             (Some(a), Some(b)) if a.parent().is_some() && a.parent() == b.parent() => {
                 a.parent().map(|d| d.display().to_string()).unwrap_or_default()
             }
-            _ => format!("FLC-RT: {rt_src}, FLC-RO: {ro_src}"),
+            _ => format!("FLC-RT: {}, FLC-RO: {}", name(&self.rt), name(&self.ro)),
         };
-        Ok(Controllers { rt, ro, source })
+        Ok(LoadedChoice { rt, ro, source })
+    }
+
+    /// [`ControllerChoice::load`], then one pair of controllers.
+    pub fn build(&self) -> Result<Controllers, ControllerError> {
+        Ok(self.load()?.controllers())
+    }
+}
+
+/// The specs of a [`ControllerChoice`], loaded and checked; shareable
+/// between threads (a sweep makes one pair of controllers per episode).
+#[derive(Debug, Clone)]
+pub struct LoadedChoice {
+    rt: Option<interp::Loaded>,
+    ro: Option<interp::Loaded>,
+    source: String,
+}
+
+impl LoadedChoice {
+    /// A pair of controllers: the loaded specs, the compiled-in ones for the rest.
+    pub fn controllers(&self) -> Controllers {
+        let generated = generated_pair();
+        let pick = |l: &Option<interp::Loaded>, g| match l {
+            Some(l) => Box::new(l.controller()) as Box<dyn WheelController>,
+            None => g,
+        };
+        Controllers {
+            rt: pick(&self.rt, generated.rt),
+            ro: pick(&self.ro, generated.ro),
+            source: self.source.clone(),
+        }
     }
 }
 
