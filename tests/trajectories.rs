@@ -9,7 +9,7 @@ use std::fmt::Write as _;
 
 fn trajectory(i: usize) -> String {
     let sc = Scenario::from_file(&paper_scenarios()[i]).unwrap();
-    let ep = Sim::new(sc, Controllers::default_pair().unwrap()).run();
+    let ep = Sim::with_controllers(sc, Controllers::default_pair().unwrap()).run();
     let m = &ep.metrics;
     let mut s = format!(
         "reached={} collision={} steps={} time_s={:.1} path_length_m={:.6} min_clearance_m={:.6} switches={}\nt,x,y,theta,controller,mode\n",
@@ -19,12 +19,7 @@ fn trajectory(i: usize) -> String {
         let _ = writeln!(
             s,
             "{:.1},{:.6},{:.6},{:.6},{},{}",
-            r.t,
-            r.pose.x,
-            r.pose.y,
-            r.pose.theta,
-            r.active.as_str(),
-            r.mode.as_str()
+            r.t, r.pose.x, r.pose.y, r.pose.theta, r.label.source, r.label.mode
         );
     }
     let p = ep.final_pose;

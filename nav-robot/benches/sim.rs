@@ -14,7 +14,7 @@ fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sim");
     g.measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_secs(1));
     g.throughput(Throughput::Elements(1));
-    let mut sim = Sim::new(sc.clone(), Controllers::default_pair().unwrap());
+    let mut sim = Sim::with_controllers(sc.clone(), Controllers::default_pair().unwrap());
     g.bench_function("step", |b| {
         b.iter(|| {
             if sim.step().is_none() {
@@ -24,9 +24,10 @@ fn bench(c: &mut Criterion) {
         })
     });
     let steps =
-        Sim::new(sc.clone(), Controllers::default_pair().unwrap()).run().metrics.steps as u64;
+        Sim::with_controllers(sc.clone(), Controllers::default_pair().unwrap()).run().metrics.steps
+            as u64;
     g.throughput(Throughput::Elements(steps));
-    let mut sim = Sim::new(sc, Controllers::default_pair().unwrap());
+    let mut sim = Sim::with_controllers(sc, Controllers::default_pair().unwrap());
     g.bench_function("episode/paper-1", |b| {
         b.iter(|| {
             sim.reset();

@@ -3,6 +3,7 @@
 
 use crate::controllers::ControllerChoice;
 use crate::metrics::{Metrics, table};
+use crate::navigator::{NavigatorEntry, NavigatorFactory, NavigatorOptions, parse_navigator};
 use crate::scenario::{Scenario, paper_scenarios};
 use crate::sim::Sim;
 use clap::{Parser, Subcommand};
@@ -26,6 +27,8 @@ pub enum Command {
     /// Run every (scenario, seed) pair in parallel and print per-scenario
     /// success / collision / timeout rates.
     Sweep(SweepArgs),
+    /// List the navigators `--navigator` accepts.
+    Navigators,
 }
 
 /// Options of `sweep`.
@@ -72,9 +75,13 @@ pub struct RunArgs {
     pub no_escape: bool,
 }
 
-/// The controller options of `run` and `sweep` (default: both compiled in).
+/// The navigator and controller options of `run` and `sweep` (default: the
+/// fuzzy navigator with both controllers compiled in).
 #[derive(Debug, clap::Args)]
 pub struct ControllerArgs {
+    /// The navigator (see `nav-robot navigators`).
+    #[arg(long, value_name = "NAME", default_value = "fuzzy-it2", value_parser = parse_navigator)]
+    pub navigator: &'static NavigatorEntry,
     /// Load `flc_rt.fzl` and `flc_ro.fzl` from DIR at run time (interpreter)
     /// instead of the compiled-in controllers.
     #[arg(long, value_name = "DIR")]
@@ -99,6 +106,11 @@ impl ControllerArgs {
         }
         c
     }
+
+    /// Loads and checks the navigator's specs and settings once.
+    pub fn factory(&self) -> Result<Box<dyn NavigatorFactory>, crate::navigator::NavigatorError> {
+        (self.navigator.prepare)(&NavigatorOptions { controllers: self.choice() })
+    }
 }
 
 /// Runs the command; returns the process exit code (0 all reached, 1 some
@@ -108,7 +120,25 @@ pub fn main_with(cli: Cli) -> i32 {
     match cli.command {
         Command::Run(args) => run(args),
         Command::Sweep(args) => sweep(args),
+        Command::Navigators => {
+            for e in crate::navigator::NAVIGATORS {
+                println!("{:<10} {}", e.name, e.summary);
+            }
+            0
+        }
     }
+}
+
+/// An error and its sources, `: `-separated.
+pub fn error_chain(e: &dyn std::error::Error) -> String {
+    let mut s = e.to_string();
+    let mut src = e.source();
+    while let Some(c) = src {
+        s.push_str(": ");
+        s.push_str(&c.to_string());
+        src = c.source();
+    }
+    s
 }
 
 fn load_all(paths: &[PathBuf], code: &mut i32) -> Vec<Scenario> {
@@ -151,13 +181,14 @@ fn sweep(args: SweepArgs) -> i32 {
             s.navigator.escape = false;
         }
     }
-    let results = match crate::sweep::run_all(&scenarios, &seeds, &args.controllers.choice()) {
-        Ok(r) => r,
+    let factory = match args.controllers.factory() {
+        Ok(f) => f,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", error_chain(&e));
             return 2;
         }
     };
+    let results = crate::sweep::run_all(&scenarios, &seeds, factory.as_ref());
     let rows = crate::sweep::summarise(&results);
     if args.json {
         match serde_json::to_string_pretty(&rows) {
@@ -194,18 +225,18 @@ fn run(args: RunArgs) -> i32 {
             }
         }
     }
-    // Load and check the controllers once, for a clean error.
-    let loaded = match args.controllers.choice().load() {
-        Ok(l) => l,
+    // Load and check the navigator's specs once, for a clean error.
+    let factory = match args.controllers.factory() {
+        Ok(f) => f,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", error_chain(&e));
             return 2;
         }
     };
     let results: Vec<Result<(Metrics, String, String), String>> = scenarios
         .into_par_iter()
         .map(|sc| {
-            let mut sim = Sim::new(sc.clone(), loaded.controllers());
+            let mut sim = Sim::new(sc.clone(), factory.build(&sc));
             let ep = sim.run();
             let csv = crate::csv::to_csv(&ep);
             let svg = crate::plot::render_svg(&sc, &ep).map_err(|e| e.to_string())?;

@@ -25,8 +25,8 @@ pub fn to_csv(ep: &Episode) -> String {
             crate::geometry::wrap_angle(r.pose.theta),
             r.v_r,
             r.v_l,
-            r.active.as_str(),
-            r.mode.as_str(),
+            r.label.source,
+            r.label.mode,
             r.d_ro,
             r.theta_ro
         );

@@ -9,7 +9,7 @@
 //! ```no_run
 //! use nav_robot::{controllers::Controllers, scenario::Scenario, sim::Sim};
 //! let sc = Scenario::from_file("specs/scenarios/paper-1.toml").unwrap();
-//! let mut sim = Sim::new(sc, Controllers::default_pair().unwrap());
+//! let mut sim = Sim::with_controllers(sc, Controllers::default_pair().unwrap());
 //! let ep = sim.run();
 //! println!("reached: {}", ep.metrics.reached);
 //! ```

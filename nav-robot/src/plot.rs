@@ -1,13 +1,12 @@
 //! SVG plots of an episode: obstacles, start and target, the path coloured
-//! by the active controller, the footprint every few steps, the moving
+//! by the navigator's labels (its legend says what each colour means), the footprint every few steps, the moving
 //! obstacles' trails, sonar rays at a few moments, a legend, metres on the
 //! axes.
 
-use crate::navigator::{Active, Mode};
 use crate::robot::{Pose, RobotParams};
 use crate::scenario::Scenario;
 use crate::sim::Episode;
-use crate::sonar::{N_SONARS, SONAR_ANGLES_DEG, SONAR_MOUNTS};
+use crate::sonar::SonarMount;
 use plotters::prelude::*;
 
 /// Why a plot failed.
@@ -19,19 +18,8 @@ fn err<E: std::fmt::Debug>(e: E) -> PlotError {
     PlotError(format!("{e:?}"))
 }
 
-const RT_GOAL: RGBColor = RGBColor(31, 119, 180);
-const RO: RGBColor = RGBColor(214, 39, 40);
-const RT_FOLLOW: RGBColor = RGBColor(44, 160, 44);
 const OBST: RGBColor = RGBColor(150, 150, 150);
 const MOVER: RGBColor = RGBColor(148, 103, 189);
-
-fn colour(active: Active, mode: Mode) -> RGBColor {
-    match (active, mode) {
-        (Active::RO, _) => RO,
-        (Active::RT, Mode::Follow) => RT_FOLLOW,
-        _ => RT_GOAL,
-    }
-}
 
 /// Renders the episode as an SVG document.
 pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
@@ -153,12 +141,15 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
         let n = ep.records.len();
         let moments: Vec<usize> =
             if n == 0 { vec![] } else { (0..6).map(|k| k * (n - 1) / 5).collect() };
+        let layout = sc.sonar.layout();
         let mut rays = Vec::new();
         for &k in &moments {
             let r = &ep.records[k];
-            for i in (0..N_SONARS).filter(|&i| r.ranges[i] < sc.sonar.max_range) {
-                let (a, b) = sonar_segment(r.pose, i, r.ranges[i]);
-                rays.push(PathElement::new(vec![a, b], RGBColor(255, 127, 14).mix(0.7)));
+            for (m, &range) in layout.mounts().iter().zip(&r.ranges) {
+                if range < sc.sonar.max_range {
+                    let (a, b) = sonar_segment(r.pose, m, range);
+                    rays.push(PathElement::new(vec![a, b], RGBColor(255, 127, 14).mix(0.7)));
+                }
             }
         }
         chart
@@ -167,20 +158,17 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
             .label("sonar readings")
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 14, y)], RGBColor(255, 127, 14)));
 
-        // Path by controller.
-        for (label, col) in [
-            ("path: FLC-RT to target", RT_GOAL),
-            ("path: FLC-RO", RO),
-            ("path: FLC-RT wall following", RT_FOLLOW),
-        ] {
-            let segs =
-                ep.records.windows(2).filter(|w| colour(w[0].active, w[0].mode) == col).map(|w| {
-                    PathElement::new(
-                        vec![(w[0].pose.x, w[0].pose.y), (w[1].pose.x, w[1].pose.y)],
-                        col.stroke_width(3),
-                    )
-                });
-            let last = ep.records.last().filter(|r| colour(r.active, r.mode) == col).map(|r| {
+        // Path by label colour, in the navigator's legend order.
+        for entry in ep.legend {
+            let (label, rgb) = (entry.text, entry.colour);
+            let col = RGBColor(rgb[0], rgb[1], rgb[2]);
+            let segs = ep.records.windows(2).filter(|w| w[0].label.colour == rgb).map(|w| {
+                PathElement::new(
+                    vec![(w[0].pose.x, w[0].pose.y), (w[1].pose.x, w[1].pose.y)],
+                    col.stroke_width(3),
+                )
+            });
+            let last = ep.records.last().filter(|r| r.label.colour == rgb).map(|r| {
                 PathElement::new(
                     vec![(r.pose.x, r.pose.y), (ep.final_pose.x, ep.final_pose.y)],
                     col.stroke_width(3),
@@ -222,12 +210,11 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
     Ok(svg)
 }
 
-/// The world-frame segment from sonar `i`'s mount along its axis, `range`
+/// The world-frame segment from a sonar's mount along its axis, `range`
 /// long.
-pub fn sonar_segment(pose: Pose, i: usize, range: f64) -> ((f64, f64), (f64, f64)) {
+pub fn sonar_segment(pose: Pose, m: &SonarMount, range: f64) -> ((f64, f64), (f64, f64)) {
     let (s, c) = pose.theta.sin_cos();
-    let m = SONAR_MOUNTS[i];
-    let o = (pose.x + c * m[0] - s * m[1], pose.y + s * m[0] + c * m[1]);
-    let a = pose.theta + SONAR_ANGLES_DEG[i].to_radians();
+    let o = (pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y);
+    let a = pose.theta + m.angle_deg.to_radians();
     (o, (o.0 + range * a.cos(), o.1 + range * a.sin()))
 }

@@ -4,14 +4,15 @@
 use crate::controllers::Controllers;
 use crate::geometry::Vec2;
 use crate::metrics::{Metrics, MetricsAcc};
-use crate::navigator::{Active, Mode, Navigator, target_errors};
+use crate::navigator::fuzzy::FuzzyNavigator;
+use crate::navigator::{Label, LegendEntry, Navigator, Observation, target_errors};
 use crate::robot::{Pose, RobotParams};
 use crate::scenario::Scenario;
-use crate::sonar::{N_SONARS, Scan, SonarRing};
+use crate::sonar::{Scan, SonarRing};
 use crate::world::World;
 
 /// One simulated step, recorded before the robot moves.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct StepRecord {
     /// Time, seconds.
     pub t: f64,
@@ -21,16 +22,14 @@ pub struct StepRecord {
     pub v_r: f64,
     /// Commanded left wheel speed (after clamping), m/s.
     pub v_l: f64,
-    /// Controller that produced the command.
-    pub active: Active,
-    /// Navigator mode.
-    pub mode: Mode,
+    /// What produced the command (controller and mode, from the navigator).
+    pub label: Label,
     /// D_RO, metres.
     pub d_ro: f64,
     /// θ_RO (clockwise convention), radians.
     pub theta_ro: f64,
-    /// The eight readings.
-    pub ranges: [f64; N_SONARS],
+    /// The sonar readings, in the ring layout's order.
+    pub ranges: Vec<f64>,
 }
 
 /// A finished episode.
@@ -44,31 +43,43 @@ pub struct Episode {
     pub mover_trails: Vec<Vec<Vec2>>,
     /// The metrics.
     pub metrics: Metrics,
+    /// The navigator's legend (colours of the labels in `records`).
+    pub legend: &'static [LegendEntry],
 }
 
 /// A running simulation of one scenario.
-#[derive(Debug)]
 pub struct Sim {
     /// The scenario.
     pub scenario: Scenario,
     robot: RobotParams,
     world: World,
     ring: SonarRing,
-    nav: Navigator,
+    nav: Box<dyn Navigator>,
     pose: Pose,
     t: f64,
     steps: usize,
     acc: MetricsAcc,
     reached: bool,
     collision: bool,
+    switches: u32,
+    last_source: Option<&'static str>,
+}
+
+impl std::fmt::Debug for Sim {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Sim")
+            .field("scenario", &self.scenario.name)
+            .field("t", &self.t)
+            .field("pose", &self.pose)
+            .finish_non_exhaustive()
+    }
 }
 
 impl Sim {
-    /// Sets up a scenario with the given controllers.
-    pub fn new(scenario: Scenario, controllers: Controllers) -> Sim {
+    /// Sets up a scenario driven by `nav`.
+    pub fn new(scenario: Scenario, nav: Box<dyn Navigator>) -> Sim {
         let world = scenario.world();
-        let ring = SonarRing::new(scenario.sonar, scenario.seed);
-        let nav = Navigator::new(scenario.navigator, controllers);
+        let ring = SonarRing::new(scenario.sonar.clone(), scenario.seed);
         let pose = scenario.start_pose();
         let robot = scenario.robot;
         let mut s = Sim {
@@ -83,21 +94,32 @@ impl Sim {
             acc: MetricsAcc::default(),
             reached: false,
             collision: false,
+            switches: 0,
+            last_source: None,
         };
         s.reached = s.distance_to_target() < s.scenario.tolerance;
         s
     }
 
-    /// Back to the start (same seed), keeping the controllers.
+    /// The fuzzy navigator (`fuzzy-it2` with these controllers) on a
+    /// scenario: its `[navigator]` settings and sonar layout.
+    pub fn with_controllers(scenario: Scenario, controllers: Controllers) -> Sim {
+        let nav = FuzzyNavigator::new(scenario.navigator, controllers, &scenario.sonar.layout());
+        Sim::new(scenario, Box::new(nav))
+    }
+
+    /// Back to the start (same seed), keeping the navigator.
     pub fn reset(&mut self) {
         self.world.set_time(0.0);
-        self.ring = SonarRing::new(self.scenario.sonar, self.scenario.seed);
+        self.ring = SonarRing::new(self.scenario.sonar.clone(), self.scenario.seed);
         self.nav.reset();
         self.pose = self.scenario.start_pose();
         self.t = 0.0;
         self.steps = 0;
         self.acc = MetricsAcc::default();
         self.collision = false;
+        self.switches = 0;
+        self.last_source = None;
         self.reached = self.distance_to_target() < self.scenario.tolerance;
     }
 
@@ -127,15 +149,27 @@ impl Sim {
         }
         let dt = self.scenario.dt;
         let scan: Scan = self.ring.scan(&self.world, self.pose);
-        let cmd = self.nav.step(self.t, self.pose, self.scenario.target, &scan);
+        let obs = Observation {
+            t: self.t,
+            dt,
+            pose: self.pose,
+            target: self.scenario.target,
+            scan: &scan,
+            ring: self.ring.layout(),
+            robot: &self.robot,
+        };
+        let cmd = self.nav.step(&obs);
         let (v_r, v_l) = self.robot.clamp(cmd.v_r, cmd.v_l);
+        if self.last_source.is_some_and(|prev| prev != cmd.label.source) {
+            self.switches += 1;
+        }
+        self.last_source = Some(cmd.label.source);
         let rec = StepRecord {
             t: self.t,
             pose: self.pose,
             v_r,
             v_l,
-            active: cmd.active,
-            mode: cmd.mode,
+            label: cmd.label,
             d_ro: scan.d_ro,
             theta_ro: scan.theta_ro,
             ranges: scan.ranges,
@@ -168,7 +202,7 @@ impl Sim {
             self.collision,
             self.t,
             self.steps,
-            self.nav.switches(),
+            self.switches,
             self.distance_to_target(),
             straight,
         )
@@ -189,6 +223,12 @@ impl Sim {
                 None => break,
             }
         }
-        Episode { records, final_pose: self.pose, mover_trails, metrics: self.metrics() }
+        Episode {
+            records,
+            final_pose: self.pose,
+            mover_trails,
+            metrics: self.metrics(),
+            legend: self.nav.legend(),
+        }
     }
 }

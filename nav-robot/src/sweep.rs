@@ -4,8 +4,8 @@
 //! does not depend on thread scheduling: rayon's indexed `collect` keeps the
 //! input order, and the summaries are folded sequentially in that order.
 
-use crate::controllers::{ControllerChoice, ControllerError};
 use crate::metrics::Metrics;
+use crate::navigator::NavigatorFactory;
 use crate::scenario::Scenario;
 use crate::sim::Sim;
 use rayon::prelude::*;
@@ -101,22 +101,21 @@ pub struct Summary {
 }
 
 /// Runs every (scenario, seed) pair in parallel and returns the metrics in
-/// input order: scenario-major, seeds in the given order, with the
-/// controllers of `choice` (the compiled-in ones by default).
+/// input order: scenario-major, seeds in the given order, each episode with
+/// a fresh navigator from `factory`.
 pub fn run_all(
     scenarios: &[Scenario],
     seeds: &[u64],
-    choice: &ControllerChoice,
-) -> Result<Vec<(u64, Metrics)>, ControllerError> {
-    // Parse and check the specs once, up front (a bad spec fails here).
-    let loaded = choice.load()?;
+    factory: &dyn NavigatorFactory,
+) -> Vec<(u64, Metrics)> {
     let jobs: Vec<(&Scenario, u64)> =
         scenarios.iter().flat_map(|sc| seeds.iter().map(move |&s| (sc, s))).collect();
     jobs.into_par_iter()
         .map(|(sc, seed)| {
             let mut sc = sc.clone();
             sc.seed = seed;
-            Ok((seed, Sim::new(sc, loaded.controllers()).run().metrics))
+            let nav = factory.build(&sc);
+            (seed, Sim::new(sc, nav).run().metrics)
         })
         .collect()
 }

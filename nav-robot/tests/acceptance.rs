@@ -3,18 +3,20 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use nav_robot::controllers::Controllers;
-use nav_robot::navigator::{Mode, Navigator, NavigatorConfig, target_errors};
-use nav_robot::robot::Pose;
+use nav_robot::geometry::Vec2;
+use nav_robot::navigator::fuzzy::{FuzzyNavigator, Mode};
+use nav_robot::navigator::{Command, Navigator, NavigatorConfig, Observation, target_errors};
+use nav_robot::robot::{Pose, RobotParams};
 use nav_robot::scenario::{Scenario, ScenarioError, paper_scenarios};
 use nav_robot::sim::Sim;
-use nav_robot::sonar::derive;
+use nav_robot::sonar::{Ring, RingLayout, derive};
 
 fn run(path: &std::path::Path, seed: Option<u64>) -> nav_robot::sim::Episode {
     let mut sc = Scenario::from_file(path).unwrap();
     if let Some(s) = seed {
         sc.seed = s;
     }
-    Sim::new(sc, Controllers::default_pair().unwrap()).run()
+    Sim::with_controllers(sc, Controllers::default_pair().unwrap()).run()
 }
 
 #[test]
@@ -51,14 +53,27 @@ fn interpreted_specs_give_the_same_trajectory_as_the_default() {
         let interpreted = Controllers::from_specs_dir(&dir).unwrap();
         let generated = Controllers::default_pair().unwrap();
         assert_eq!(generated.source, "generated");
-        let a = nav_robot::csv::to_csv(&Sim::new(sc.clone(), interpreted).run());
-        let b = nav_robot::csv::to_csv(&Sim::new(sc, generated).run());
+        let a = nav_robot::csv::to_csv(&Sim::with_controllers(sc.clone(), interpreted).run());
+        let b = nav_robot::csv::to_csv(&Sim::with_controllers(sc, generated).run());
         assert_eq!(a, b, "{}", p.display());
     }
 }
 
-fn nav() -> Navigator {
-    Navigator::new(NavigatorConfig::default(), Controllers::default_pair().unwrap())
+fn front() -> RingLayout {
+    RingLayout::pioneer(&[Ring::Front])
+}
+
+fn nav() -> FuzzyNavigator {
+    FuzzyNavigator::new(NavigatorConfig::default(), Controllers::default_pair().unwrap(), &front())
+}
+
+/// One step of `n` at time `t` with the front ring reading `ranges`.
+fn step(n: &mut FuzzyNavigator, t: f64, pose: Pose, target: Vec2, ranges: [f64; 8]) -> Command {
+    let ring = front();
+    let scan = derive(&ring, ranges.to_vec(), 5.0);
+    let robot = RobotParams::default();
+    let obs = Observation { t, dt: 0.3, pose, target, scan: &scan, ring: &ring, robot: &robot };
+    n.step(&obs)
 }
 
 const FAR: [f64; 8] = [5.0; 8];
@@ -70,14 +85,14 @@ fn turns_toward_the_target() {
     let pose = Pose { x: 0.0, y: 0.0, theta: 0.0 };
     let (_, th) = target_errors(pose, [2.0, 1.0]);
     assert!(th < 0.0);
-    let c = nav().step(0.0, pose, [2.0, 1.0], &derive(FAR, 5.0));
-    assert_eq!(c.mode, Mode::Goal);
+    let c = step(&mut nav(), 0.0, pose, [2.0, 1.0], FAR);
+    assert_eq!(c.label.mode, Mode::Goal.as_str());
     assert!(c.v_r > c.v_l, "{c:?}");
     // Target ahead-right: a right turn.
-    let c = nav().step(0.0, pose, [2.0, -1.0], &derive(FAR, 5.0));
+    let c = step(&mut nav(), 0.0, pose, [2.0, -1.0], FAR);
     assert!(c.v_l > c.v_r, "{c:?}");
     // Straight ahead: straight, full speed.
-    let c = nav().step(0.0, pose, [3.0, 0.0], &derive(FAR, 5.0));
+    let c = step(&mut nav(), 0.0, pose, [3.0, 0.0], FAR);
     assert!((c.v_r - c.v_l).abs() < 1e-9 && c.v_r > 0.3);
 }
 
@@ -88,14 +103,16 @@ fn turns_away_from_obstacles() {
     // FLC-RO takes over and turns right (v_l > v_r).
     let mut r = FAR;
     r[2] = 0.35;
-    let c = nav().step(0.0, pose, [5.0, 0.0], &derive(r, 5.0));
-    assert_eq!(c.mode, Mode::Avoid);
+    let c = step(&mut nav(), 0.0, pose, [5.0, 0.0], r);
+    assert_eq!(c.label.mode, "avoid");
+    assert_eq!(c.label.source, "RO");
     assert!(c.v_l > c.v_r, "{c:?}");
     // Mirror: sonar 5 (−30°, front-right): turn left.
     let mut r = FAR;
     r[5] = 0.35;
-    let c = nav().step(0.0, pose, [5.0, 0.0], &derive(r, 5.0));
-    assert_eq!(c.mode, Mode::Avoid);
+    let c = step(&mut nav(), 0.0, pose, [5.0, 0.0], r);
+    assert_eq!(c.label.mode, "avoid");
+    assert_eq!(c.label.source, "RO");
     assert!(c.v_r > c.v_l, "{c:?}");
 }
 
@@ -106,15 +123,22 @@ fn hysteresis_keeps_avoiding_between_thresholds() {
     let mut n = nav();
     let mut r = FAR;
     r[3] = 0.4;
-    assert_eq!(n.step(0.0, pose, [5.0, 0.0], &derive(r, 5.0)).mode, Mode::Avoid);
+    assert_eq!(step(&mut n, 0.0, pose, [5.0, 0.0], r).label.source, "RO");
+    assert_eq!(n.mode(), Mode::Avoid);
     // Between switch_on and switch_off, still blocked: stays in Avoid.
     r[3] = 0.5 * (cfg.switch_on + cfg.switch_off);
-    assert_eq!(n.step(0.3, pose, [5.0, 0.0], &derive(r, 5.0)).mode, Mode::Avoid);
+    step(&mut n, 0.3, pose, [5.0, 0.0], r);
+    assert_eq!(n.mode(), Mode::Avoid);
     // Beyond switch_off: back to FLC-RT.
     r[3] = cfg.switch_off + 0.1;
-    assert_eq!(n.step(0.6, pose, [5.0, 0.0], &derive(r, 5.0)).mode, Mode::Goal);
-    // RO, RO, RT: one hand-over.
-    assert_eq!(n.switches(), 1);
+    assert_eq!(step(&mut n, 0.6, pose, [5.0, 0.0], r).label.source, "RT");
+    assert_eq!(n.mode(), Mode::Goal);
+    // After a reset: Goal mode again, whatever came before.
+    r[3] = 0.4;
+    step(&mut n, 0.9, pose, [5.0, 0.0], r);
+    assert_eq!(n.mode(), Mode::Avoid);
+    n.reset();
+    assert_eq!(n.mode(), Mode::Goal);
 }
 
 #[test]

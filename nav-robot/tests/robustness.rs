@@ -1,10 +1,15 @@
 //! Robustness over seeds, sweep determinism, and the type-1 baseline specs.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use nav_robot::controllers::ControllerChoice;
 use nav_robot::controllers::workspace_specs_dir;
+use nav_robot::navigator::{NavigatorFactory, NavigatorOptions, find};
 use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sweep::{Outcome, run_all, summarise, summary_table};
+
+/// The default navigator (`fuzzy-it2`, compiled-in controllers).
+fn fuzzy_it2() -> Box<dyn NavigatorFactory> {
+    (find("fuzzy-it2").unwrap().prepare)(&NavigatorOptions::default()).unwrap()
+}
 
 fn paper() -> Vec<Scenario> {
     paper_scenarios().iter().map(|p| Scenario::from_file(p).unwrap()).collect()
@@ -17,7 +22,7 @@ fn paper() -> Vec<Scenario> {
 #[test]
 fn seeds_1_to_20_succeed_without_collisions() {
     let seeds: Vec<u64> = (1..=20).collect();
-    let results = run_all(&paper(), &seeds, &ControllerChoice::default()).unwrap();
+    let results = run_all(&paper(), &seeds, fuzzy_it2().as_ref());
     assert_eq!(results.len(), 60);
     let ok = results.iter().filter(|(_, m)| m.reached).count();
     let crashed: Vec<(String, u64)> = results
@@ -38,12 +43,8 @@ fn seeds_1_to_20_succeed_without_collisions() {
 #[test]
 fn sweep_output_is_deterministic() {
     let seeds: Vec<u64> = (1..=6).collect();
-    let a = summary_table(&summarise(
-        &run_all(&paper(), &seeds, &ControllerChoice::default()).unwrap(),
-    ));
-    let b = summary_table(&summarise(
-        &run_all(&paper(), &seeds, &ControllerChoice::default()).unwrap(),
-    ));
+    let a = summary_table(&summarise(&run_all(&paper(), &seeds, fuzzy_it2().as_ref())));
+    let b = summary_table(&summarise(&run_all(&paper(), &seeds, fuzzy_it2().as_ref())));
     assert_eq!(a, b);
     // Rows in scenario order, whatever thread finished first.
     let names: Vec<&str> = a.lines().skip(1).filter_map(|l| l.split_whitespace().next()).collect();

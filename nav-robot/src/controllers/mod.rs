@@ -144,6 +144,11 @@ pub struct LoadedChoice {
 }
 
 impl LoadedChoice {
+    /// Where the controllers come from (`generated`, a directory, or both files).
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
     /// A pair of controllers: the loaded specs, the compiled-in ones for the rest.
     pub fn controllers(&self) -> Controllers {
         let generated = generated_pair();

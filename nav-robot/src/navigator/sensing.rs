@@ -1,11 +1,10 @@
-//! What the navigator derives from the pose, the target and the sonar scan:
-//! the target errors (eqs. 4–7), whether the way to the target is clear, and
-//! the speed governor near walls ahead.
+//! What navigators derive from the pose, the target and the sonar scan: the
+//! target errors (eqs. 4–7), whether the way to the target is clear, and the
+//! nearest reading ahead.
 
-use super::NavigatorConfig;
 use crate::geometry::{Vec2, wrap_angle};
 use crate::robot::Pose;
-use crate::sonar::{N_SONARS, SONAR_ANGLES_DEG, Scan};
+use crate::sonar::{RingLayout, Scan};
 
 /// D_RT (eq. 4) and θ_RT in the controllers' clockwise convention:
 /// `wrap(θ_R − θ_T)`, positive when the target is on the robot's right.
@@ -26,43 +25,42 @@ pub fn target_errors(pose: Pose, target: Vec2) -> (f64, f64) {
     (d, wrap_angle(pose.theta - theta_t))
 }
 
+/// Half-width of the sector of sonars that must see past the target for the
+/// way to count as clear, radians (45°).
+fn clear_sector() -> f64 {
+    45f64.to_radians()
+}
+
 /// Is the way toward the target free? Every sonar whose axis is within 45°
 /// of the target's bearing reads more than `min(d_rt, need)`. `theta_rt` is
 /// clockwise (the controllers' convention). A target outside the ring's
-/// field of view (beyond ±120°, i.e. more than 15° behind the side
-/// sonars' beam edges) is not known to be clear.
-pub fn target_clear(scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
+/// field of view by more than 30° (for the front ring: beyond ±120°, 15°
+/// behind the side sonars' beam edges) is not known to be clear.
+///
+/// ```
+/// use nav_robot::navigator::target_clear;
+/// use nav_robot::sonar::{Ring, RingLayout, derive};
+/// let front = RingLayout::pioneer(&[Ring::Front]);
+/// let mut r = vec![5.0; 8];
+/// r[3] = 0.6; // +10°: an obstacle just left of straight ahead
+/// let s = derive(&front, r, 5.0);
+/// assert!(!target_clear(&front, &s, 0.0, 3.0, 1.0)); // target ahead: blocked
+/// assert!(target_clear(&front, &s, -1.4, 3.0, 1.0)); // target at +80° (left): clear
+/// assert!(!target_clear(&front, &s, 3.0, 3.0, 1.0)); // behind: unknown
+/// ```
+pub fn target_clear(ring: &RingLayout, scan: &Scan, theta_rt: f64, d_rt: f64, need: f64) -> bool {
     let bearing = -theta_rt;
-    if bearing.abs() > 120f64.to_radians() {
+    if bearing.abs() > ring.field_of_view() + 30f64.to_radians() {
         return false;
     }
     let need = d_rt.min(need);
-    (0..N_SONARS).all(|i| {
-        (SONAR_ANGLES_DEG[i].to_radians() - bearing).abs() > 45f64.to_radians()
-            || scan.ranges[i] > need
-    })
+    ring.within(bearing, clear_sector()).all(|i| scan.ranges.get(i).is_none_or(|&r| r > need))
 }
 
-/// The speed governor: keeps the controllers' turn rate `v_r − v_l` and
-/// scales the forward speed `(v_r + v_l)/2` by
-/// `clamp((f − stop)/(slow − stop), 0, 1)`, `f` the nearest of the six
-/// front sonars. FLC-RO's row S never stops (its slowest cell, Z/M, still
-/// moves the centre at 0.1 m/s; Z/F at 0.18 m/s): within ~0.3 m of a wall
-/// ahead, turning while creeping forward swept the body's front corners
-/// (0.334 m from the axle) into it.
-///
-/// ```
-/// use nav_robot::navigator::{NavigatorConfig, govern};
-/// use nav_robot::sonar::derive;
-/// let c = NavigatorConfig::default();
-/// let s = derive([5.0, 5.0, 5.0, 0.15, 5.0, 5.0, 5.0, 5.0], 5.0);
-/// let (r, l) = govern(&c, &s, 0.0, 0.35);
-/// assert!((r + l).abs() < 1e-12 && l > r); // turns on the spot, same rate
-/// ```
-pub fn govern(c: &NavigatorConfig, scan: &Scan, v_r: f64, v_l: f64) -> (f64, f64) {
-    let f = scan.ranges[1..N_SONARS - 1].iter().copied().fold(f64::INFINITY, f64::min);
-    let span = (c.slow_distance - c.stop_distance).max(1e-9);
-    let k = ((f - c.stop_distance) / span).clamp(0.0, 1.0);
-    let (v, w) = (0.5 * (v_r + v_l), 0.5 * (v_r - v_l));
-    (k * v + w, k * v - w)
+/// The nearest reading of the sonars whose axes are within `half_width` of
+/// straight ahead, metres (`∞` if there is none).
+pub fn front_min(ring: &RingLayout, scan: &Scan, half_width: f64) -> f64 {
+    ring.within(0.0, half_width)
+        .filter_map(|i| scan.ranges.get(i).copied())
+        .fold(f64::INFINITY, f64::min)
 }

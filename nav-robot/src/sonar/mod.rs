@@ -1,6 +1,8 @@
-//! The Pioneer 3-DX front sonar ring and its reading model.
+//! The Pioneer 3-DX sonar ring and its reading model.
 //!
-//! Each of the eight sonars is a cone sampled by a few rays; the reading is
+//! Which sonars exist and where they sit is data ([`RingLayout`]): the
+//! paper's eight front sonars by default, the rear ring as an option
+//! (`[sonar] rings = ["front", "rear"]`), or any list of mounts. Each sonar is a cone sampled by a few rays; the reading is
 //! the nearest echo among the rays that are not lost to specular reflection
 //! (a ray meeting a surface farther than the incidence cutoff from its
 //! normal returns nothing), or the nearest polygon vertex inside the beam
@@ -10,6 +12,10 @@
 //! from a seeded ChaCha RNG; every sonar draws the same number of random
 //! numbers every step whatever it sees, so runs are reproducible.
 
+mod layout;
+
+pub use layout::{PIONEER_FRONT, PIONEER_REAR, Ring, RingLayout, SonarMount};
+
 use crate::geometry::wrap_angle;
 use crate::robot::Pose;
 use crate::world::World;
@@ -18,30 +24,16 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::StandardNormal;
 use serde::{Deserialize, Serialize};
 
-/// Number of sonars in the front ring.
-pub const N_SONARS: usize = 8;
-
-/// Sonar axis angles in degrees (0 = straight ahead, positive = left), sonar
-/// 0 on the left side: the Pioneer's +90, +50, +30, +10, −10, −30, −50, −90.
-pub const SONAR_ANGLES_DEG: [f64; N_SONARS] = [90.0, 50.0, 30.0, 10.0, -10.0, -30.0, -50.0, -90.0];
-
-/// Sonar mount points in metres in the robot frame (x forward, y left): the
-/// Pioneer's (69, 136), (114, 119), (148, 78), (166, 27) mm, mirrored.
-pub const SONAR_MOUNTS: [[f64; 2]; N_SONARS] = [
-    [0.069, 0.136],
-    [0.114, 0.119],
-    [0.148, 0.078],
-    [0.166, 0.027],
-    [0.166, -0.027],
-    [0.148, -0.078],
-    [0.114, -0.119],
-    [0.069, -0.136],
-];
-
 /// Sonar model settings (the `[sonar]` table of a scenario).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SonarConfig {
+    /// The Pioneer rings fitted, in reading order (default `["front"]`, the
+    /// paper's eight sonars; `["front", "rear"]` adds units 8–15).
+    pub rings: Vec<Ring>,
+    /// Explicit mounts instead of `rings` (any number of sonars, e.g. a
+    /// 16-sonar ring or a lidar as many one-ray beams).
+    pub mounts: Option<Vec<SonarMount>>,
     /// Full beam width in degrees (30, MobileSim).
     pub cone_deg: f64,
     /// Rays per cone, spread evenly over the beam edges (5: every 7.5°).
@@ -67,6 +59,8 @@ pub struct SonarConfig {
 impl Default for SonarConfig {
     fn default() -> Self {
         SonarConfig {
+            rings: vec![Ring::Front],
+            mounts: None,
             cone_deg: 30.0,
             rays_per_sonar: 5,
             min_range: 0.1,
@@ -80,11 +74,21 @@ impl Default for SonarConfig {
     }
 }
 
+impl SonarConfig {
+    /// The sonars this configuration describes.
+    pub fn layout(&self) -> RingLayout {
+        match &self.mounts {
+            Some(m) => RingLayout::new(m.clone()),
+            None => RingLayout::pioneer(&self.rings),
+        }
+    }
+}
+
 /// One scan of the ring.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Scan {
-    /// Readings of sonars 0..7, metres.
-    pub ranges: [f64; N_SONARS],
+    /// Readings in the layout's order, metres.
+    pub ranges: Vec<f64>,
     /// D_RO = min of the readings (eq. 11), metres.
     pub d_ro: f64,
     /// θ_RO in the controllers' convention: measured clockwise from the
@@ -101,6 +105,7 @@ pub struct Scan {
 pub struct SonarRing {
     /// Settings.
     pub config: SonarConfig,
+    layout: RingLayout,
     /// Ray angle offsets within a cone (radians, relative to the axis).
     offsets: Vec<f64>,
     cos_cutoff: f64,
@@ -118,22 +123,31 @@ impl SonarRing {
             (0..n).map(|k| -half + 2.0 * half * k as f64 / (n - 1) as f64).collect()
         };
         SonarRing {
+            layout: config.layout(),
+            cos_cutoff: config.incidence_cutoff_deg.to_radians().cos(),
             config,
             offsets,
-            cos_cutoff: config.incidence_cutoff_deg.to_radians().cos(),
             rng: ChaCha8Rng::seed_from_u64(seed),
         }
+    }
+
+    /// Where the sonars are.
+    pub fn layout(&self) -> &RingLayout {
+        &self.layout
     }
 
     /// The noise-free range of sonar `i` at `pose`: nearest non-specular
     /// echo over the cone's rays, clamped to `[min_range, max_range]`;
     /// `max_range` if no ray returns.
+    /// `max_range` for an index past the layout's end.
     pub fn ideal_range(&self, world: &World, pose: Pose, i: usize) -> f64 {
         let c = &self.config;
+        let (Some(m), Some(a)) = (self.layout.mounts().get(i), self.layout.axis(i)) else {
+            return c.max_range;
+        };
         let (s, co) = pose.theta.sin_cos();
-        let m = SONAR_MOUNTS[i];
-        let origin = [pose.x + co * m[0] - s * m[1], pose.y + s * m[0] + co * m[1]];
-        let axis = pose.theta + SONAR_ANGLES_DEG[i].to_radians();
+        let origin = [pose.x + co * m.x - s * m.y, pose.y + s * m.x + co * m.y];
+        let axis = pose.theta + a;
         let mut best = c.max_range;
         for off in &self.offsets {
             let (ds, dc) = (axis + off).sin_cos();
@@ -155,11 +169,11 @@ impl SonarRing {
         best.max(c.min_range)
     }
 
-    /// Reads all eight sonars (noise and dropouts included) and derives D_RO
+    /// Reads every sonar (noise and dropouts included) and derives D_RO
     /// and θ_RO.
     pub fn scan(&mut self, world: &World, pose: Pose) -> Scan {
-        let c = self.config;
-        let mut ranges = [c.max_range; N_SONARS];
+        let c = &self.config;
+        let mut ranges = vec![c.max_range; self.layout.len()];
         for (i, r) in ranges.iter_mut().enumerate() {
             let ideal = self.ideal_range(world, pose, i);
             let u: f64 = self.rng.random();
@@ -170,35 +184,35 @@ impl SonarRing {
                 (ideal + z * (c.noise_sigma + c.noise_prop * ideal)).clamp(c.min_range, c.max_range)
             };
         }
-        derive(ranges, c.max_range)
+        derive(&self.layout, ranges, c.max_range)
     }
 }
 
-/// D_RO, θ_RO and the nearest sonar from eight readings: the minimum
-/// reading (eq. 11, first sonar wins ties) and the clockwise bearing of the
-/// point it implies.
+/// D_RO, θ_RO and the nearest sonar from the readings of `layout`'s
+/// sonars: the minimum reading (eq. 11, first sonar wins ties) and the
+/// clockwise bearing of the point it implies. Readings past the layout's
+/// end are ignored.
 ///
 /// ```
-/// use nav_robot::sonar::derive;
+/// use nav_robot::sonar::{Ring, RingLayout, derive};
+/// let front = RingLayout::pioneer(&[Ring::Front]);
 /// // Only sonar 1 (+50°, left-front) sees something, at 1 m.
-/// let s = derive([5.0, 1.0, 5.0, 5.0, 5.0, 5.0, 5.0, 5.0], 5.0);
+/// let s = derive(&front, vec![5.0, 1.0, 5.0, 5.0, 5.0, 5.0, 5.0, 5.0], 5.0);
 /// assert_eq!(s.d_ro, 1.0);
 /// assert!(s.theta_ro < 0.0); // on the left: negative in the clockwise convention
 /// ```
-pub fn derive(ranges: [f64; N_SONARS], max_range: f64) -> Scan {
+pub fn derive(layout: &RingLayout, ranges: Vec<f64>, max_range: f64) -> Scan {
     let mut nearest = None;
     let mut d = max_range;
-    for (i, &r) in ranges.iter().enumerate() {
+    for (i, &r) in ranges.iter().enumerate().take(layout.len()) {
         if r < d {
             d = r;
             nearest = Some(i);
         }
     }
-    let theta_ro = match nearest {
-        Some(i) => {
-            let a = SONAR_ANGLES_DEG[i].to_radians();
-            let m = SONAR_MOUNTS[i];
-            let p = [m[0] + d * a.cos(), m[1] + d * a.sin()];
+    let theta_ro = match nearest.and_then(|i| Some((layout.mounts().get(i)?, layout.axis(i)?))) {
+        Some((m, a)) => {
+            let p = [m.x + d * a.cos(), m.y + d * a.sin()];
             wrap_angle(-p[1].atan2(p[0]))
         }
         None => 0.0,
@@ -281,6 +295,34 @@ mod tests {
     }
 
     #[test]
+    fn rear_ring_sees_behind() {
+        // Wall face at x = −2 behind a robot facing +x.
+        let w = World::new(
+            vec![
+                Polygon::new(vec![[-2.2, -10.0], [-2.0, -10.0], [-2.0, 10.0], [-2.2, 10.0]])
+                    .unwrap(),
+            ],
+            vec![],
+            None,
+        );
+        let pose = Pose { x: 0.0, y: 0.0, theta: 0.0 };
+        let mut front = SonarRing::new(quiet(), 1);
+        assert!(front.scan(&w, pose).ranges.iter().all(|&r| r == 5.0));
+        let both = SonarConfig { rings: vec![Ring::Front, Ring::Rear], ..quiet() };
+        let mut ring = SonarRing::new(both, 1);
+        let s = ring.scan(&w, pose);
+        assert_eq!(s.ranges.len(), 16);
+        // Unit 11 (−170°) at (−0.255, −0.027): rays at −185, −177.5, …; the
+        // −177.5° ray is 2.5° off the wall normal: (2 − 0.255)/cos 2.5°.
+        let expect = 1.745 / 2.5f64.to_radians().cos();
+        assert!((s.ranges[11] - expect).abs() < 1e-9, "{:?}", s.ranges);
+        assert!((s.ranges[12] - expect).abs() < 1e-9);
+        assert_eq!(s.nearest, Some(11));
+        // Behind on the left (θ_RO clockwise, near ±π).
+        assert!(s.theta_ro.abs() > 170f64.to_radians(), "{}", s.theta_ro);
+    }
+
+    #[test]
     fn range_limits_and_noise_are_seeded() {
         let w = wall_x(0.2);
         let ring = SonarRing::new(quiet(), 1);
@@ -290,7 +332,7 @@ mod tests {
         assert_eq!(ring.ideal_range(&far, Pose { x: 0.0, y: 0.0, theta: 0.0 }, 3), 5.0);
         let noisy = SonarConfig { noise_sigma: 0.05, dropout: 0.2, ..SonarConfig::default() };
         let a: Vec<Scan> = {
-            let mut r = SonarRing::new(noisy, 7);
+            let mut r = SonarRing::new(noisy.clone(), 7);
             (0..20).map(|_| r.scan(&wall_x(2.0), Pose { x: 0.0, y: 0.0, theta: 0.0 })).collect()
         };
         let b: Vec<Scan> = {

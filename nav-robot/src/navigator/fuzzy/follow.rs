@@ -1,18 +1,15 @@
 //! Wall following (the escape from local minima) and the Bug2 leave rule,
 //! and the guard that keeps FLC-RT from turning into a near obstacle.
 
-use super::{Active, Navigator, target_clear};
+use super::{Active, FuzzyNavigator, target_clear};
 use crate::geometry::{Vec2, signed_line_distance, wrap_angle};
 use crate::robot::Pose;
-use crate::sonar::{N_SONARS, Scan};
+use crate::sonar::{RingLayout, Scan};
 
 /// D_RO below which FLC-RT may not turn toward the nearest obstacle's side
 /// (see `Navigator::turns_into`), metres. 0.45 (`follow_guard`) made
 /// paper-1 slower to escape; 0.3 is enough for the grazing cases.
 const TURN_INTO_GUARD: f64 = 0.3;
-
-/// Index of the right side sonar (−90°).
-const SIDE_RIGHT: usize = N_SONARS - 1;
 
 /// Heading error (counter-clockwise, radians; positive = turned away to the
 /// left) relative to a straight wall on the right, from the −90° reading
@@ -30,7 +27,7 @@ const SIDE_RIGHT: usize = N_SONARS - 1;
 /// the normal and the ratio saturates.
 ///
 /// ```
-/// use nav_robot::navigator::wall_heading_error;
+/// use nav_robot::navigator::fuzzy::wall_heading_error;
 /// let d = 0.7;
 /// let r50 = (d + 0.017) / 25f64.to_radians().cos();
 /// assert!(wall_heading_error(d, r50).abs() < 1e-9);
@@ -43,7 +40,7 @@ pub fn wall_heading_error(r90: f64, r50: f64) -> f64 {
 /// Cap of [`wall_heading_error`], degrees (see there).
 const ALPHA_MAX_DEG: f64 = 30.0;
 
-impl Navigator {
+impl FuzzyNavigator {
     /// Would FLC-RT, at `(d_rt, θ_rt)`, turn the robot toward an obstacle
     /// nearer than `TURN_INTO_GUARD` on that side (whatever its bearing)? The
     /// front sector test lets a wall alongside pass; this catches FLC-RT
@@ -70,7 +67,7 @@ impl Navigator {
         // Desired heading change, counter-clockwise, relative to the heading.
         let turn = if scan.d_ro > c.follow_lost {
             -0.6 // wall lost (outer corner): curve right, toward where it was
-        } else if scan.nearest == Some(SIDE_RIGHT) {
+        } else if let Some((r90, r50)) = self.right_side_readings(scan) {
             // The wall is abeam on the right. The side sonar's axis says
             // nothing about the wall's angle (its cone reads the
             // perpendicular distance for any heading within ±15° of
@@ -78,7 +75,7 @@ impl Navigator {
             // whatever the heading: distance-only steering, undamped, that
             // drove away from the wall after a corner and lost it. The
             // heading error comes from the −50° sonar instead.
-            let alpha = wall_heading_error(scan.ranges[SIDE_RIGHT], scan.ranges[SIDE_RIGHT - 1]);
+            let alpha = wall_heading_error(r90, r50);
             let corr = (1.2 * (scan.d_ro - c.follow_distance)).clamp(-0.7, 0.7);
             -alpha - corr
         } else {
@@ -97,6 +94,16 @@ impl Navigator {
         (r, l, Active::RT)
     }
 
+    /// The −90° and −50° readings when the −90° sonar has the nearest
+    /// reading (the wall is abeam on the right).
+    fn right_side_readings(&self, scan: &Scan) -> Option<(f64, f64)> {
+        let (side, front) = (self.side_right?, self.right_front?);
+        if scan.nearest != Some(side) {
+            return None;
+        }
+        Some((*scan.ranges.get(side)?, *scan.ranges.get(front)?))
+    }
+
     /// Bug2 leave rule.
     pub(super) fn may_leave(
         &mut self,
@@ -105,18 +112,19 @@ impl Navigator {
         d_rt: f64,
         theta_rt: f64,
         scan: &Scan,
+        ring: &RingLayout,
     ) -> bool {
         let c = self.config;
-        let side = signed_line_distance([pose.x, pose.y], self.hit, target);
-        let crossed = side * self.prev_side < 0.0;
-        self.prev_side = side;
-        if d_rt > self.d_hit - c.leave_margin {
+        let side = signed_line_distance([pose.x, pose.y], self.state.hit, target);
+        let crossed = side * self.state.prev_side < 0.0;
+        self.state.prev_side = side;
+        if d_rt > self.state.d_hit - c.leave_margin {
             return false;
         }
         // The sonars toward the target must be clear all the way to it (up
         // to `leave_clear`), not just nearby: a leave point in the mouth of
         // the U with the back wall ahead drove the robot back into the trap.
-        let clear = target_clear(scan, theta_rt, d_rt, c.leave_clear);
+        let clear = target_clear(ring, scan, theta_rt, d_rt, c.leave_clear);
         // Off the M-line, leave only when the target itself is in plain view.
         let on_line = side.abs() <= c.mline_tolerance || crossed;
         clear && (on_line || d_rt <= c.leave_clear)

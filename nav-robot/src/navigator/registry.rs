@@ -1,0 +1,75 @@
+//! The navigators by name: one [`NavigatorEntry`] per navigator, one line
+//! each in [`NAVIGATORS`]. `--navigator NAME` and `bench --navigators` look
+//! names up here.
+
+use super::NavigatorFactory;
+use crate::controllers::{ControllerChoice, ControllerError};
+
+/// The navigators, in the order reports list them.
+pub const NAVIGATORS: &[NavigatorEntry] = &[super::fuzzy::IT2, super::fuzzy::TYPE1];
+
+/// Options shared by every navigator's set-up.
+#[derive(Debug, Clone, Default)]
+pub struct NavigatorOptions {
+    /// FLC-RT / FLC-RO overrides (`--specs`, `--rt`, `--ro`) for the fuzzy
+    /// navigators that use the paper's controllers.
+    pub controllers: ControllerChoice,
+}
+
+/// A navigator in the registry.
+#[derive(Debug, Clone, Copy)]
+pub struct NavigatorEntry {
+    /// Its name on the command line (`fuzzy-it2`, `dwa`, …).
+    pub name: &'static str,
+    /// One line: what it is and the paper it follows.
+    pub summary: &'static str,
+    /// Loads and checks what it needs (specs, settings) once.
+    pub prepare: fn(&NavigatorOptions) -> Result<Box<dyn NavigatorFactory>, NavigatorError>,
+}
+
+/// Why a navigator could not be set up.
+#[derive(Debug, thiserror::Error)]
+pub enum NavigatorError {
+    /// No navigator of that name.
+    #[error("unknown navigator `{name}` (navigators: {choices})")]
+    Unknown {
+        /// The name asked for.
+        name: String,
+        /// The registered names, comma-separated.
+        choices: String,
+    },
+    /// Its controllers failed to load.
+    #[error("navigator `{navigator}`")]
+    Controllers {
+        /// The navigator.
+        navigator: &'static str,
+        /// The controllers' error.
+        #[source]
+        source: ControllerError,
+    },
+}
+
+/// The registered names, comma-separated.
+pub fn names() -> String {
+    NAVIGATORS.iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
+}
+
+/// The navigator called `name`.
+///
+/// ```
+/// use nav_robot::navigator::find;
+/// assert_eq!(find("fuzzy-it2").unwrap().name, "fuzzy-it2");
+/// let e = find("fuzzy").unwrap_err().to_string();
+/// assert!(e.contains("fuzzy-it2"), "{e}"); // lists the choices
+/// ```
+pub fn find(name: &str) -> Result<&'static NavigatorEntry, NavigatorError> {
+    NAVIGATORS
+        .iter()
+        .find(|e| e.name == name)
+        .ok_or_else(|| NavigatorError::Unknown { name: name.to_string(), choices: names() })
+}
+
+/// clap value parser for navigator names.
+pub fn parse_navigator(name: &str) -> Result<&'static NavigatorEntry, String> {
+    find(name).map_err(|e| e.to_string())
+}
