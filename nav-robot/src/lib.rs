@@ -26,4 +26,5 @@ pub mod scenario;
 pub mod sim;
 pub mod sonar;
 pub mod sweep;
+pub mod uncertainty;
 pub mod world;

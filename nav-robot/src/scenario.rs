@@ -6,6 +6,7 @@ use crate::geometry::{Polygon, Vec2};
 use crate::navigator::NavigatorConfig;
 use crate::robot::{Pose, RobotParams};
 use crate::sonar::SonarConfig;
+use crate::uncertainty::UncertaintyConfig;
 use crate::world::{MovingObstacle, Obstacle, PathMode, World};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -127,6 +128,10 @@ pub struct Scenario {
     /// Navigator settings.
     #[serde(default)]
     pub navigator: NavigatorConfig,
+    /// Actuator, calibration, odometry and latency disturbances (none by
+    /// default).
+    #[serde(default)]
+    pub uncertainty: UncertaintyConfig,
 }
 
 fn default_dt() -> f64 {
@@ -199,6 +204,12 @@ impl Scenario {
         }
         if !(0.0..=1.0).contains(&self.sonar.dropout) {
             return Err("`sonar.dropout` must be a probability".to_string());
+        }
+        if let Err(key) = self.uncertainty.check() {
+            return Err(format!(
+                "`uncertainty.{key}` must be finite and ≥ 0 (slip ≤ 1 after `level`, latency_steps ≤ {})",
+                UncertaintyConfig::MAX_LATENCY_STEPS
+            ));
         }
         if self.navigator.switch_off < self.navigator.switch_on {
             return Err("`navigator.switch_off` must be ≥ `switch_on` (hysteresis)".to_string());

@@ -8,7 +8,8 @@ use crate::navigator::fuzzy::FuzzyNavigator;
 use crate::navigator::{Label, LegendEntry, Navigator, Observation, target_errors};
 use crate::robot::{Pose, RobotParams};
 use crate::scenario::Scenario;
-use crate::sonar::{Scan, SonarRing};
+use crate::sonar::{Scan, SonarRing, derive};
+use crate::uncertainty::Disturbances;
 use crate::world::World;
 
 /// One simulated step, recorded before the robot moves.
@@ -55,6 +56,7 @@ pub struct Sim {
     world: World,
     ring: SonarRing,
     nav: Box<dyn Navigator>,
+    disturbances: Disturbances,
     pose: Pose,
     t: f64,
     steps: usize,
@@ -80,6 +82,8 @@ impl Sim {
     pub fn new(scenario: Scenario, nav: Box<dyn Navigator>) -> Sim {
         let world = scenario.world();
         let ring = SonarRing::new(scenario.sonar.clone(), scenario.seed);
+        let disturbances =
+            Disturbances::new(&scenario.uncertainty, scenario.seed, ring.layout().len());
         let pose = scenario.start_pose();
         let robot = scenario.robot;
         let mut s = Sim {
@@ -88,6 +92,7 @@ impl Sim {
             world,
             ring,
             nav,
+            disturbances,
             pose,
             t: 0.0,
             steps: 0,
@@ -112,6 +117,11 @@ impl Sim {
     pub fn reset(&mut self) {
         self.world.set_time(0.0);
         self.ring = SonarRing::new(self.scenario.sonar.clone(), self.scenario.seed);
+        self.disturbances = Disturbances::new(
+            &self.scenario.uncertainty,
+            self.scenario.seed,
+            self.ring.layout().len(),
+        );
         self.nav.reset();
         self.pose = self.scenario.start_pose();
         self.t = 0.0;
@@ -148,11 +158,19 @@ impl Sim {
             return None;
         }
         let dt = self.scenario.dt;
-        let scan: Scan = self.ring.scan(&self.world, self.pose);
+        let mut scan: Scan = self.ring.scan(&self.world, self.pose);
+        let d = &mut self.disturbances;
+        if !d.calibration.is_exact() {
+            let (lo, hi) = (self.scenario.sonar.min_range, self.scenario.sonar.max_range);
+            d.calibration.apply(&mut scan.ranges, lo, hi);
+            scan = derive(self.ring.layout(), scan.ranges, hi);
+        }
+        // The navigator is given the pose with the odometry's heading drift.
+        let believed = Pose { theta: self.pose.theta + d.odometry.advance(), ..self.pose };
         let obs = Observation {
             t: self.t,
             dt,
-            pose: self.pose,
+            pose: believed,
             target: self.scenario.target,
             scan: &scan,
             ring: self.ring.layout(),
@@ -174,7 +192,11 @@ impl Sim {
             theta_ro: scan.theta_ro,
             ranges: scan.ranges,
         };
-        let next = self.robot.step(self.pose, v_r, v_l, dt);
+        // What the wheels do: the command of `latency_steps` periods ago,
+        // with wheel noise and slip.
+        let (a_r, a_l) = self.disturbances.latency.delay((v_r, v_l));
+        let (a_r, a_l) = self.disturbances.actuator.apply(a_r, a_l);
+        let next = self.robot.step(self.pose, a_r, a_l, dt);
         let moved = ((next.x - self.pose.x).powi(2) + (next.y - self.pose.y).powi(2)).sqrt();
         self.pose = next;
         self.steps += 1;
