@@ -10,9 +10,12 @@
 //! - [`fuzzy`]: the paper's two IT2 controllers switched as in its Fig. 4,
 //!   with a Bug2-style wall-following escape (`fuzzy-it2`), and the same
 //!   with the type-1 specs (`fuzzy-t1`).
+//! - [`route`]: the same two controllers tracking a route planned on the
+//!   navigator's memory of sonar echoes (`fuzzy-route`).
 
 pub mod fuzzy;
 mod registry;
+pub mod route;
 mod sensing;
 
 pub use fuzzy::NavigatorConfig;

@@ -6,7 +6,8 @@ use super::NavigatorFactory;
 use crate::controllers::{ControllerChoice, ControllerError};
 
 /// The navigators, in the order reports list them.
-pub const NAVIGATORS: &[NavigatorEntry] = &[super::fuzzy::IT2, super::fuzzy::TYPE1];
+pub const NAVIGATORS: &[NavigatorEntry] =
+    &[super::fuzzy::IT2, super::fuzzy::TYPE1, super::route::ROUTE];
 
 /// Options shared by every navigator's set-up.
 #[derive(Debug, Clone, Default)]

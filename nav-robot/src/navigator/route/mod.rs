@@ -1,0 +1,305 @@
+//! `fuzzy-route`: the paper's FLC-RT and FLC-RO, steering along a route that
+//! the navigator plans on its own memory of sonar echoes.
+//!
+//! The paper's navigator (Fig. 4) is purely reactive: FLC-RT toward the
+//! target, FLC-RO away from the nearest obstacle. Reactive switching loops in
+//! cul-de-sacs and detours far in clutter. This navigator keeps the two
+//! controllers as its core and gives them a better target:
+//!
+//! 1. **Memory** ([`echo_map`]): every echo nearer than `map_range` is
+//!    written into a grid in the world frame; readings that pass through a
+//!    cell remove evidence, so a mover's trace fades.
+//! 2. **Route** ([`plan`]): the shortest path through cells no echo blocks,
+//!    unknown space counting as free (the freespace assumption), replanned
+//!    every few steps. In a static world each replanning either reaches the
+//!    target or has learnt a blocked cell, so the escape from a cul-de-sac
+//!    terminates; when no route is left the navigator stops with the label
+//!    `no-route` instead of circling.
+//! 3. **Tracking**: FLC-RT on (remaining route length, clockwise bearing of a
+//!    waypoint `lookahead` ahead on the route), turning on the spot when the
+//!    waypoint is far off the heading (Table 1 has no negative speeds, so
+//!    FLC-RT alone circles a target behind it). FLC-RO is blended in as an
+//!    obstacle comes close in front, the speed governor of the paper
+//!    navigator slows the robot near walls ahead, and an echo that closes
+//!    faster than the robot's own motion explains (a mover) makes it yield.
+
+mod config;
+pub mod echo_map;
+pub mod plan;
+
+pub use config::RouteConfig;
+
+use super::fuzzy::{NavigatorConfig, govern};
+use super::{
+    Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError, NavigatorFactory,
+    Observation, Rgb, front_min, target_errors,
+};
+use crate::controllers::{Controllers, LoadedChoice};
+use crate::geometry::{Vec2, wrap_angle};
+use crate::scenario::Scenario;
+use echo_map::EchoMap;
+use plan::{Route, dist, line_of_sight, shortest_route};
+
+/// `fuzzy-route` in the registry.
+pub const ROUTE: NavigatorEntry = NavigatorEntry {
+    name: "fuzzy-route",
+    summary: "FLC-RT/FLC-RO tracking a route planned on a memory of sonar echoes (freespace A*)",
+    prepare: |o| {
+        let loaded = o
+            .controllers
+            .load()
+            .map_err(|source| NavigatorError::Controllers { navigator: "fuzzy-route", source })?;
+        Ok(Box::new(RouteFactory { loaded, config: RouteConfig::default() }))
+    },
+};
+
+/// Builds [`RouteNavigator`]s.
+#[derive(Debug)]
+pub struct RouteFactory {
+    loaded: LoadedChoice,
+    config: RouteConfig,
+}
+
+impl NavigatorFactory for RouteFactory {
+    fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
+        Box::new(RouteNavigator::new(
+            self.config,
+            self.loaded.controllers(),
+            scenario.sonar.max_range,
+        ))
+    }
+
+    fn describe(&self) -> String {
+        format!("{} + echo-map route", self.loaded.source())
+    }
+}
+
+const TRACK: Rgb = [31, 119, 180];
+const AVOID: Rgb = [214, 39, 40];
+const TURN: Rgb = [44, 160, 44];
+const WAIT: Rgb = [255, 127, 14];
+
+const LEGEND: &[LegendEntry] = &[
+    LegendEntry { colour: TRACK, text: "path: FLC-RT along the route" },
+    LegendEntry { colour: AVOID, text: "path: FLC-RO blended in" },
+    LegendEntry { colour: TURN, text: "path: turning on the spot" },
+    LegendEntry { colour: WAIT, text: "path: yielding to a mover / no route" },
+];
+
+/// The route navigator.
+#[derive(Debug)]
+pub struct RouteNavigator {
+    config: RouteConfig,
+    controllers: Controllers,
+    max_range: f64,
+    governor: NavigatorConfig,
+    map: Option<EchoMap>,
+    route: Option<Route>,
+    steps: usize,
+    failures: usize,
+    /// Readings of the last two steps and the forward speed commanded then.
+    history: [(Vec<f64>, f64); 2],
+    last_v: f64,
+}
+
+impl RouteNavigator {
+    /// A navigator with an empty memory.
+    pub fn new(config: RouteConfig, controllers: Controllers, max_range: f64) -> RouteNavigator {
+        RouteNavigator {
+            config,
+            controllers,
+            max_range,
+            governor: NavigatorConfig::default(),
+            map: None,
+            route: None,
+            steps: 0,
+            failures: 0,
+            history: [(Vec::new(), 0.0), (Vec::new(), 0.0)],
+            last_v: 0.0,
+        }
+    }
+
+    fn remember(&mut self, obs: &Observation<'_>) {
+        let c = self.config;
+        let map = self.map.get_or_insert_with(|| {
+            let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
+            let lo = [p[0].min(t[0]) - c.margin, p[1].min(t[1]) - c.margin];
+            let hi = [p[0].max(t[0]) + c.margin, p[1].max(t[1]) + c.margin];
+            EchoMap::new(lo, hi, c.cell, c.inflate, c.caution)
+        });
+        let (s, co) = obs.pose.theta.sin_cos();
+        for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges) {
+            if !(r < self.max_range) {
+                continue;
+            }
+            let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+            let (ds, dc) = (obs.pose.theta + a).sin_cos();
+            let at = |d: f64| [origin[0] + d * dc, origin[1] + d * ds];
+            let clear_to = r.min(c.map_range) - 2.0 * c.cell;
+            if clear_to > 0.0 {
+                map.pass_through(origin, at(clear_to));
+            }
+            if r <= c.map_range {
+                map.echo(at(r));
+            }
+        }
+    }
+
+    /// An echo within `yield_range` ahead closing faster than the robot's
+    /// own speed explains, in each of the last two periods.
+    fn mover_ahead(&self, obs: &Observation<'_>) -> bool {
+        let c = self.config;
+        let [(r1, v1), (r2, v2)] = &self.history;
+        if r1.is_empty() || r2.is_empty() {
+            return false;
+        }
+        let now = &obs.scan.ranges;
+        obs.ring.within(0.0, 60f64.to_radians()).any(|i| {
+            let (Some(&a), Some(&b), Some(&x), Some(axis)) =
+                (r2.get(i), r1.get(i), now.get(i), obs.ring.axis(i))
+            else {
+                return false;
+            };
+            if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
+                return false;
+            }
+            // Closing rate beyond the robot's own approach along the axis.
+            let own = |v: f64| v * axis.cos();
+            let rate1 = (a - b) / obs.dt - own(*v2);
+            let rate2 = (b - x) / obs.dt - own(*v1);
+            let plausible = |r: f64| r > c.yield_rate && r < 1.0;
+            plausible(rate1) && plausible(rate2)
+        })
+    }
+
+    fn replan(&mut self, from: Vec2, to: Vec2) {
+        let c = self.config;
+        let Some(map) = &self.map else { return };
+        let (w, h) = map.size();
+        self.route = shortest_route(map, from, to, c.free_radius, w * h);
+        if self.route.is_some() {
+            self.failures = 0;
+        } else {
+            self.failures += 1;
+        }
+    }
+
+    /// The waypoint and the route length left from it.
+    fn waypoint(&self, p: Vec2) -> Option<(Vec2, f64)> {
+        let route = self.route.as_ref()?;
+        let map = self.map.as_ref()?;
+        let pts = &route.points;
+        // The route point nearest the robot, then the farthest one ahead of
+        // it within the lookahead and in line of sight.
+        let near = (0..pts.len()).min_by(|&a, &b| dist(pts[a], p).total_cmp(&dist(pts[b], p)))?;
+        let mut best = near;
+        for (k, q) in pts.iter().enumerate().skip(near) {
+            if dist(*q, p) > self.config.lookahead {
+                break;
+            }
+            if line_of_sight(map, p, *q, self.config.free_radius) {
+                best = k;
+            }
+        }
+        let rest: f64 = pts[best..].windows(2).map(|w| dist(w[0], w[1])).sum();
+        Some((pts[best], dist(p, pts[best]) + rest))
+    }
+}
+
+impl Navigator for RouteNavigator {
+    fn step(&mut self, obs: &Observation<'_>) -> Command {
+        let c = self.config;
+        self.remember(obs);
+        let p = [obs.pose.x, obs.pose.y];
+        let blocked_ahead = self.waypoint(p).is_none_or(|(wp, _)| {
+            self.map.as_ref().is_some_and(|m| !line_of_sight(m, p, wp, c.free_radius))
+        });
+        if self.steps > 0
+            && self.steps.is_multiple_of(c.fade_every.max(1))
+            && let Some(m) = &mut self.map
+        {
+            m.fade(1);
+        }
+        if self.steps.is_multiple_of(c.replan_every.max(1)) || blocked_ahead {
+            self.replan(p, obs.target);
+            if self.route.is_none() {
+                // No way through what is remembered: forget the weakest
+                // evidence and try again next step.
+                if let Some(m) = &mut self.map {
+                    m.fade(2);
+                }
+            }
+        }
+        self.steps += 1;
+        let mover = self.mover_ahead(obs);
+        self.history.swap(0, 1);
+        self.history[0] = (obs.scan.ranges.clone(), self.last_v);
+
+        let label = |source, mode, colour| Label { source, mode, colour };
+        let Some((wp, left)) = self.waypoint(p) else {
+            self.last_v = 0.0;
+            if self.failures >= c.give_up_after {
+                return Command { v_r: 0.0, v_l: 0.0, label: label("none", "no-route", WAIT) };
+            }
+            // No route yet: the paper's FLC-RT straight at the target.
+            let (d, th) = target_errors(obs.pose, obs.target);
+            let (r, l) = self.controllers.rt.wheel_speeds(d, th);
+            let (r, l) = govern(&self.governor, obs.ring, obs.scan, r, l);
+            self.last_v = 0.5 * (r + l);
+            return Command { v_r: r, v_l: l, label: label("RT", "direct", TRACK) };
+        };
+        let (_, bearing) = target_errors(obs.pose, wp);
+        let (d_target, _) = target_errors(obs.pose, obs.target);
+        let d = if d_target < 0.5 { d_target } else { left };
+        let turning = wrap_angle(bearing).abs() > c.turn_in_place;
+        let (mut r, mut l, mut lab) = if turning {
+            // Clockwise bearing > 0: the waypoint is on the right. Too close
+            // ahead to swing the front corners round: back off while turning.
+            let s = c.turn_speed * bearing.signum();
+            if front_min(obs.ring, obs.scan, 60f64.to_radians()) < c.backoff {
+                (-c.turn_speed - 0.5 * s, -c.turn_speed + 0.5 * s, label("turn", "back-off", TURN))
+            } else {
+                (-s, s, label("turn", "turn", TURN))
+            }
+        } else {
+            let (r, l) = self.controllers.rt.wheel_speeds(d, bearing);
+            (r, l, label("RT", "route", TRACK))
+        };
+        // FLC-RO blended in as an obstacle comes close in front (not while
+        // turning on the spot toward the route: FLC-RO would turn back).
+        let s = obs.scan;
+        if !turning && s.theta_ro.abs() < 60f64.to_radians() && s.d_ro < d_target {
+            let span = (c.avoid_from - c.avoid_full).max(1e-9);
+            let w = ((c.avoid_from - s.d_ro) / span).clamp(0.0, 1.0);
+            if w > 0.0 {
+                let (ro_r, ro_l) = self.controllers.ro.wheel_speeds(s.d_ro, s.theta_ro);
+                r = (1.0 - w) * r + w * ro_r;
+                l = (1.0 - w) * l + w * ro_l;
+                if w >= 0.5 {
+                    lab = label("RO", "avoid", AVOID);
+                }
+            }
+        }
+        let (mut r, mut l) = govern(&self.governor, obs.ring, obs.scan, r, l);
+        if mover {
+            let w = 0.5 * (r - l);
+            (r, l) = (w, -w);
+            lab = label(lab.source, "yield", WAIT);
+        }
+        self.last_v = 0.5 * (r + l);
+        Command { v_r: r, v_l: l, label: lab }
+    }
+
+    fn reset(&mut self) {
+        self.map = None;
+        self.route = None;
+        self.steps = 0;
+        self.failures = 0;
+        self.history = [(Vec::new(), 0.0), (Vec::new(), 0.0)];
+        self.last_v = 0.0;
+    }
+
+    fn legend(&self) -> &'static [LegendEntry] {
+        LEGEND
+    }
+}

@@ -1,0 +1,199 @@
+//! Shortest routes on the echo map: A* (Hart, Nilsson & Raphael 1968) over
+//! the 8-connected grid, through cells no echo blocks (unknown space counts
+//! as free: the freespace assumption of Koenig & Likhachev's D* Lite, so the
+//! robot tries the shortest way it has no evidence against, and every
+//! replanning either reaches the target or has learnt a new blocked cell,
+//! which is why the escape terminates in a static world). Cells near the
+//! robot's own position are passable whatever the map says, so that a robot
+//! that brushed a wall can still plan away from it.
+
+use super::echo_map::EchoMap;
+use crate::geometry::Vec2;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Extra cost per metre through a cell within the caution radius of an echo.
+const CAUTION_COST: f64 = 1.5;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Open {
+    f: f64,
+    g: f64,
+    i: usize,
+}
+
+impl Eq for Open {}
+
+impl Ord for Open {
+    fn cmp(&self, o: &Self) -> Ordering {
+        // Min-heap on f, then larger g first (deeper), then index: total and
+        // deterministic.
+        o.f.total_cmp(&self.f).then(self.g.total_cmp(&o.g)).then(o.i.cmp(&self.i))
+    }
+}
+
+impl PartialOrd for Open {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// A route: cell centres from the robot's cell to the target's, and its
+/// length in metres.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Route {
+    /// Points, start first.
+    pub points: Vec<Vec2>,
+    /// Length, metres.
+    pub length: f64,
+}
+
+/// The shortest route from `from` to `to` through unblocked cells, cells
+/// within `free_radius` metres of `from` or of `to` counting as unblocked (a
+/// target close to an obstacle is still reached, by the controllers' final
+/// approach); `None` when
+/// there is none (or either end is off the grid). At most `budget` cells are
+/// expanded.
+pub fn shortest_route(
+    map: &EchoMap,
+    from: Vec2,
+    to: Vec2,
+    free_radius: f64,
+    budget: usize,
+) -> Option<Route> {
+    let s = map.cell_of(from)?;
+    let g = map.cell_of(to)?;
+    let (w, h) = map.size();
+    let cell = map.cell();
+    let passable = |c: (usize, usize)| {
+        if !map.blocked(c) {
+            return true;
+        }
+        let p = map.centre(c);
+        dist(p, from) <= free_radius || dist(p, to) <= free_radius
+    };
+    let heur = |c: (usize, usize)| {
+        let dx = (c.0 as f64 - g.0 as f64).abs();
+        let dy = (c.1 as f64 - g.1 as f64).abs();
+        cell * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
+    };
+    let n = w * h;
+    let mut best = vec![f64::INFINITY; n];
+    let mut parent = vec![usize::MAX; n];
+    let mut heap = BinaryHeap::new();
+    let si = map.index(s);
+    best[si] = 0.0;
+    heap.push(Open { f: heur(s), g: 0.0, i: si });
+    let mut expanded = 0;
+    let gi = map.index(g);
+    while let Some(Open { g: gc, i, .. }) = heap.pop() {
+        if gc > best[i] {
+            continue;
+        }
+        if i == gi {
+            break;
+        }
+        expanded += 1;
+        if expanded > budget {
+            return None;
+        }
+        let (x, y) = (i % w, i / w);
+        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+            let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                continue;
+            }
+            let c = (nx as usize, ny as usize);
+            if !passable(c) {
+                continue;
+            }
+            // No corner cutting between two blocked cells.
+            if dx != 0 && dy != 0 && (!passable((nx as usize, y)) || !passable((x, ny as usize))) {
+                continue;
+            }
+            let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 * cell } else { cell };
+            // Cells near an echo cost more, so routes keep their distance
+            // where there is room.
+            let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
+            let j = map.index(c);
+            let ng = gc + step;
+            if ng < best[j] {
+                best[j] = ng;
+                parent[j] = i;
+                heap.push(Open { f: ng + heur(c), g: ng, i: j });
+            }
+        }
+    }
+    if !best[gi].is_finite() {
+        return None;
+    }
+    let mut points = vec![to];
+    let mut i = gi;
+    while i != si {
+        i = parent[i];
+        if i == usize::MAX {
+            return None;
+        }
+        if i != si {
+            points.push(map.centre((i % w, i / w)));
+        }
+    }
+    points.push(from);
+    points.reverse();
+    let length = points.windows(2).map(|p| dist(p[0], p[1])).sum();
+    Some(Route { points, length })
+}
+
+/// Euclidean distance.
+pub fn dist(a: Vec2, b: Vec2) -> f64 {
+    ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt()
+}
+
+/// True when the straight segment `a → b` crosses no blocked cell (sampled
+/// every half cell; cells within `free_radius` of `a` are free as in
+/// [`shortest_route`]).
+pub fn line_of_sight(map: &EchoMap, a: Vec2, b: Vec2, free_radius: f64) -> bool {
+    let len = dist(a, b);
+    let n = (2.0 * len / map.cell()).ceil() as usize;
+    (0..=n).all(|k| {
+        let t = if n == 0 { 0.0 } else { k as f64 / n as f64 };
+        let p = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+        t * len <= free_radius || map.cell_of(p).is_none_or(|c| !map.blocked(c))
+    })
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn open_grid_route_is_the_straight_line() {
+        let m = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.3, 0.6);
+        let r = shortest_route(&m, [0.55, 0.55], [3.55, 0.55], 0.3, 100_000).unwrap();
+        assert!((r.length - 3.0).abs() < 1e-9, "{}", r.length);
+        assert!(line_of_sight(&m, [0.55, 0.55], [3.55, 3.55], 0.3));
+    }
+
+    #[test]
+    fn a_wall_is_gone_round_and_a_closed_box_has_no_route() {
+        let mut m = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.25, 0.25);
+        // A wall x = 2, y from 0 to 3 (one echo per cell).
+        for k in 0..30 {
+            m.echo([2.05, 0.05 + 0.1 * k as f64]);
+            m.echo([2.05, 0.05 + 0.1 * k as f64]);
+        }
+        let r = shortest_route(&m, [1.05, 1.05], [3.05, 1.05], 0.2, 100_000).unwrap();
+        // Over the top: the wall ends at y = 3.0 and the inflation reaches
+        // 0.25 m beyond it, so the route climbs above y ≈ 3.25 and comes back.
+        assert!(r.points.iter().any(|p| p[1] > 3.2));
+        assert!(r.length > 2.0 * (2.25f64.hypot(1.0)) - 0.5, "{}", r.length);
+        assert!(!line_of_sight(&m, [1.05, 1.05], [3.05, 1.05], 0.2));
+        // Close the gap: no route.
+        for k in 30..40 {
+            m.echo([2.05, 0.05 + 0.1 * k as f64]);
+            m.echo([2.05, 0.05 + 0.1 * k as f64]);
+        }
+        assert!(shortest_route(&m, [1.05, 1.05], [3.05, 1.05], 0.2, 100_000).is_none());
+    }
+}
