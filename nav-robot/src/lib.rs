@@ -17,13 +17,16 @@
 pub mod cli;
 pub mod controllers;
 pub mod csv;
+pub mod families;
 pub mod geometry;
 pub mod metrics;
 pub mod navigator;
+pub mod planner;
 pub mod plot;
 pub mod robot;
 pub mod scenario;
 pub mod sim;
 pub mod sonar;
+pub mod stats;
 pub mod sweep;
 pub mod world;

@@ -7,7 +7,7 @@ use crate::navigator::NavigatorConfig;
 use crate::robot::{Pose, RobotParams};
 use crate::sonar::SonarConfig;
 use crate::world::{MovingObstacle, Obstacle, PathMode, World};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 /// Why a scenario could not be loaded.
@@ -44,7 +44,7 @@ pub enum ScenarioError {
 }
 
 /// The start pose as written: position in metres, heading in degrees.
-#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Start {
     /// x, metres.
@@ -57,22 +57,22 @@ pub struct Start {
 }
 
 /// A static obstacle: a simple polygon, convex or not.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
     /// Optional label.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Vertices in order, metres.
     pub vertices: Vec<Vec2>,
 }
 
 /// A moving obstacle.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MovingSpec {
     /// Optional label.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// Shape vertices relative to its reference point, metres.
     pub vertices: Vec<Vec2>,
@@ -83,10 +83,14 @@ pub struct MovingSpec {
     /// `"ping-pong"` (default) or `"loop"`.
     #[serde(default)]
     pub mode: PathMode,
+    /// Start offset along the path, seconds (default 0: at the first
+    /// waypoint at t = 0).
+    #[serde(default)]
+    pub phase: f64,
 }
 
 /// A scenario file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Name (default: the file stem).
@@ -110,7 +114,7 @@ pub struct Scenario {
     /// Target position, metres.
     pub target: Vec2,
     /// Optional bounds `[x_min, y_min, x_max, y_max]` (walls).
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub bounds: Option<[f64; 4]>,
     /// Static obstacles.
     #[serde(default)]
@@ -238,6 +242,7 @@ impl Scenario {
                     waypoints: m.waypoints.clone(),
                     speed: m.speed,
                     mode: m.mode,
+                    phase: m.phase,
                 })
             })
             .collect();

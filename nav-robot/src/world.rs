@@ -54,6 +54,9 @@ pub struct MovingObstacle {
     pub speed: f64,
     /// Loop or ping-pong.
     pub mode: PathMode,
+    /// Start offset along the path, seconds: at `t` the obstacle is where a
+    /// phase-0 one would be at `t + phase` (0 = at the first waypoint).
+    pub phase: f64,
 }
 
 impl MovingObstacle {
@@ -64,7 +67,7 @@ impl MovingObstacle {
     /// use nav_robot::world::{MovingObstacle, Obstacle, PathMode};
     /// let sq = Polygon::new(vec![[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [-0.1, 0.1]]).unwrap();
     /// let m = MovingObstacle { shape: Obstacle::new(sq), waypoints: vec![[0.0, 0.0], [2.0, 0.0]],
-    ///     speed: 0.5, mode: PathMode::PingPong };
+    ///     speed: 0.5, mode: PathMode::PingPong, phase: 0.0 };
     /// assert_eq!(m.position(2.0), [1.0, 0.0]);
     /// assert_eq!(m.position(6.0), [1.0, 0.0]); // on the way back
     /// ```
@@ -76,7 +79,7 @@ impl MovingObstacle {
         let seg =
             |i: usize, j: usize| ((w[j][0] - w[i][0]).powi(2) + (w[j][1] - w[i][1]).powi(2)).sqrt();
         let open: f64 = (0..w.len() - 1).map(|i| seg(i, i + 1)).sum();
-        let mut s = self.speed * t;
+        let mut s = self.speed * (t + self.phase);
         let n = w.len();
         let (path_len, closed) = match self.mode {
             PathMode::Loop => (open + seg(n - 1, 0), true),
@@ -303,6 +306,7 @@ mod tests {
             waypoints: vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]],
             speed: 1.0,
             mode: PathMode::Loop,
+            phase: 0.0,
         };
         // Loop length 1 + 1 + √2; at t = 1.5 it is half-way up the second leg.
         assert_eq!(m.position(1.5), [1.0, 0.5]);
