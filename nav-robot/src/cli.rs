@@ -1,5 +1,6 @@
-//! The command line: `nav-robot run [SCENARIO.toml ...]` and
-//! `nav-robot sweep [SCENARIO.toml ...] --seeds 1..50`.
+//! The command line: `nav-robot run [SCENARIO.toml ...]`,
+//! `nav-robot sweep [SCENARIO.toml ...] --seeds 1..50` and
+//! `nav-robot gen --family NAME --count N --seed S --out DIR`.
 
 use crate::controllers::ControllerChoice;
 use crate::metrics::{Metrics, table};
@@ -26,6 +27,28 @@ pub enum Command {
     /// Run every (scenario, seed) pair in parallel and print per-scenario
     /// success / collision / timeout rates.
     Sweep(SweepArgs),
+    /// Write generated scenario files of a procedural family.
+    Gen(GenArgs),
+}
+
+/// Options of `gen`.
+#[derive(Debug, clap::Args)]
+pub struct GenArgs {
+    /// The family.
+    #[arg(long, value_enum)]
+    pub family: crate::families::Family,
+    /// Number of scenes (episodes 0..N).
+    #[arg(long, default_value_t = 10)]
+    pub count: u64,
+    /// Base seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Seed half: `dev` for tuning, `test` for reported numbers.
+    #[arg(long, value_enum, default_value_t = crate::families::split::Split::Dev)]
+    pub split: crate::families::split::Split,
+    /// Output directory (created).
+    #[arg(long, default_value = "scenes")]
+    pub out: PathBuf,
 }
 
 /// Options of `sweep`.
@@ -108,6 +131,35 @@ pub fn main_with(cli: Cli) -> i32 {
     match cli.command {
         Command::Run(args) => run(args),
         Command::Sweep(args) => sweep(args),
+        Command::Gen(args) => gen_scenes(args),
+    }
+}
+
+/// `gen`: exit 0 when every scene was written, 2 otherwise.
+fn gen_scenes(args: GenArgs) -> i32 {
+    match crate::families::files::write_scenes(
+        args.family,
+        args.count,
+        args.seed,
+        args.split,
+        &args.out,
+    ) {
+        Ok(written) => {
+            for w in written {
+                println!("{}  shortest path {:.3} m", w.path.display(), w.shortest_path_m);
+            }
+            0
+        }
+        Err(e) => {
+            let mut msg = format!("error: {e}");
+            let mut src = std::error::Error::source(&e);
+            while let Some(s) = src {
+                msg.push_str(&format!(": {s}"));
+                src = s.source();
+            }
+            eprintln!("{msg}");
+            2
+        }
     }
 }
 

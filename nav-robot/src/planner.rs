@@ -229,6 +229,12 @@ impl FreeSpace {
     fn chain_nodes(&self) -> Vec<Node> {
         let r = self.radius;
         let step = ARC_STEP_DEG.to_radians();
+        // One radius for every chain, the circumscribing one for the widest
+        // step, and a hair more so that the chains' own edges pass the exact
+        // clearance test. (Equal radii put the end nodes of two chains on a
+        // common edge's offset line exactly parallel to the edge, which the
+        // tangency test needs.)
+        let rho = r / (0.5 * step).cos() * (1.0 + 1e-7);
         let mut out = Vec::new();
         for poly in &self.polygons {
             let v = &poly.vertices;
@@ -251,9 +257,6 @@ impl FreeSpace {
                 let a1 = (-orient * u1[0]).atan2(orient * u1[1]);
                 let m = (phi / step).ceil().max(1.0) as usize;
                 let dphi = phi / m as f64;
-                // Slightly outside the circumscribing radius, so that the
-                // chain's own edges pass the exact clearance test.
-                let rho = r / (0.5 * dphi).cos() * (1.0 + 1e-7);
                 let at = |j: f64| {
                     let a = a1 + orient * j * dphi;
                     [c[0] + rho * a.cos(), c[1] + rho * a.sin()]
@@ -299,9 +302,14 @@ impl FreeSpace {
             None => true,
             Some((a, b)) => {
                 let d = sub(other, node.p);
-                let (s1, s2) = (cross(d, sub(a, node.p)), cross(d, sub(b, node.p)));
-                // Same side (or on the line): the segment supports the chain here.
-                s1 * s2 >= -1e-12 * (d[0].hypot(d[1])).powi(2)
+                let (pa, pb) = (sub(a, node.p), sub(b, node.p));
+                let ld = d[0].hypot(d[1]);
+                // Sines of the angles from the segment to both neighbours.
+                let s1 = cross(d, pa) / (ld * pa[0].hypot(pa[1]));
+                let s2 = cross(d, pb) / (ld * pb[0].hypot(pb[1]));
+                // Same side, or on the line within rounding: the segment
+                // supports the chain here.
+                s1 * s2 >= 0.0 || s1.abs() < 1e-9 || s2.abs() < 1e-9
             }
         };
         let n = nodes.len();
@@ -454,5 +462,28 @@ mod tests {
         assert_eq!(segment_distance([0.0, -1.0], [0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]), 0.0);
         assert!((segment_distance([0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]) - 1.0).abs() < 1e-12);
         assert!((segment_distance([0.5, 0.5], [0.5, 2.0], [0.0, 0.0], [1.0, 0.0]) - 0.5).abs() < 1e-12);
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod pruning {
+    use super::*;
+    use crate::scenario::Scenario;
+
+    /// The tangency pruning must not lose the shortest path: the paper
+    /// scenes' lengths with and without it agree.
+    #[test]
+    fn pruning_loses_nothing_on_the_paper_scenes() {
+        for (file, text) in crate::families::paper::SCENES {
+            let sc = Scenario::from_str_at(text, file.as_ref()).unwrap();
+            let polys =
+                sc.obstacles.iter().filter_map(|o| Polygon::new(o.vertices.clone())).collect();
+            let fs = FreeSpace::new(polys, sc.bounds, robot_radius(&sc.robot));
+            let s = [sc.start.x, sc.start.y];
+            let a = fs.shortest_path(s, sc.target).unwrap();
+            let b = fs.shortest_path_unpruned(s, sc.target).unwrap();
+            assert!((a.length_m - b.length_m).abs() < 1e-9, "{file}: {} vs {}", a.length_m, b.length_m);
+        }
     }
 }

@@ -60,7 +60,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
         }
     }
     let mut d = Draft { obstacles, bounds: Some([0.0, 0.0, w, h]), start, target, moving: vec![] };
-    d.random_symmetry(rng);
+    d.finish(rng);
     let plan = d.solve(&robot, START_MARGIN)?;
     Some((d, plan))
 }

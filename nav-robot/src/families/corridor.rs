@@ -196,7 +196,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
     let centre = |(i, j): Cell| [(i as f64 + 0.5) * s, (j as f64 + 0.5) * s];
     let (start, target) = (centre(path[0]), centre(path[path.len() - 1]));
     let mut d = Draft { obstacles, bounds: None, start, target, moving: vec![] };
-    d.random_symmetry(rng);
+    d.finish(rng);
     let plan = d.solve(&RobotParams::default(), END_MARGIN)?;
     Some((d, plan))
 }

@@ -52,6 +52,11 @@ pub struct Draft {
     pub moving: Vec<MovingSpec>,
 }
 
+/// `x` rounded to the millimetre (or to 0.001 of its unit).
+pub fn mm(x: f64) -> f64 {
+    (x * 1000.0).round() / 1000.0
+}
+
 fn map_pt(p: Vec2, quarter_turns: u32, mirror: bool) -> Vec2 {
     let mut q = if mirror { [p[0], -p[1]] } else { p };
     for _ in 0..quarter_turns % 4 {
@@ -89,14 +94,22 @@ impl Draft {
         }
     }
 
-    /// The random rotation and mirror every procedural family applies
-    /// last: one of the eight symmetries of the square, uniformly, so that
-    /// no direction and no handedness (the follower keeps walls on its
-    /// right) is favoured.
-    pub fn random_symmetry(&mut self, rng: &mut ChaCha8Rng) {
+    /// What every procedural family does last: one of the eight
+    /// symmetries of the square, uniformly, so that no direction and no
+    /// handedness (the follower keeps walls on its right) is favoured; then
+    /// every coordinate rounded to the millimetre (readable files; the
+    /// solvability check runs on the rounded scene).
+    pub fn finish(&mut self, rng: &mut ChaCha8Rng) {
         let q = rng.random_range(0..4u32);
         let mirror = rng.random_bool(0.5);
         self.transform(q, mirror);
+        let r = |p: &mut Vec2| *p = [mm(p[0]), mm(p[1])];
+        self.obstacles.iter_mut().flatten().for_each(r);
+        r(&mut self.start);
+        r(&mut self.target);
+        if let Some(b) = &mut self.bounds {
+            b.iter_mut().for_each(|x| *x = mm(*x));
+        }
     }
 
     /// The shortest path of the static part, if the start and the target
@@ -112,7 +125,7 @@ impl Draft {
 
     /// The scenario: default robot, sonar and navigator, the sonar seed
     /// from the episode's own stream, the start heading toward the plan's
-    /// first leg turned by U(−60°, 60°), and the time limit of
+    /// first leg turned by U(−60°, 60°) (to 0.1°), and the time limit of
     /// [`time_limit`].
     pub fn into_scenario(
         self,
@@ -124,7 +137,7 @@ impl Draft {
     ) -> Scenario {
         let next = plan.waypoints.get(1).copied().unwrap_or(self.target);
         let bearing = (next[1] - self.start[1]).atan2(next[0] - self.start[0]).to_degrees();
-        let heading = bearing + rng.random_range(-60.0..60.0);
+        let heading = ((bearing + rng.random_range(-60.0..60.0)) * 10.0).round() / 10.0;
         Scenario {
             name,
             description,

@@ -24,7 +24,7 @@
 //!   shortest path's. A mover may still block a narrow corridor for a
 //!   while: that is the test.
 
-use super::draft::Draft;
+use super::draft::{Draft, mm};
 use super::shapes::{circumradius, random_convex};
 use super::{clutter, corridor, trap};
 use crate::geometry::{Vec2, point_segment_distance};
@@ -91,8 +91,9 @@ fn crossing(plan: &Plan, f: f64, h: f64, a: f64, mode: PathMode) -> Vec<Vec2> {
     }
 }
 
-/// One draw (already turned by a random symmetry, inherited from the
-/// base family) and its plan, or `None` if it is not solvable.
+/// One draw (turned by a random symmetry and rounded by the base family;
+/// mover coordinates to the millimetre, speeds to mm/s, phases to 0.01 s)
+/// and its plan, or `None` if it is not solvable.
 pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
     let (mut d, plan) = match rng.random_range(0..3) {
         0 => clutter::draw(rng),
@@ -112,9 +113,10 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
     let count = rng.random_range(1..=4);
     for m in 0..count {
         let rad = rng.random_range(0.15..0.3);
-        let shape = random_convex(rng, rad);
+        let shape: Vec<Vec2> =
+            random_convex(rng, rad).into_iter().map(|p| [mm(p[0]), mm(p[1])]).collect();
         let rad = circumradius(&shape);
-        let speed = rng.random_range(0.1..0.4);
+        let speed = mm(rng.random_range(0.1..0.4));
         let mode = if rng.random_bool(0.5) { PathMode::PingPong } else { PathMode::Loop };
         let crosses = m == 0 || rng.random_bool(0.5);
         let free = d.free_space(rad + 0.05);
@@ -130,7 +132,8 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
             let mut a = rng.random_range(0.3..1.0);
             let mut found = None;
             for _ in 0..6 {
-                let pts = crossing(&plan, f, h, a, mode);
+                let pts: Vec<Vec2> =
+                    crossing(&plan, f, h, a, mode).into_iter().map(|p| [mm(p[0]), mm(p[1])]).collect();
                 if fits(&pts) {
                     found = Some(pts);
                     break;
@@ -145,7 +148,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
                 PathMode::Loop => rng.random_range(3..=4),
             };
             let pts: Vec<Vec2> = (0..n)
-                .map(|_| [rng.random_range(lo[0]..hi[0]), rng.random_range(lo[1]..hi[1])])
+                .map(|_| [mm(rng.random_range(lo[0]..hi[0])), mm(rng.random_range(lo[1]..hi[1]))])
                 .collect();
             fits(&pts).then_some(pts)
         };
@@ -160,7 +163,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
                 waypoints,
                 speed,
                 mode,
-                phase: phase_u * period,
+                phase: (phase_u * period * 100.0).round() / 100.0,
             });
         }
     }

@@ -26,6 +26,7 @@ pub mod clutter;
 pub mod corridor;
 pub mod draft;
 pub mod dynamic;
+pub mod files;
 pub mod paper;
 pub mod shapes;
 pub mod split;

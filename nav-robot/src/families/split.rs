@@ -4,7 +4,8 @@
 //! **Episode seeds.** [`episode_seed`] maps (base seed, family, split,
 //! episode index) to a 64-bit seed: the SplitMix64 finaliser ([`mix64`], a
 //! bijection of `u64`) is folded over the base seed, the family's tag and
-//! the index, and the lowest bit of the result is then replaced by the
+//! the index, shifted to 63 bits (every seed fits a TOML integer, which is
+//! an `i64`), and the lowest bit of the result is then replaced by the
 //! split: 0 for [`Split::Dev`], 1 for [`Split::Test`]. A dev seed is even and
 //! a test seed is odd, so the two sets are disjoint for every base seed,
 //! family and index (whatever collisions the hash may have within one
@@ -98,10 +99,11 @@ const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
 /// ```
 pub fn episode_seed(base: u64, family: Family, split: Split, index: u64) -> u64 {
     let h = mix64(mix64(mix64(base.wrapping_add(GOLDEN)) ^ family.tag()).wrapping_add(index));
-    (h & !1) | split.bit()
+    ((h >> 1) & !1) | split.bit()
 }
 
-/// The seed of `source`'s stream in the episode with seed `episode_seed`.
+/// The seed of `source`'s stream in the episode with seed `episode_seed`
+/// (63 bits, like the episode seeds).
 ///
 /// ```
 /// use nav_robot::families::split::{Source, stream_seed};
@@ -109,5 +111,5 @@ pub fn episode_seed(base: u64, family: Family, split: Split, index: u64) -> u64 
 /// assert_eq!(stream_seed(7, Source::Sonar), stream_seed(7, Source::Sonar));
 /// ```
 pub fn stream_seed(episode_seed: u64, source: Source) -> u64 {
-    mix64(mix64(episode_seed ^ GOLDEN).wrapping_add(source.tag()))
+    mix64(mix64(episode_seed ^ GOLDEN).wrapping_add(source.tag())) >> 1
 }

@@ -85,7 +85,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
         target,
         moving: vec![],
     };
-    d.random_symmetry(rng);
+    d.finish(rng);
     let plan = d.solve(&RobotParams::default(), START_MARGIN)?;
     Some((d, plan))
 }
