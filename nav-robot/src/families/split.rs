@@ -63,8 +63,8 @@ impl Source {
     /// stream of that source.
     pub fn tag(self) -> u64 {
         match self {
-            Source::Scene => 0x5343_454E_45, // "SCENE"
-            Source::Sonar => 0x534F_4E41_52, // "SONAR"
+            Source::Scene => 0x0053_4345_4E45, // "SCENE"
+            Source::Sonar => 0x0053_4F4E_4152, // "SONAR"
         }
     }
 }

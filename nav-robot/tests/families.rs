@@ -1,0 +1,242 @@
+//! Scenario families: determinism, solvability (checked independently of
+//! the planner's own clearance code), the dev/test split, the TOML round
+//! trip and the `gen` command.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use nav_robot::families::draft::time_limit;
+use nav_robot::families::files::write_scenes;
+use nav_robot::families::split::{Source, Split, episode_seed, stream_seed};
+use nav_robot::families::{Family, GeneratedScene, generate};
+use nav_robot::geometry::{Polygon, Vec2};
+use nav_robot::planner::{FreeSpace, robot_radius, shortest_path};
+use nav_robot::scenario::Scenario;
+use rayon::prelude::*;
+use std::collections::HashSet;
+
+fn scenes(f: Family, split: Split, n: u64) -> Vec<GeneratedScene> {
+    (0..n).map(|i| generate(f, episode_seed(1, f, split, i)).unwrap()).collect()
+}
+
+#[test]
+fn same_seed_same_scene_whatever_the_thread_count() {
+    for f in Family::ALL {
+        let seeds: Vec<u64> = (0..24).map(|i| episode_seed(7, f, Split::Dev, i)).collect();
+        let run =
+            |threads: usize| {
+                rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(
+                    || seeds.par_iter().map(|&s| generate(f, s).unwrap()).collect::<Vec<_>>(),
+                )
+            };
+        let (a, b) = (run(1), run(2));
+        assert_eq!(a, b, "{f}");
+        // And not all alike: different seeds give different scenes (paper
+        // has three scenes but a different sonar seed each time).
+        let distinct: HashSet<String> = a.iter().map(|g| format!("{:?}", g.scenario)).collect();
+        assert_eq!(distinct.len(), a.len(), "{f}");
+    }
+}
+
+/// Distance from `p` to the nearest static obstacle, by the polygons'
+/// boundary distance and containment (not the planner's segment test).
+fn clearance(polys: &[Polygon], bounds: Option<[f64; 4]>, p: Vec2) -> f64 {
+    let mut best = f64::INFINITY;
+    if let Some([x0, y0, x1, y1]) = bounds {
+        best = (p[0] - x0).min(x1 - p[0]).min(p[1] - y0).min(y1 - p[1]);
+    }
+    for poly in polys {
+        if poly.contains(p) {
+            return 0.0;
+        }
+        best = best.min(poly.boundary_distance(p));
+    }
+    best
+}
+
+/// Every scene of 200 per family (60 in a debug build, to keep CI's
+/// test time in seconds) has a planner path; the path, sampled
+/// every 2 cm, keeps the robot's disc clear of every obstacle; the start
+/// pose does not collide and the target is clear; the time limit follows
+/// the formula (paper: the file's); dynamic movers never sweep over the
+/// start.
+#[test]
+fn every_generated_scene_is_solvable() {
+    let n = if cfg!(debug_assertions) { 60 } else { 200 };
+    for f in Family::ALL {
+        let all = scenes(f, Split::Dev, n);
+        for g in &all {
+            let sc = &g.scenario;
+            let r = robot_radius(&sc.robot);
+            let plan = shortest_path(sc).unwrap_or_else(|| panic!("{}: no path", sc.name));
+            assert!((plan.length_m - g.shortest_path_m).abs() < 1e-12, "{}", sc.name);
+            let straight = (sc.target[0] - sc.start.x).hypot(sc.target[1] - sc.start.y);
+            assert!(plan.length_m >= straight - 1e-9);
+            let polys: Vec<Polygon> =
+                sc.obstacles.iter().map(|o| Polygon::new(o.vertices.clone()).unwrap()).collect();
+            for w in plan.waypoints.windows(2) {
+                let l = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+                let k = (l / 0.02).ceil().max(1.0) as usize;
+                for i in 0..=k {
+                    let t = i as f64 / k as f64;
+                    let p = [w[0][0] + t * (w[1][0] - w[0][0]), w[0][1] + t * (w[1][1] - w[0][1])];
+                    let c = clearance(&polys, sc.bounds, p);
+                    assert!(
+                        c >= r - 1e-9,
+                        "{}: path point {p:?} only {c} from an obstacle",
+                        sc.name
+                    );
+                }
+            }
+            let world = sc.world();
+            assert!(!world.footprint_collides(&sc.robot, sc.start_pose()), "{}", sc.name);
+            assert!(clearance(&polys, sc.bounds, sc.target) >= r, "{}", sc.name);
+            if f != Family::Paper {
+                assert_eq!(sc.time_limit, time_limit(g.shortest_path_m), "{}", sc.name);
+                assert_eq!(sc.seed, stream_seed(episode_seed_of(sc), Source::Sonar));
+            }
+            for m in &world.movers {
+                let rm =
+                    m.shape.polygon.vertices.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max);
+                // One period, sampled every 2 cm of the mover's travel.
+                let legs: f64 = m
+                    .waypoints
+                    .windows(2)
+                    .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+                    .sum();
+                let dt = 0.02 / m.speed;
+                for step in 0..=(2.0 * legs / 0.02).ceil() as usize + 200 {
+                    let t = step as f64 * dt;
+                    let q = m.position(t);
+                    let d = (q[0] - sc.start.x).hypot(q[1] - sc.start.y);
+                    assert!(d > r + rm, "{}: a mover reaches the start at t = {t}", sc.name);
+                }
+            }
+        }
+        if f == Family::Dynamic {
+            let movers: usize = all.iter().map(|g| g.scenario.moving.len()).sum();
+            assert!(all.iter().all(|g| (1..=4).contains(&g.scenario.moving.len())));
+            assert!(movers > all.len(), "some scenes have several movers");
+        }
+    }
+}
+
+/// The episode seed is in the description (`episode seed N;`).
+fn episode_seed_of(sc: &Scenario) -> u64 {
+    let s = sc.description.split("episode seed ").nth(1).unwrap();
+    s.split(';').next().unwrap().trim().parse().unwrap()
+}
+
+#[test]
+fn family_parameters_hold() {
+    let n = if cfg!(debug_assertions) { 40 } else { 200 };
+    for g in scenes(Family::Clutter, Split::Dev, n) {
+        let k = g.scenario.obstacles.len();
+        assert!(k <= 40, "{k} obstacles");
+        let s = g.scenario.start;
+        assert!((g.scenario.target[0] - s.x).hypot(g.scenario.target[1] - s.y) >= 5.6 - 1e-3);
+    }
+    for g in scenes(Family::Corridor, Split::Dev, n) {
+        assert!(g.scenario.bounds.is_none());
+        // Wall slabs 0.1 m thick, door jambs 0.15 m.
+        for o in &g.scenario.obstacles {
+            let p = Polygon::new(o.vertices.clone()).unwrap();
+            let (w, h) = (p.aabb.maxs.x - p.aabb.mins.x, p.aabb.maxs.y - p.aabb.mins.y);
+            let is = |x: f64, v: f64| (x - v).abs() < 2e-3;
+            assert!(is(w, 0.1) || is(h, 0.1) || is(w, 0.15) || is(h, 0.15), "{w} × {h}");
+        }
+    }
+    let names: HashSet<String> = scenes(Family::Paper, Split::Dev, 30)
+        .into_iter()
+        .map(|g| g.scenario.name.split('-').take(2).collect::<Vec<_>>().join("-"))
+        .collect();
+    assert_eq!(names.len(), 3, "all three paper scenes drawn: {names:?}");
+}
+
+#[test]
+fn dev_and_test_seeds_are_disjoint() {
+    let mut dev = HashSet::new();
+    let mut test = HashSet::new();
+    for f in Family::ALL {
+        for base in [0, 1, u64::MAX] {
+            for i in 0..2000 {
+                let d = episode_seed(base, f, Split::Dev, i);
+                let t = episode_seed(base, f, Split::Test, i);
+                assert_eq!((d % 2, t % 2), (0, 1));
+                assert!(d < 1 << 63 && t < 1 << 63);
+                assert_eq!(d, episode_seed(base, f, Split::Dev, i));
+                dev.insert(d);
+                test.insert(t);
+            }
+        }
+    }
+    assert!(dev.is_disjoint(&test));
+    // No collisions within a split at this size (64-bit hash, 30 000 seeds).
+    assert_eq!(dev.len(), 5 * 3 * 2000);
+    assert_eq!(test.len(), 5 * 3 * 2000);
+    // Streams of one episode differ by source.
+    assert_ne!(stream_seed(42, Source::Scene), stream_seed(42, Source::Sonar));
+}
+
+#[test]
+fn written_files_load_back_to_the_identical_scenario() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("families-roundtrip");
+    let _ = std::fs::remove_dir_all(&dir);
+    for f in Family::ALL {
+        let written = write_scenes(f, 4, 3, Split::Test, &dir).unwrap();
+        for (i, w) in written.iter().enumerate() {
+            let mut expect = generate(f, episode_seed(3, f, Split::Test, i as u64)).unwrap();
+            expect.scenario.name = format!("{f}-test-{i:04}");
+            let back = Scenario::from_file(&w.path).unwrap();
+            assert_eq!(back, expect.scenario, "{}", w.path.display());
+            assert_eq!(w.shortest_path_m, expect.shortest_path_m);
+        }
+    }
+}
+
+#[test]
+fn gen_command_writes_files_that_run_loads() {
+    let exe = env!("CARGO_BIN_EXE_nav-robot");
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("families-gen");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = std::process::Command::new(exe)
+        .args([
+            "gen", "--family", "trap", "--count", "2", "--seed", "5", "--split", "test", "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = dir.join("trap-test-0001.toml");
+    let sc = Scenario::from_file(&file).unwrap();
+    assert_eq!(sc.name, "trap-test-0001");
+    // `run` loads it (exit 0 reached or 1 not reached, never 2 = load error).
+    let run = std::process::Command::new(exe)
+        .args(["run", "--json", "--out"])
+        .arg(dir.join("out"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert!(matches!(run.status.code(), Some(0 | 1)), "{}", String::from_utf8_lossy(&run.stderr));
+    // An unknown family is a usage error naming the choices.
+    let bad = std::process::Command::new(exe).args(["gen", "--family", "maze"]).output().unwrap();
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("clutter"));
+}
+
+/// The tangency pruning loses nothing on generated scenes either: without
+/// it (a superset of the edges) the planner is at most a hair shorter,
+/// by cutting between chain nodes, well within the planner's error bound.
+#[test]
+fn pruned_and_unpruned_planner_agree_on_generated_scenes() {
+    for f in [Family::Clutter, Family::Trap, Family::Corridor] {
+        for g in scenes(f, Split::Test, 6) {
+            let sc = &g.scenario;
+            let polys =
+                sc.obstacles.iter().filter_map(|o| Polygon::new(o.vertices.clone())).collect();
+            let fs = FreeSpace::new(polys, sc.bounds, robot_radius(&sc.robot));
+            let s = [sc.start.x, sc.start.y];
+            let a = fs.shortest_path(s, sc.target).unwrap().length_m;
+            let b = fs.shortest_path_unpruned(s, sc.target).unwrap().length_m;
+            assert!(b <= a + 1e-9 && a - b < 1e-4, "{}: pruned {a}, unpruned {b}", sc.name);
+        }
+    }
+}
