@@ -52,7 +52,7 @@ fn clearance(polys: &[Polygon], bounds: Option<[f64; 4]>, p: Vec2) -> f64 {
     best
 }
 
-/// Every scene of 200 per family (60 in a debug build, to keep CI's
+/// Every scene of 200 per family (40 in a debug build, to keep CI's
 /// test time in seconds) has a planner path; the path, sampled
 /// every 2 cm, keeps the robot's disc clear of every obstacle; the start
 /// pose does not collide and the target is clear; the time limit follows
@@ -60,7 +60,7 @@ fn clearance(polys: &[Polygon], bounds: Option<[f64; 4]>, p: Vec2) -> f64 {
 /// start.
 #[test]
 fn every_generated_scene_is_solvable() {
-    let n = if cfg!(debug_assertions) { 60 } else { 200 };
+    let n = if cfg!(debug_assertions) { 40 } else { 200 };
     for f in Family::ALL {
         let all = scenes(f, Split::Dev, n);
         for g in &all {

@@ -157,3 +157,26 @@ fn attempts(
         attempts: MAX_ATTEMPTS,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn draws_that_all_fail_give_a_located_error() {
+        let mut calls = 0;
+        let r = attempts(Family::Trap, 9, || {
+            calls += 1;
+            None
+        });
+        assert_eq!(calls, MAX_ATTEMPTS);
+        match r {
+            Err(
+                e @ GenError::Unsolvable { family: Family::Trap, seed: 9, attempts: MAX_ATTEMPTS },
+            ) => {
+                assert_eq!(e.to_string(), "trap (episode seed 9): no solvable scene in 100 draws");
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}
