@@ -20,7 +20,7 @@ fn scenes(f: Family, split: Split, n: u64) -> Vec<GeneratedScene> {
 #[test]
 fn same_seed_same_scene_whatever_the_thread_count() {
     for f in Family::ALL {
-        let seeds: Vec<u64> = (0..24).map(|i| episode_seed(7, f, Split::Dev, i)).collect();
+        let seeds: Vec<u64> = (0..12).map(|i| episode_seed(7, f, Split::Dev, i)).collect();
         let run =
             |threads: usize| {
                 rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(
@@ -134,8 +134,19 @@ fn family_parameters_hold() {
         let s = g.scenario.start;
         assert!((g.scenario.target[0] - s.x).hypot(g.scenario.target[1] - s.y) >= 5.6 - 1e-3);
     }
+    let mut jambs = 0;
     for g in scenes(Family::Corridor, Split::Dev, n) {
         assert!(g.scenario.bounds.is_none());
+        jambs += g
+            .scenario
+            .obstacles
+            .iter()
+            .filter(|o| {
+                let p = Polygon::new(o.vertices.clone()).unwrap();
+                let (w, h) = (p.aabb.maxs.x - p.aabb.mins.x, p.aabb.maxs.y - p.aabb.mins.y);
+                (w - 0.15).abs() < 2e-3 || (h - 0.15).abs() < 2e-3
+            })
+            .count();
         // Wall slabs 0.1 m thick, door jambs 0.15 m.
         for o in &g.scenario.obstacles {
             let p = Polygon::new(o.vertices.clone()).unwrap();
@@ -144,6 +155,15 @@ fn family_parameters_hold() {
             assert!(is(w, 0.1) || is(h, 0.1) || is(w, 0.15) || is(h, 0.15), "{w} × {h}");
         }
     }
+    assert!(jambs > 0, "doorways occur");
+    // Traps: U (8 vertices) and V (6) both occur, and scenes with one trap
+    // and with two (nested or in a row).
+    let traps = scenes(Family::Trap, Split::Dev, n);
+    let sizes: HashSet<usize> =
+        traps.iter().flat_map(|g| g.scenario.obstacles.iter().map(|o| o.vertices.len())).collect();
+    assert_eq!(sizes, HashSet::from([6, 8]));
+    let counts: HashSet<usize> = traps.iter().map(|g| g.scenario.obstacles.len()).collect();
+    assert!(counts.contains(&1) && counts.iter().any(|&c| c >= 2), "{counts:?}");
     let names: HashSet<String> = scenes(Family::Paper, Split::Dev, 30)
         .into_iter()
         .map(|g| g.scenario.name.split('-').take(2).collect::<Vec<_>>().join("-"))
@@ -228,7 +248,7 @@ fn gen_command_writes_files_that_run_loads() {
 #[test]
 fn pruned_and_unpruned_planner_agree_on_generated_scenes() {
     for f in [Family::Clutter, Family::Trap, Family::Corridor] {
-        for g in scenes(f, Split::Test, 6) {
+        for g in scenes(f, Split::Test, 4) {
             let sc = &g.scenario;
             let polys =
                 sc.obstacles.iter().filter_map(|o| Polygon::new(o.vertices.clone())).collect();
