@@ -9,7 +9,8 @@
 //! (Sonar range noise and dropouts are the `[sonar]` table's.)
 //!
 //! Every source draws from its own random stream, seeded from the episode
-//! seed and the source's id ([`stream_seed`]), and draws the same number of
+//! seed and the source's tag ([`stream_seed`], shared with the scene
+//! generator and the sonar), and draws the same number of
 //! numbers every step whatever the navigator does. Two navigators run on the
 //! same episode therefore meet identical disturbances (paired episodes,
 //! BENCH-NOTES), and a source switched off leaves the others' streams alone.
@@ -21,6 +22,8 @@ pub mod actuator;
 pub mod calibration;
 pub mod latency;
 pub mod odometry;
+
+pub use crate::families::split::{Source, stream_seed};
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -127,38 +130,6 @@ impl UncertaintyConfig {
         }
         Ok(())
     }
-}
-
-/// The random sources of an episode; each has its own stream.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u64)]
-pub enum Source {
-    /// Wheel-speed noise and slip.
-    Actuator = 1,
-    /// Sonar bias and scale.
-    Calibration = 2,
-    /// Heading drift.
-    Odometry = 3,
-}
-
-/// The seed of `source`'s stream in the episode seeded `episode_seed`:
-/// SplitMix64 (Steele, Lea & Flood 2014) of the pair, so nearby episode
-/// seeds give unrelated streams.
-///
-/// ```
-/// use nav_robot::uncertainty::{Source, stream_seed};
-/// assert_ne!(stream_seed(1, Source::Actuator), stream_seed(1, Source::Odometry));
-/// assert_eq!(stream_seed(7, Source::Calibration), stream_seed(7, Source::Calibration));
-/// ```
-pub fn stream_seed(episode_seed: u64, source: Source) -> u64 {
-    splitmix64(splitmix64(episode_seed) ^ (source as u64).wrapping_mul(0xA24B_AED4_963E_E407))
-}
-
-fn splitmix64(x: u64) -> u64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
 }
 
 /// A stream for `source` in the episode seeded `episode_seed`.
