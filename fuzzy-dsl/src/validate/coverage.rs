@@ -44,7 +44,8 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
         Mf::Trap { a, b, c, d, .. } => {
             Some(Piece { lo: a, hi: d, lo_closed: a == b, hi_closed: c == d })
         }
-        _ => None,
+        // Positive everywhere.
+        Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
     }
 }
 

@@ -1,21 +1,10 @@
 //! Membership functions: known functions, argument counts, parameter order,
 //! finiteness, universes, heights, and the lower MF staying below the upper.
 
+use super::shapes::{Form, ShapeKind};
 use super::{Ctx, names, num};
-use crate::core::{It2Set, Mf, Universe};
+use crate::core::{It2Set, Universe};
 use crate::syntax::ast::{MfCall, Span, TermDecl};
-
-/// The MF functions: name and parameter names.
-pub const FUNCTIONS: [(&str, &[&str]); 5] = [
-    ("tri", &["a", "b", "c"]),
-    ("trap", &["a", "b", "c", "d"]),
-    ("gauss", &["mean", "sigma"]),
-    ("gauss_uncertain_mean", &["m1", "m2", "sigma"]),
-    ("gauss_uncertain_sigma", &["mean", "s1", "s2"]),
-];
-
-/// Order constraints, strictness, positive and located parameters.
-type Shape = (&'static [(usize, usize)], bool, &'static [usize], &'static [usize]);
 
 /// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
 pub const SAMPLES: usize = 2001;
@@ -31,7 +20,7 @@ pub(crate) fn term_set(
     universe: Option<Universe>,
 ) -> Option<It2Set> {
     let upper = call(ctx, &t.upper, var, universe);
-    let constructor = t.upper.func.name.starts_with("gauss_uncertain");
+    let constructor = form(&t.upper) == Some(Form::Constructor);
     let lower = match &t.lower {
         None => None,
         Some((kw, _)) if constructor => {
@@ -42,7 +31,7 @@ pub(crate) fn term_set(
             );
             None
         }
-        Some((_, mf)) if mf.func.name.starts_with("gauss_uncertain") => {
+        Some((_, mf)) if form(mf) == Some(Form::Constructor) => {
             ctx.error_help(
                 format!("`{}` cannot be a lower MF", mf.func.name),
                 mf.func.span,
@@ -67,16 +56,22 @@ pub(crate) fn term_set(
     Some(set)
 }
 
+/// The form of a call's shape (`None`: an unknown function).
+fn form(mf: &MfCall) -> Option<Form> {
+    ShapeKind::from_keyword(&mf.func.name).map(|k| k.spec().form)
+}
+
 /// Evaluates one call: `Some(set)` (type-1 for plain shapes, IT2 for the
 /// constructors) if it is valid.
 fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -> Option<It2Set> {
     let fname = mf.func.name.as_str();
-    let Some((_, params)) = FUNCTIONS.iter().find(|(n, _)| *n == fname) else {
-        let all: Vec<&str> = FUNCTIONS.iter().map(|(n, _)| *n).collect();
-        let help = names::help(fname, &all, "membership functions");
+    let Some(kind) = ShapeKind::from_keyword(fname) else {
+        let help = names::help(fname, &ShapeKind::keywords(), "membership functions");
         ctx.error_help(format!("unknown membership function `{fname}`"), mf.func.span, help);
         return None;
     };
+    let shape = kind.spec();
+    let params = shape.params;
     if mf.args.len() != params.len() {
         ctx.error_help(
             format!("`{fname}` takes {} arguments, found {}", params.len(), mf.args.len()),
@@ -106,16 +101,8 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         return None;
     }
     let v: Vec<f64> = mf.args.iter().map(|a| a.value).collect();
-    // Ordered pairs (earlier, later) that must satisfy v[i] <= v[j] (or <
-    // when strict), parameters that must be positive, and parameters that
-    // must lie in the universe.
-    let (order, strict, positive, located): Shape = match fname {
-        "tri" => (&[(0, 1), (1, 2)], false, &[], &[0, 1, 2]),
-        "trap" => (&[(0, 1), (1, 2), (2, 3)], false, &[], &[0, 1, 2, 3]),
-        "gauss" => (&[], false, &[1], &[0]),
-        "gauss_uncertain_mean" => (&[(0, 1)], false, &[2], &[0, 1]),
-        _ => (&[(1, 2)], true, &[1, 2], &[0]),
-    };
+    let (order, strict) = (shape.order, shape.strict);
+    let (positive, located) = (shape.positive, shape.located);
     for &i in positive {
         if v[i] <= 0.0 {
             let msg = format!("`{}` of `{fname}` must be positive, found {}", params[i], num(v[i]));
@@ -161,19 +148,7 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     if !ok {
         return None;
     }
-    Some(match fname {
-        "tri" => It2Set::type1(Mf::Tri { a: v[0], b: v[1], c: v[2], h }),
-        "trap" => It2Set::type1(Mf::Trap { a: v[0], b: v[1], c: v[2], d: v[3], h }),
-        "gauss" => It2Set::type1(Mf::Gauss { mean: v[0], sigma: v[1], h }),
-        "gauss_uncertain_mean" => It2Set {
-            upper: Mf::GaussPlateau { m1: v[0], m2: v[1], sigma: v[2], h },
-            lower: Mf::GaussValley { m1: v[0], m2: v[1], sigma: v[2], h },
-        },
-        _ => It2Set {
-            upper: Mf::Gauss { mean: v[0], sigma: v[2], h },
-            lower: Mf::Gauss { mean: v[0], sigma: v[1], h },
-        },
-    })
+    (shape.build)(&v, h)
 }
 
 /// `a <= b <= c` from the ordered pairs.
@@ -188,10 +163,6 @@ fn chain(params: &[&str], order: &[(usize, usize)], op: &str) -> String {
     s
 }
 
-fn is_linear(mf: &Mf) -> bool {
-    matches!(mf, Mf::Tri { .. } | Mf::Trap { .. })
-}
-
 /// Reports the first point of the universe where the lower MF exceeds the
 /// upper one. Exact for two piecewise-linear MFs: their difference is linear
 /// between consecutive breakpoints, so it is checked at the breakpoints and
@@ -199,6 +170,7 @@ fn is_linear(mf: &Mf) -> bool {
 /// densely. Returns whether the set is valid.
 fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, span: Span) -> bool {
     let diff = |x: f64| set.lower.eval(x) - set.upper.eval(x);
+    let linear = set.upper.is_piecewise_linear() && set.lower.is_piecewise_linear();
     let mut points = vec![u.lo, u.hi];
     for mf in [set.upper, set.lower] {
         let (bp, n) = mf.breakpoints();
@@ -216,7 +188,7 @@ fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, s
     for w in points.windows(2) {
         let (p, q) = (w[0], w[1]);
         consider(p, diff(p));
-        if is_linear(&set.upper) && is_linear(&set.lower) {
+        if linear {
             // One-sided limits of the linear piece, extrapolated from 1/3, 2/3.
             let (x1, x2) = (p + (q - p) / 3.0, p + 2.0 * (q - p) / 3.0);
             let (d1, d2) = (diff(x1), diff(x2));
@@ -227,7 +199,7 @@ fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, s
     if let Some(&last) = points.last() {
         consider(last, diff(last));
     }
-    if !(is_linear(&set.upper) && is_linear(&set.lower)) {
+    if !(linear) {
         for k in 0..SAMPLES {
             let x = u.sample(k, SAMPLES);
             consider(x, diff(x));

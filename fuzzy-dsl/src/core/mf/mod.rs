@@ -6,6 +6,16 @@
 
 use super::Interval;
 
+// One file per shape: its evaluation (and slopes where it has edges). A new
+// shape is a new variant of [`Mf`] plus its file; every `match` below (and in
+// validation and code generation) is exhaustive, so the compiler lists each
+// place that must handle it.
+mod gauss;
+mod gauss_plateau;
+mod gauss_valley;
+mod trap;
+mod tri;
+
 /// One membership function (usable as an upper or a lower MF).
 ///
 /// Every shape carries a height `h ∈ (0, 1]`: the value at its peak or plateau.
@@ -82,47 +92,6 @@ pub enum Mf {
     },
 }
 
-#[inline(always)]
-fn gauss(x: f64, mean: f64, sigma: f64) -> f64 {
-    let z = (x - mean) / sigma;
-    libm::exp(-0.5 * z * z)
-}
-
-/// The unit trapezoid: the smaller of the rising and the falling edge,
-/// clamped to [0, 1], without branches on `x`. Each slope is a
-/// multiplication by its reciprocal `inv_rise = 1 / (b − a)`,
-/// `inv_fall = 1 / (d − c)` (see [`Mf::slopes`]): generated code folds them
-/// at compile time and the interpreter computes them once at load time, so
-/// evaluation costs no division and both get the same bits. A zero-width
-/// edge (`a == b` or `c == d`) is a shoulder: full membership up to and
-/// including the edge point (its infinite reciprocal is never used).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn trap(x: f64, a: f64, b: f64, c: f64, d: f64, inv_rise: f64, inv_fall: f64) -> f64 {
-    let rise = if b > a {
-        (x - a) * inv_rise
-    } else if x >= a {
-        1.0
-    } else {
-        0.0
-    };
-    let fall = if d > c {
-        (d - x) * inv_fall
-    } else if x <= d {
-        1.0
-    } else {
-        0.0
-    };
-    let m = if rise < fall { rise } else { fall };
-    if m >= 1.0 {
-        1.0
-    } else if m > 0.0 {
-        m
-    } else {
-        0.0
-    }
-}
-
 impl Mf {
     /// The membership degree of `x` (0 for NaN).
     #[inline(always)]
@@ -137,9 +106,9 @@ impl Mf {
     #[inline(always)]
     pub fn slopes(&self) -> [f64; 2] {
         match *self {
-            Mf::Tri { a, b, c, .. } => [1.0 / (b - a), 1.0 / (c - b)],
-            Mf::Trap { a, b, c, d, .. } => [1.0 / (b - a), 1.0 / (d - c)],
-            _ => [0.0, 0.0],
+            Mf::Tri { a, b, c, .. } => tri::slopes(a, b, c),
+            Mf::Trap { a, b, c, d, .. } => trap::slopes(a, b, c, d),
+            Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => [0.0, 0.0],
         }
     }
 
@@ -153,30 +122,16 @@ impl Mf {
     /// assert_eq!(m.eval_with_slopes(0.3, s).to_bits(), m.eval(0.3).to_bits());
     /// ```
     #[inline(always)]
-    pub fn eval_with_slopes(&self, x: f64, [inv_rise, inv_fall]: [f64; 2]) -> f64 {
+    pub fn eval_with_slopes(&self, x: f64, slopes: [f64; 2]) -> f64 {
         if x.is_nan() {
             return 0.0;
         }
         match *self {
-            Mf::Tri { a, b, c, h } => h * trap(x, a, b, b, c, inv_rise, inv_fall),
-            Mf::Trap { a, b, c, d, h } => h * trap(x, a, b, c, d, inv_rise, inv_fall),
-            Mf::Gauss { mean, sigma, h } => h * gauss(x, mean, sigma),
-            Mf::GaussPlateau { m1, m2, sigma, h } => {
-                if x < m1 {
-                    h * gauss(x, m1, sigma)
-                } else if x > m2 {
-                    h * gauss(x, m2, sigma)
-                } else {
-                    h
-                }
-            }
-            Mf::GaussValley { m1, m2, sigma, h } => {
-                if x <= (m1 + m2) / 2.0 {
-                    h * gauss(x, m2, sigma)
-                } else {
-                    h * gauss(x, m1, sigma)
-                }
-            }
+            Mf::Tri { a, b, c, h } => tri::eval(x, a, b, c, h, slopes),
+            Mf::Trap { a, b, c, d, h } => trap::eval(x, a, b, c, d, h, slopes),
+            Mf::Gauss { mean, sigma, h } => gauss::eval(x, mean, sigma, h),
+            Mf::GaussPlateau { m1, m2, sigma, h } => gauss_plateau::eval(x, m1, m2, sigma, h),
+            Mf::GaussValley { m1, m2, sigma, h } => gauss_valley::eval(x, m1, m2, sigma, h),
         }
     }
 
@@ -197,7 +152,16 @@ impl Mf {
         match *self {
             Mf::Tri { a, c, .. } => Some((a, c)),
             Mf::Trap { a, d, .. } => Some((a, d)),
-            _ => None,
+            Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
+        }
+    }
+
+    /// Whether the MF is piecewise linear (then `LMF ≤ UMF` can be checked
+    /// exactly at its [`Mf::breakpoints`]).
+    pub fn is_piecewise_linear(&self) -> bool {
+        match self {
+            Mf::Tri { .. } | Mf::Trap { .. } => true,
+            Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => false,
         }
     }
 

@@ -1,0 +1,24 @@
+//! `gauss_uncertain_mean(m1, m2, sigma)`: the IT2 Gaussian whose mean is
+//! uncertain in `[m1, m2]` (Mendel, *Uncertain Rule-Based Fuzzy Systems*,
+//! 2nd ed., §6.3): a plateau upper MF and a valley lower MF.
+
+use super::{Form, ShapeSpec};
+use crate::core::{It2Set, Mf};
+
+/// `m1 ≤ m2`, both in the universe; `sigma > 0`.
+pub(super) const SPEC: ShapeSpec = ShapeSpec {
+    keyword: "gauss_uncertain_mean",
+    params: &["m1", "m2", "sigma"],
+    order: &[(0, 1)],
+    strict: false,
+    positive: &[2],
+    located: &[0, 1],
+    form: Form::Constructor,
+    build: |v, h| match *v {
+        [m1, m2, sigma] => Some(It2Set {
+            upper: Mf::GaussPlateau { m1, m2, sigma, h },
+            lower: Mf::GaussValley { m1, m2, sigma, h },
+        }),
+        _ => None,
+    },
+};
