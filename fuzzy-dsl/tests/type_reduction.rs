@@ -2,7 +2,7 @@
 //! brute-force enumeration of every switch point.
 #![allow(clippy::unwrap_used)]
 
-use fuzzy_dsl::core::tr::{Side, TrAlgorithm, reduce, wu_mendel};
+use fuzzy_dsl::core::tr::{Side, TrAlgorithm, reduce, wu_mendel_bounds};
 use proptest::prelude::*;
 
 /// The exact end by brute force, independent of the library: every switch
@@ -71,8 +71,8 @@ fn wu_mendel_matches_hand_computation() {
     //        bounds [0.375 − 3/56, 0.375] = [9/28, 3/8], midpoint 39/112.
     // Right: A = Σ up (x − x₀) = 0.25·0.5 = 0.125, B = Σ lo (x₁ − x) = 0.375·0.5 = 0.1875,
     //        correction = 0.0234375/0.3125 = 0.075, bounds [0.375, 0.45], midpoint 0.4125.
-    let l = wu_mendel::bounds(Side::Left, &X, &LO, &UP).unwrap();
-    let r = wu_mendel::bounds(Side::Right, &X, &LO, &UP).unwrap();
+    let l = wu_mendel_bounds(Side::Left, &X, &LO, &UP).unwrap();
+    let r = wu_mendel_bounds(Side::Right, &X, &LO, &UP).unwrap();
     assert!(close(l.lo, 9.0 / 28.0, 1e-15) && close(l.hi, 0.375, 1e-15), "{l:?}");
     assert!(close(r.lo, 0.375, 1e-15) && close(r.hi, 0.45, 1e-15), "{r:?}");
     let yl = reduce(TrAlgorithm::WuMendel, Side::Left, &X, &LO, &UP);
@@ -146,7 +146,7 @@ proptest! {
     fn wu_mendel_bounds_bracket_km((x, lo, up) in problem()) {
         for side in [Side::Left, Side::Right] {
             let exact = brute_force(side, &x, &lo, &up);
-            if let Some(b) = wu_mendel::bounds(side, &x, &lo, &up) {
+            if let Some(b) = wu_mendel_bounds(side, &x, &lo, &up) {
                 let slack = 1e-12 * (1.0 + exact.abs());
                 prop_assert!(b.lo - slack <= exact && exact <= b.hi + slack,
                     "{side:?}: {exact} not in {b:?}");

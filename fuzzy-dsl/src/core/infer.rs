@@ -89,16 +89,21 @@ fn aggregate_with(
     out_up: &mut [f64],
 ) {
     let n = out_lo.len().min(out_up.len());
-    let (out_lo, out_up) = (&mut out_lo[..n], &mut out_up[..n]);
+    let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(..n), out_up.get_mut(..n)) else {
+        return;
+    };
     out_lo.fill(0.0);
     out_up.fill(0.0);
     for (ti, f) in term_firing.iter().enumerate() {
         if !(f.hi > 0.0) {
             continue;
         }
-        let (Some(lo_row), Some(up_row)) =
-            (lower.get(ti * n..ti * n + n), upper.get(ti * n..ti * n + n))
-        else {
+        // Row `ti` of the sampled MFs; a table too short for the terms (or
+        // an index that overflows) ends the aggregation.
+        let Some(row) = ti.checked_mul(n).and_then(|s| Some(s..s.checked_add(n)?)) else {
+            return;
+        };
+        let (Some(lo_row), Some(up_row)) = (lower.get(row.clone()), upper.get(row)) else {
             return;
         };
         for (o, &m) in out_lo.iter_mut().zip(lo_row) {

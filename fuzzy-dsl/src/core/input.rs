@@ -48,13 +48,14 @@ impl Universe {
     }
 
     /// `N` evenly spaced points from `lo` to `hi`, both included
-    /// (`numpy.linspace`): point `k` is `lo + k · (hi − lo) / (N − 1)`.
+    /// (`numpy.linspace`): point `k` is `lo + k · (hi − lo) / (N − 1)`;
+    /// `k ≥ N − 1` gives `hi`, `N ≤ 1` gives `lo`.
     #[inline]
     pub fn sample(self, k: usize, n: usize) -> f64 {
         if n <= 1 {
             return self.lo;
         }
-        if k + 1 == n {
+        if k >= n - 1 {
             return self.hi;
         }
         let step = (self.hi - self.lo) / (n - 1) as f64;

@@ -20,6 +20,11 @@
 //!    sampled output universe, then [`tr::reduce`] over the samples.
 //! 5. [`finish`]: the default output when no rule fired.
 
+// No public function of the core panics: slices are read with `get` or
+// iterators, and the type-reduction algorithms that index (in bounds by
+// construction) are private behind guards; see `tr`.
+#![deny(clippy::indexing_slicing)]
+
 mod infer;
 mod input;
 mod interval;

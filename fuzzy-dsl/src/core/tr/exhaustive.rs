@@ -15,10 +15,11 @@ use super::{Side, Sums};
 /// rounding. Returns NaN when `Σ up = 0`.
 ///
 /// ```
-/// use fuzzy_dsl::core::tr::{exhaustive::exhaustive, Side};
+/// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
 /// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
 /// // y_l = (0.25·0.75 + 0.75·0.125) / 0.875 = 9/28
-/// assert!((exhaustive(Side::Left, &x, &lo, &up) - 9.0 / 28.0).abs() < 1e-15);
+/// let y = reduce(TrAlgorithm::Exhaustive, Side::Left, &x, &lo, &up);
+/// assert!((y - 9.0 / 28.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
 pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {

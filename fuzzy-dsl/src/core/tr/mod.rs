@@ -13,21 +13,61 @@
 //! y_r = max_k (Σ_{i<k} x_i lo_i + Σ_{i≥k} x_i up_i) / (Σ_{i<k} lo_i + Σ_{i≥k} up_i)
 //! ```
 //!
-//! [`km`], [`ekm`], [`eiasc`] and [`exhaustive`] compute them exactly (up
-//! to rounding);
-//! [`wu_mendel`] approximates them by the midpoints of its uncertainty bounds;
-//! [`nie_tan`] is a closed-form replacement whose crisp midpoint is the
-//! Nie–Tan output.
+//! KM, EKM, EIASC and the exhaustive search compute them exactly (up to
+//! rounding); Wu–Mendel approximates them by the midpoints of its
+//! uncertainty bounds ([`wu_mendel_bounds`]); Nie–Tan is a closed-form
+//! replacement whose crisp midpoint is the Nie–Tan output (see
+//! [`TrAlgorithm`]).
 //!
-//! Callers guarantee `Σ up_i > 0` (some rule fires); [`reduce`] returns NaN
-//! otherwise so that the caller can substitute its default.
+//! The algorithms are private: the public entry points [`reduce`] and
+//! [`reduce_both`] check the slices (non-empty, equal lengths) and return NaN
+//! otherwise, and NaN too when `Σ up_i = 0` (nothing fired), so that the
+//! caller can substitute its default. No public function here panics.
 
-pub mod eiasc;
-pub mod ekm;
-pub mod exhaustive;
-pub mod km;
-pub mod nie_tan;
-pub mod wu_mendel;
+// Indexing in the algorithm modules is in bounds by construction, which is
+// why they are allowed `clippy::indexing_slicing` (denied in the rest of the
+// core): they are reached only through `reduce` / `reduce_both`, which
+// guarantee `x.len() == lo.len() == up.len() == n ≥ 1`, and every index they
+// form is `< n` (loop ranges over `0..n`, switch counts `≤ n` used as range
+// ends, `n − 1` with `n ≥ 1`).
+#[allow(clippy::indexing_slicing)]
+mod eiasc;
+#[allow(clippy::indexing_slicing)]
+mod ekm;
+#[allow(clippy::indexing_slicing)]
+mod exhaustive;
+#[allow(clippy::indexing_slicing)]
+mod km;
+#[allow(clippy::indexing_slicing)]
+mod nie_tan;
+#[allow(clippy::indexing_slicing)]
+mod wu_mendel;
+
+/// The Wu–Mendel inner and outer bounds of one end: `[y̲_l, ȳ_l]` for
+/// [`Side::Left`], `[y̲_r, ȳ_r]` for [`Side::Right`] (Wu & Mendel 2002,
+/// Theorem 1: the exact end lies inside). `None` when `Σ lo = 0` or `Σ up = 0`,
+/// or when the slices are empty or of different lengths.
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{reduce, wu_mendel_bounds, Side, TrAlgorithm};
+/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// let b = wu_mendel_bounds(Side::Left, &x, &lo, &up).unwrap();
+/// let y = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
+/// assert!(b.lo <= y && y <= b.hi);
+/// assert_eq!(wu_mendel_bounds(Side::Left, &[], &[], &[]), None);
+/// ```
+pub fn wu_mendel_bounds(
+    side: Side,
+    x: &[f64],
+    lo: &[f64],
+    up: &[f64],
+) -> Option<crate::core::Interval> {
+    let n = x.len();
+    if n == 0 || lo.len() != n || up.len() != n {
+        return None;
+    }
+    wu_mendel::bounds(side, x, lo, up)
+}
 
 /// Which end of the type-reduced interval to compute.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -48,12 +88,14 @@ pub enum TrAlgorithm {
     /// Enhanced iterative algorithm with stop condition (Wu & Nie 2011; exact).
     Eiasc,
     /// Every switch point evaluated in one branch-free pass (exact); the
-    /// fastest for the few points of centre-of-sets, see [`exhaustive`].
+    /// fastest for the few points of centre-of-sets: O(n) multiply-adds, one
+    /// division and no data-dependent branches.
     Exhaustive,
     /// Wu–Mendel uncertainty bounds (2002): each end is the midpoint of its
     /// inner and outer bound (approximate, closed form).
     WuMendel,
-    /// Nie–Tan (2008): closed form, see [`nie_tan`].
+    /// Nie–Tan (2008): closed form `Σ x (lo + up) / Σ (lo + up)`, the same
+    /// number for both ends (Nie & Tan, FUZZ-IEEE 2008).
     NieTan,
 }
 
@@ -135,11 +177,11 @@ impl Sums {
     #[inline(always)]
     pub fn of(x: &[f64], lo: &[f64], up: &[f64]) -> Sums {
         let mut s = Sums { x_lo: 0.0, lo: 0.0, x_up: 0.0, up: 0.0 };
-        for i in 0..x.len().min(lo.len()).min(up.len()) {
-            s.x_lo += x[i] * lo[i];
-            s.lo += lo[i];
-            s.x_up += x[i] * up[i];
-            s.up += up[i];
+        for ((&xi, &l), &u) in x.iter().zip(lo).zip(up) {
+            s.x_lo += xi * l;
+            s.lo += l;
+            s.x_up += xi * u;
+            s.up += u;
         }
         s
     }
@@ -203,8 +245,9 @@ pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
 
 /// `(Σ x_i (up_i − lo_i), Σ (up_i − lo_i))` over `i ∈ [from, to)`: what the
 /// sums change by when the points `from..to` swap their lower weight for
-/// their upper one.
+/// their upper one. Callers keep `from ≤ to ≤ n` (switch counts).
 #[inline(always)]
+#[allow(clippy::indexing_slicing)]
 pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usize) -> (f64, f64) {
     let mut a = 0.0;
     let mut b = 0.0;
@@ -257,7 +300,9 @@ pub(crate) fn iterate(
 
 /// The weighted mean for switch point `k`: on [`Side::Left`] the first `k`
 /// points take `up` and the rest `lo`; on [`Side::Right`] the reverse.
-/// Returns `(Σ x w, Σ w)`, summed left to right.
+/// Returns `(Σ x w, Σ w)`, summed left to right. Callers pass three slices
+/// of the same length.
+#[allow(clippy::indexing_slicing)]
 pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: usize) -> (f64, f64) {
     let (first, rest) = match side {
         Side::Left => (up, lo),

@@ -36,15 +36,8 @@ pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
 
 /// The Wu–Mendel inner and outer bounds of one end: `[y̲_l, ȳ_l]` for
 /// [`Side::Left`], `[y̲_r, ȳ_r]` for [`Side::Right`]. The exact end lies
-/// inside (Wu & Mendel 2002, Theorem 1). `None` when `Σ lo = 0`.
-///
-/// ```
-/// use fuzzy_dsl::core::tr::{wu_mendel::bounds, km::km, Side};
-/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
-/// let b = bounds(Side::Left, &x, &lo, &up).unwrap();
-/// let y = km(Side::Left, &x, &lo, &up);
-/// assert!(b.lo <= y && y <= b.hi);
-/// ```
+/// inside (Wu & Mendel 2002, Theorem 1). `None` when `Σ lo = 0`. Public as
+/// [`super::wu_mendel_bounds`], which checks the slices first.
 pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval> {
     let n = x.len();
     let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) = (0.0, 0.0, 0.0, 0.0, 0.0);
