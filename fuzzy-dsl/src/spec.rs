@@ -18,6 +18,7 @@ pub enum LoadError {
         /// The file.
         path: PathBuf,
         /// The underlying error.
+        #[source]
         source: std::io::Error,
     },
     /// The spec has errors; the diagnostics render with file:line:col.
@@ -38,6 +39,19 @@ pub enum EvalError {
         /// Their names, comma-separated.
         names: String,
         /// How many were given.
+        got: usize,
+    },
+    /// The output buffer of [`Spec::eval_with`] does not have one interval
+    /// per output.
+    #[error("controller `{controller}` has {expected} outputs ({names}), got a buffer of {got}")]
+    OutputCount {
+        /// The controller's name.
+        controller: String,
+        /// How many outputs it declares.
+        expected: usize,
+        /// Their names, comma-separated.
+        names: String,
+        /// The length of the buffer given.
         got: usize,
     },
 }
@@ -188,12 +202,23 @@ impl Spec {
         out: &mut [Interval],
     ) -> Result<(), EvalError> {
         let m = &self.model;
-        if inputs.len() != m.inputs.len() || out.len() != m.outputs.len() {
+        let names = |vars: &[crate::model::Variable]| {
+            vars.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", ")
+        };
+        if inputs.len() != m.inputs.len() {
             return Err(EvalError::InputCount {
                 controller: m.name.clone(),
                 expected: m.inputs.len(),
-                names: m.inputs.iter().map(|v| v.name.as_str()).collect::<Vec<_>>().join(", "),
+                names: names(&m.inputs),
                 got: inputs.len(),
+            });
+        }
+        if out.len() != m.outputs.len() {
+            return Err(EvalError::OutputCount {
+                controller: m.name.clone(),
+                expected: m.outputs.len(),
+                names: names(&m.outputs),
+                got: out.len(),
             });
         }
         let Scratch { memberships: mu, rule_firing, term_firing: acc, lo_l, up_l, lo_r, up_r } =
