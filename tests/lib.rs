@@ -48,7 +48,7 @@ pub fn interpreter_with(relative: &str, overrides: &[(&str, &str)]) -> Spec {
     let spec = interpreter(relative);
     let mut s = spec.model().settings;
     for (k, v) in overrides {
-        fuzzy_dsl::codegen::apply_setting(&mut s, k, v).unwrap_or_else(|e| panic!("{e}"));
+        fuzzy_dsl::validate::settings::apply_text(&mut s, k, v).unwrap_or_else(|e| panic!("{e}"));
     }
     spec.with_settings(s)
 }

@@ -22,12 +22,7 @@ fn wrong_input_count_reports_inputs() {
     let e = spec.eval(&[0.5]).unwrap_err();
     assert_eq!(
         e,
-        EvalError::InputCount {
-            controller: "c".into(),
-            expected: 2,
-            names: "a, b".into(),
-            got: 1
-        }
+        EvalError::InputCount { controller: "c".into(), expected: 2, names: "a, b".into(), got: 1 }
     );
 }
 

@@ -63,6 +63,7 @@
 use std::path::{Component, Path, PathBuf};
 
 use fuzzy_dsl::codegen::{self, Options};
+use fuzzy_dsl::validate::settings::{self, Value};
 use proc_macro::TokenStream;
 use proc_macro2::{Span, TokenStream as TokenStream2};
 use quote::quote;
@@ -94,12 +95,18 @@ pub fn controller(input: TokenStream) -> TokenStream {
     expand(&input).into()
 }
 
+/// The value of a `KEY = VALUE` override: a name or an integer.
+enum Override {
+    Name(String),
+    Number(f64),
+}
+
 /// `VIS NAME = "PATH" [, KEY = VALUE]* [,]`.
 struct Input {
     vis: Visibility,
     name: Ident,
     path: LitStr,
-    overrides: Vec<(Ident, String, Span)>,
+    overrides: Vec<(Ident, Override, Span)>,
 }
 
 impl Parse for Input {
@@ -118,10 +125,10 @@ impl Parse for Input {
             input.parse::<Token![=]>()?;
             let (value, span) = if input.peek(syn::LitInt) {
                 let v: syn::LitInt = input.parse()?;
-                (v.base10_digits().to_string(), v.span())
+                (Override::Number(v.base10_parse::<f64>()?), v.span())
             } else {
                 let v = Ident::parse_any(input)?;
-                (v.to_string(), v.span())
+                (Override::Name(v.to_string()), v.span())
             };
             overrides.push((key, value, span));
         }
@@ -160,10 +167,13 @@ fn expand(input: &Input) -> TokenStream2 {
         Err(diags) => return error(&options, input.path.span(), &diags.to_string()),
     };
     for (key, value, span) in &input.overrides {
-        let key_s = key.to_string();
-        if let Err(msg) = codegen::apply_setting(&mut model.settings, &key_s, value) {
-            let span = if msg.starts_with("unknown setting") { key.span() } else { *span };
-            return error(&options, span, &msg);
+        let value = match value {
+            Override::Name(n) => Value::Name(n),
+            Override::Number(x) => Value::Number(*x),
+        };
+        if let Err(e) = settings::apply(&mut model.settings, &key.to_string(), value) {
+            let span = if e.is_about_name() { key.span() } else { *span };
+            return error(&options, span, &format!("{e}; {}", e.help()));
         }
     }
     match codegen::generate(&model, &options) {

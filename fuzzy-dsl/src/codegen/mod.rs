@@ -51,8 +51,7 @@ use quote::quote;
 
 pub use literals::float_literal_text;
 
-use crate::core::{TNorm, TrAlgorithm};
-use crate::model::{Model, Settings, TypeReduction};
+use crate::model::Model;
 use crate::plan::Plan;
 
 /// How to name and document the generated items.
@@ -137,59 +136,6 @@ pub fn generate_pretty(model: &Model, options: &Options) -> Result<String, Codeg
 /// errors to the real one), with no inference functions.
 pub fn stub(options: &Options) -> TokenStream {
     items::stub(options)
-}
-
-/// Applies one `key = value` setting override (as accepted by
-/// `controller!(… , key = value)` and written in `.fzl` settings):
-/// `and = min | product`, `type_reduction = centre_of_sets | centroid`,
-/// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`,
-/// `resolution = N` (an integer ≥ 2).
-///
-/// ```
-/// use fuzzy_dsl::{codegen::apply_setting, model::{Settings, TypeReduction}};
-/// let mut s = Settings::default();
-/// apply_setting(&mut s, "type_reduction", "centroid").unwrap();
-/// apply_setting(&mut s, "resolution", "1001").unwrap();
-/// assert_eq!((s.type_reduction, s.resolution), (TypeReduction::Centroid, 1001));
-/// assert!(apply_setting(&mut s, "algorithm", "fast").is_err());
-/// ```
-pub fn apply_setting(settings: &mut Settings, key: &str, value: &str) -> Result<(), String> {
-    let bad =
-        |expected: &str| Err(format!("`{value}` is not a valid `{key}`: expected {expected}"));
-    match key {
-        "and" => {
-            settings.t_norm = match value {
-                "min" => TNorm::Min,
-                "product" => TNorm::Product,
-                _ => return bad("`min` or `product`"),
-            }
-        }
-        "type_reduction" => {
-            settings.type_reduction = match value {
-                "centre_of_sets" => TypeReduction::CentreOfSets,
-                "centroid" => TypeReduction::Centroid,
-                _ => return bad("`centre_of_sets` or `centroid`"),
-            }
-        }
-        "algorithm" => match TrAlgorithm::ALL.iter().find(|a| a.keyword() == value) {
-            Some(&a) => settings.algorithm = a,
-            None => {
-                let names: Vec<String> =
-                    TrAlgorithm::ALL.iter().map(|a| format!("`{}`", a.keyword())).collect();
-                return bad(&format!("one of {}", names.join(", ")));
-            }
-        },
-        "resolution" => match value.parse::<usize>() {
-            Ok(n) if (2..=100_001).contains(&n) => settings.resolution = n,
-            _ => return bad("an integer from 2 to 100001"),
-        },
-        _ => {
-            return Err(format!(
-                "unknown setting `{key}`: expected `and`, `type_reduction`, `algorithm` or `resolution`"
-            ));
-        }
-    }
-    Ok(())
 }
 
 /// A Rust identifier for a spec name: raw (`r#type`) for keywords, an error

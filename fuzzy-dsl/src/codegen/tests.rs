@@ -5,7 +5,9 @@
 
 use super::*;
 use crate::core::{It2Set, Mf, Universe};
-use crate::model::{Location, Rule, Term, Variable};
+use crate::core::{TNorm, TrAlgorithm};
+use crate::model::{Location, Rule, Settings, Term, Variable};
+use crate::validate::settings::apply_text as apply_setting;
 
 fn tri(a: f64, b: f64, c: f64) -> It2Set {
     It2Set {
@@ -94,11 +96,21 @@ fn rejects_reserved_and_bad_names() {
 
 #[test]
 fn overrides_are_checked() {
+    use crate::validate::settings::SettingError;
     let mut s = Settings::default();
     assert!(apply_setting(&mut s, "and", "product").is_ok());
     assert_eq!(s.t_norm, TNorm::Product);
     assert!(apply_setting(&mut s, "algorithm", "wu_mendel").is_ok());
     assert_eq!(s.algorithm, TrAlgorithm::WuMendel);
-    assert!(apply_setting(&mut s, "resolution", "1").is_err());
-    assert!(apply_setting(&mut s, "colour", "red").unwrap_err().contains("unknown setting"));
+    assert_eq!(
+        apply_setting(&mut s, "resolution", "1"),
+        Err(SettingError::Resolution { shown: "1".into() })
+    );
+    // The cap is the validator's, for overrides too.
+    assert!(apply_setting(&mut s, "resolution", "1000000").is_ok());
+    assert!(apply_setting(&mut s, "resolution", "1000001").is_err());
+    assert_eq!(
+        apply_setting(&mut s, "colour", "red"),
+        Err(SettingError::UnknownSetting { name: "colour".into() })
+    );
 }

@@ -7,9 +7,5 @@ use super::gauss::unit;
 /// `(m1 + m2) / 2` and the one at `m1` right of it.
 #[inline(always)]
 pub(super) fn eval(x: f64, m1: f64, m2: f64, sigma: f64, h: f64) -> f64 {
-    if x <= (m1 + m2) / 2.0 {
-        h * unit(x, m2, sigma)
-    } else {
-        h * unit(x, m1, sigma)
-    }
+    if x <= (m1 + m2) / 2.0 { h * unit(x, m2, sigma) } else { h * unit(x, m1, sigma) }
 }
