@@ -263,49 +263,20 @@ impl<'s> Walker<'s> {
         t
     }
 
-    /// Splits a raw table body into lines of words, comments removed.
+    /// The table's lines of cells: the first non-empty line is the header,
+    /// each further one a row (its first cell the label).
     fn table_body(&self, p: &Pair<'s, Rule>, t: &mut Table) {
-        let base = p.as_span().start();
-        let body = p.as_str();
-        let mut lines: Vec<Vec<Ident>> = vec![Vec::new()];
-        let mut word: Option<usize> = None;
-        let mut chars = body.char_indices().peekable();
-        let flush = |lines: &mut Vec<Vec<Ident>>, word: &mut Option<usize>, end: usize| {
-            if let (Some(start), Some(line)) = (word.take(), lines.last_mut()) {
-                let name = body[start..end].to_string();
-                line.push(Ident { name, span: Span::new(base + start, base + end) });
-            }
-        };
-        while let Some((i, c)) = chars.next() {
-            let next = chars.peek().map(|&(_, n)| n);
-            if c == '/' && (next == Some('/') || next == Some('*')) {
-                flush(&mut lines, &mut word, i);
-                let rest = &body[i..];
-                let skip = if next == Some('/') {
-                    rest.find('\n').unwrap_or(rest.len())
-                } else {
-                    rest.find("*/").map(|k| k + 2).unwrap_or(rest.len())
-                };
-                let newlines = rest[..skip].matches('\n').count();
-                lines.extend((0..newlines).map(|_| Vec::new()));
-                while chars.peek().is_some_and(|&(j, _)| j < i + skip) {
-                    chars.next();
-                }
-            } else if c.is_whitespace() {
-                flush(&mut lines, &mut word, i);
-                if c == '\n' {
-                    lines.push(Vec::new());
-                }
-            } else if word.is_none() {
-                word = Some(i);
-            }
-        }
-        flush(&mut lines, &mut word, body.len());
-        let mut lines = lines.into_iter().filter(|l| !l.is_empty());
+        let lines = p.clone().into_inner().filter(|l| l.as_rule() == Rule::table_line);
+        let mut lines = lines
+            .map(|l| l.into_inner().filter(|c| c.as_rule() == Rule::cell).map(|c| ident(&c)))
+            .map(Iterator::collect::<Vec<Ident>>)
+            .filter(|cells| !cells.is_empty());
         t.header = lines.next().unwrap_or_default();
-        for mut words in lines {
-            let label = words.remove(0);
-            t.rows.push(Row { label, cells: words });
+        for cells in lines {
+            let mut cells = cells.into_iter();
+            if let Some(label) = cells.next() {
+                t.rows.push(Row { label, cells: cells.collect() });
+            }
         }
     }
 
