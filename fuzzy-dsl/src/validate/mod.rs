@@ -8,11 +8,13 @@
 //!   universes, lower MFs above their upper MF;
 //! - [`coverage`]: input points where no term's upper MF is positive;
 //! - [`rules`], [`tables`]: names in rules, table shapes, missing, duplicate and
-//!   contradictory rules, unused terms (warnings), unconcluded outputs.
+//!   contradictory rules, unused terms (warnings), unconcluded outputs; what
+//!   they share (resolved rules, name resolution) is in `resolved`.
 
 pub mod coverage;
 pub mod mf_checks;
 pub mod names;
+mod resolved;
 pub mod rules;
 pub mod settings;
 pub mod shapes;

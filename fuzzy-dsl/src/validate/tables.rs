@@ -3,7 +3,7 @@
 use std::collections::HashMap;
 
 use super::Ctx;
-use super::rules::{Acc, Built, input, output, term, text};
+use super::resolved::{Acc, Built, input, output, term, text};
 use crate::model::{Model, Rule};
 use crate::syntax::ast::{Ident, Span, Table};
 
