@@ -54,10 +54,9 @@ pub use model::Model;
 #[cfg(feature = "std")]
 pub use spec::{EvalError, LoadError, Scratch, Spec};
 
-/// What generated code reaches through `fuzzy_macros::controller!`: the
-/// numeric core and `core` itself, so that users depend on `fuzzy-dsl` and
-/// `fuzzy-macros` only. Not a stable API.
-#[doc(hidden)]
-pub mod __private {
-    pub use crate::core;
-}
+/// The numeric types that appear in the API of generated controllers
+/// (`FooInterval`'s fields, `Foo::INPUT_UNIVERSES`), also reachable as
+/// [`core::Interval`] and [`core::Universe`]. Generated code spells them
+/// `::fuzzy_dsl::Interval` and `::fuzzy_dsl::Universe`, and reaches the rest
+/// of the numeric core through the public [`core`] module.
+pub use crate::core::{Interval, Universe};

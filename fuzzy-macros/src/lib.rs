@@ -23,7 +23,7 @@
 //!   - `NAME::infer_batch(x1: &[f64], …, out: &mut [NAMEOutput]) -> usize`
 //!     (over the common length of all slices, which it returns; never panics);
 //! - `struct NAMEOutput { pub <output>: f64, … }` and
-//!   `struct NAMEInterval { pub <output>: fuzzy_dsl::core::Interval, … }`,
+//!   `struct NAMEInterval { pub <output>: fuzzy_dsl::Interval, … }`,
 //!   one field per spec output, so renaming an output breaks the code that
 //!   uses it.
 //!

@@ -51,7 +51,7 @@ pub(super) fn infer_body(
         || model.rules.iter().any(|r| r.antecedents.len() > 1);
     let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
     Ok(quote! {
-        use #krate::__private::core as fz;
+        use #krate::core as fz;
         #t
         #memberships
         #rules

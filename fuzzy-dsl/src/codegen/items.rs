@@ -69,8 +69,8 @@ pub(super) fn items(
     let Names { ty, output, interval, inputs, outputs, krate, .. } = names;
     let vis = &options.vis;
     let (n_in, n_out) = (index(inputs.len()), index(outputs.len()));
-    let iv = quote!(#krate::__private::core::Interval);
-    let uv = quote!(#krate::__private::core::Universe);
+    let iv = quote!(#krate::Interval);
+    let uv = quote!(#krate::Universe);
 
     let ty_doc = docs::attrs(&docs::controller(model, &options.spec_path));
     let out_doc = docs::attrs(&[format!(
@@ -101,7 +101,7 @@ pub(super) fn items(
     };
     let universes = |vs: &[crate::model::Variable]| {
         let s = vs.iter().map(|v| universe(v.universe));
-        quote!({ use #krate::__private::core as fz; [#(#s),*] })
+        quote!({ use #krate::core as fz; [#(#s),*] })
     };
     let (in_names, out_names) = (strs(&model.inputs), strs(&model.outputs));
     let (in_units, out_units) = (units(&model.inputs), units(&model.outputs));

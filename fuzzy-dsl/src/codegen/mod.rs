@@ -8,8 +8,9 @@
 //! depend on the inputs comes from [`Plan`] (term centroids, sort orders,
 //! sampled output sets) and is embedded as literals that round-trip exactly.
 //!
-//! The generated code calls the numeric core ([`crate::core`], through the
-//! hidden re-export `fuzzy_dsl::__private::core`) in exactly the order the
+//! The generated code calls the numeric core ([`crate::core`], as
+//! `::fuzzy_dsl::core`; its public types are spelled [`crate::Interval`] and
+//! [`crate::Universe`]) in exactly the order the
 //! interpreter's [`crate::Spec::eval_with`] does, so both give the same bits:
 //!
 //! 1. [`Universe::clamp`](crate::core::Universe::clamp) each input, then
