@@ -44,7 +44,8 @@ pub struct Settings {
     pub t_norm: TNorm,
     /// `type_reduction = centre_of_sets | centroid` (default `centre_of_sets`).
     pub type_reduction: TypeReduction,
-    /// `algorithm = km | ekm | eiasc | wu_mendel | nie_tan` (default `km`).
+    /// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`
+    /// (default `km`; [`TrAlgorithm::ALL`] lists them).
     pub algorithm: TrAlgorithm,
     /// `resolution = N`: sample points of each output universe, both ends
     /// included (default 101). Used for the centroid of the aggregated set

@@ -21,7 +21,7 @@ pub enum SettingKey {
     And,
     /// `type_reduction = centre_of_sets | centroid`.
     TypeReduction,
-    /// `algorithm = km | ekm | …`.
+    /// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`.
     Algorithm,
     /// `resolution = N`.
     Resolution,

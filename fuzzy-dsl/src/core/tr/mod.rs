@@ -87,9 +87,9 @@ pub enum TrAlgorithm {
     Ekm,
     /// Enhanced iterative algorithm with stop condition (Wu & Nie 2011; exact).
     Eiasc,
-    /// Every switch point evaluated in one branch-free pass (exact); the
-    /// fastest for the few points of centre-of-sets: O(n) multiply-adds, one
-    /// division and no data-dependent branches.
+    /// Every switch point evaluated in one branch-free pass (exact): O(n)
+    /// multiply-adds, one division and no data-dependent branches, meant for
+    /// the few points of centre-of-sets.
     Exhaustive,
     /// Wu–Mendel uncertainty bounds (2002): each end is the midpoint of its
     /// inner and outer bound (approximate, closed form).
