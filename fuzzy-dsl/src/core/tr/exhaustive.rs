@@ -10,10 +10,10 @@ use super::{Side, Sums};
 /// multiplication (`N_k · D_best < N_best · D_k`), so the whole end costs
 /// O(n) multiply-adds, one division and no data-dependent branches (KM's
 /// iterations branch on the data; `inference/flc_rt_exhaustive` in
-/// `cargo bench -p integration-tests --bench inference` compares
-/// them). Meant for the few points of centre-of-sets type reduction. Exact: it returns the minimum (left) or maximum
-/// (right) over all switch points, the value KM converges to, up to
-/// rounding. Returns NaN when `Σ up = 0`.
+/// `cargo bench -p integration-tests --bench inference` compares them).
+/// Meant for the few points of centre-of-sets type reduction. Exact: it
+/// returns the minimum (left) or maximum (right) over all switch points, the
+/// value KM converges to, up to rounding. Returns NaN when `Σ up = 0`.
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
