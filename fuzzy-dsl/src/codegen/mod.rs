@@ -45,8 +45,6 @@ mod inference;
 mod items;
 mod literals;
 
-use std::fmt;
-
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 
@@ -95,22 +93,37 @@ impl Options {
 
 /// Why code could not be generated for a model (a model that the
 /// validator accepts always generates; these guard hand-built models).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct CodegenError {
-    /// What is wrong.
-    pub message: String,
-}
-
-impl fmt::Display for CodegenError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for CodegenError {}
-
-fn err<T>(message: impl Into<String>) -> Result<T, CodegenError> {
-    Err(CodegenError { message: message.into() })
+#[derive(Debug, thiserror::Error)]
+pub enum CodegenError {
+    /// The model has no input or no output.
+    #[error("a controller needs at least one input and one output")]
+    NoVariables,
+    /// A variable has no terms.
+    #[error("variable `{variable}` has no terms")]
+    NoTerms {
+        /// The variable.
+        variable: String,
+    },
+    /// A rule refers to a variable or term index that does not exist.
+    #[error("rule {rule} refers to a variable or term that does not exist")]
+    BadReference {
+        /// The rule, 1-based.
+        rule: usize,
+    },
+    /// A name cannot be a Rust identifier (`self`, `3D`, or a leading `__`,
+    /// which the generated code reserves).
+    #[error("{what} `{name}` {reason}")]
+    BadName {
+        /// What the name is of ("type name", "input", …).
+        what: String,
+        /// The name.
+        name: String,
+        /// Why not.
+        reason: &'static str,
+    },
+    /// The generated tokens do not parse as a Rust file (a bug).
+    #[error("generated code does not parse")]
+    Unparsable(#[source] syn::Error),
 }
 
 /// The generated items of a controller.
@@ -128,7 +141,7 @@ pub fn generate_pretty(model: &Model, options: &Options) -> Result<String, Codeg
     let tokens = generate(model, options)?;
     match syn::parse2::<syn::File>(tokens) {
         Ok(file) => Ok(prettyplease::unparse(&file)),
-        Err(e) => err(format!("generated code does not parse: {e}")),
+        Err(e) => Err(CodegenError::Unparsable(e)),
     }
 }
 
@@ -143,33 +156,32 @@ pub fn stub(options: &Options) -> TokenStream {
 /// for names that cannot be identifiers (`self`, `_`) or that the generated
 /// code reserves (leading `__`).
 pub(crate) fn ident(name: &str, what: &str) -> Result<Ident, CodegenError> {
+    let bad = |reason| Err(CodegenError::BadName { what: what.into(), name: name.into(), reason });
     if name.starts_with("__") {
-        return err(format!("{what} `{name}`: names starting with `__` are reserved"));
+        return bad("starts with `__`, which the generated code reserves");
     }
     if syn::parse_str::<Ident>(name).is_ok() {
         return Ok(Ident::new(name, Span::call_site()));
     }
     match name {
-        "self" | "Self" | "super" | "crate" | "_" | "" => {
-            err(format!("{what} `{name}` cannot be a Rust identifier"))
-        }
+        "self" | "Self" | "super" | "crate" | "_" | "" => bad("cannot be a Rust identifier"),
         _ if name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && !name.starts_with(|c: char| c.is_ascii_digit()) =>
         {
             Ok(Ident::new_raw(name, Span::call_site()))
         }
-        _ => err(format!("{what} `{name}` is not a Rust identifier")),
+        _ => bad("is not a Rust identifier"),
     }
 }
 
 /// Index and shape checks (a validated model passes them all).
 fn check_model(m: &Model) -> Result<(), CodegenError> {
     if m.inputs.is_empty() || m.outputs.is_empty() {
-        return err("a controller needs at least one input and one output");
+        return Err(CodegenError::NoVariables);
     }
     for v in m.inputs.iter().chain(&m.outputs) {
         if v.terms.is_empty() {
-            return err(format!("variable `{}` has no terms", v.name));
+            return Err(CodegenError::NoTerms { variable: v.name.clone() });
         }
     }
     for (i, r) in m.rules.iter().enumerate() {
@@ -182,7 +194,7 @@ fn check_model(m: &Model) -> Result<(), CodegenError> {
             .iter()
             .all(|&(v, t)| m.outputs.get(v).is_some_and(|var| t < var.terms.len()));
         if !ok_in || !ok_out {
-            return err(format!("rule {} refers to a variable or term that does not exist", i + 1));
+            return Err(CodegenError::BadReference { rule: i + 1 });
         }
     }
     Ok(())

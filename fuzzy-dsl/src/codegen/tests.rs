@@ -84,14 +84,18 @@ fn centroid_embeds_the_samples() {
 fn rejects_reserved_and_bad_names() {
     let mut m = model();
     m.inputs[0].name = "__mu_0".into();
-    assert!(generate(&m, &Options::new("Demo")).is_err());
+    let e = generate(&m, &Options::new("Demo")).unwrap_err();
+    assert!(matches!(&e, CodegenError::BadName { name, .. } if name == "__mu_0"), "{e}");
     let mut m = model();
     m.outputs[0].name = "self".into();
-    assert!(generate(&m, &Options::new("Demo")).is_err());
-    assert!(generate(&model(), &Options::new("3D")).is_err());
+    let e = generate(&m, &Options::new("Demo")).unwrap_err();
+    assert_eq!(e.to_string(), "output `self` cannot be a Rust identifier");
+    let e = generate(&model(), &Options::new("3D")).unwrap_err();
+    assert!(matches!(&e, CodegenError::BadName { name, .. } if name == "3D"), "{e}");
     let mut m = model();
     m.rules[0].antecedents[0] = (5, 0);
-    assert!(generate(&m, &Options::new("Demo")).is_err());
+    let e = generate(&m, &Options::new("Demo")).unwrap_err();
+    assert!(matches!(e, CodegenError::BadReference { rule: 1 }), "{e}");
 }
 
 #[test]
