@@ -48,6 +48,15 @@ fn assert_finite(src: &str) {
                     Mf::Tri { a, b, c, h } => vec![a, b, c, h],
                     Mf::Trap { a, b, c, d, h } => vec![a, b, c, d, h],
                     Mf::Gauss { mean, sigma, h } => vec![mean, sigma, h],
+                    Mf::Bell { center, width, slope, h } => vec![center, width, slope, h],
+                    Mf::Ramp { start, end, h }
+                    | Mf::Rectangle { start, end, h }
+                    | Mf::SShape { start, end, h }
+                    | Mf::ZShape { start, end, h } => vec![start, end, h],
+                    Mf::Sigmoid { inflection, slope, h } => vec![inflection, slope, h],
+                    Mf::Spike { center, width, h } | Mf::Cosine { center, width, h } => {
+                        vec![center, width, h]
+                    }
                     Mf::GaussPlateau { m1, m2, sigma, h }
                     | Mf::GaussValley { m1, m2, sigma, h } => {
                         vec![m1, m2, sigma, h]

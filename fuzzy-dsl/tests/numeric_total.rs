@@ -40,6 +40,19 @@ fn mf() -> BoxedStrategy<Mf> {
         (f(), f(), f()).prop_map(|(mean, sigma, h)| Mf::Gauss { mean, sigma, h }),
         (f(), f(), f(), f()).prop_map(|(m1, m2, sigma, h)| Mf::GaussPlateau { m1, m2, sigma, h }),
         (f(), f(), f(), f()).prop_map(|(m1, m2, sigma, h)| Mf::GaussValley { m1, m2, sigma, h }),
+        (f(), f(), f(), f()).prop_map(|(center, width, slope, h)| Mf::Bell {
+            center,
+            width,
+            slope,
+            h
+        }),
+        (f(), f(), f()).prop_map(|(start, end, h)| Mf::Ramp { start, end, h }),
+        (f(), f(), f()).prop_map(|(start, end, h)| Mf::Rectangle { start, end, h }),
+        (f(), f(), f()).prop_map(|(inflection, slope, h)| Mf::Sigmoid { inflection, slope, h }),
+        (f(), f(), f()).prop_map(|(center, width, h)| Mf::Spike { center, width, h }),
+        (f(), f(), f()).prop_map(|(center, width, h)| Mf::Cosine { center, width, h }),
+        (f(), f(), f()).prop_map(|(start, end, h)| Mf::SShape { start, end, h }),
+        (f(), f(), f()).prop_map(|(start, end, h)| Mf::ZShape { start, end, h }),
     ]
     .boxed()
 }

@@ -94,6 +94,38 @@ pub fn mf(m: &Mf) -> TokenStream {
             let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
             quote!(fz::Mf::GaussValley { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
         }
+        Mf::Bell { center, width, slope, h } => {
+            let (center, width, slope, h) = (float(center), float(width), float(slope), float(h));
+            quote!(fz::Mf::Bell { center: #center, width: #width, slope: #slope, h: #h })
+        }
+        Mf::Ramp { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::Ramp { start: #start, end: #end, h: #h })
+        }
+        Mf::Rectangle { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::Rectangle { start: #start, end: #end, h: #h })
+        }
+        Mf::Sigmoid { inflection, slope, h } => {
+            let (inflection, slope, h) = (float(inflection), float(slope), float(h));
+            quote!(fz::Mf::Sigmoid { inflection: #inflection, slope: #slope, h: #h })
+        }
+        Mf::Spike { center, width, h } => {
+            let (center, width, h) = (float(center), float(width), float(h));
+            quote!(fz::Mf::Spike { center: #center, width: #width, h: #h })
+        }
+        Mf::Cosine { center, width, h } => {
+            let (center, width, h) = (float(center), float(width), float(h));
+            quote!(fz::Mf::Cosine { center: #center, width: #width, h: #h })
+        }
+        Mf::SShape { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::SShape { start: #start, end: #end, h: #h })
+        }
+        Mf::ZShape { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::ZShape { start: #start, end: #end, h: #h })
+        }
     }
 }
 

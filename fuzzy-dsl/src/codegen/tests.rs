@@ -118,3 +118,33 @@ fn overrides_are_checked() {
         Err(SettingError::UnknownSetting { name: "colour".into() })
     );
 }
+
+/// Every shape of the registry reaches generated code as its core variant.
+#[test]
+fn every_shape_generates() {
+    let src = "controller c {
+        input x [0, 4] {
+            A = bell(2, 1, 2); B = ramp(0, 4); C = rectangle(0, 4); D = sigmoid(2, -3);
+            E = spike(2, 1); F = cosine(2, 4); G = s_shape(0, 4); H = z_shape(0, 4);
+        }
+        output y [0, 1] { L = tri(0, 0, 1); }
+        rules { if x is A then y is L; if x is B then y is L; if x is C then y is L;
+                if x is D then y is L; if x is E then y is L; if x is F then y is L;
+                if x is G then y is L; if x is H then y is L; }
+    }";
+    let model = crate::validate::check("c.fzl", src).unwrap().model;
+    let code = generate_pretty(&model, &Options::new("C")).unwrap();
+    let code = code.split_whitespace().collect::<Vec<_>>().join(" ");
+    for variant in [
+        "fz::Mf::Bell { center: 2.0f64, width: 1.0f64, slope: 2.0f64, h: 1.0f64, }",
+        "fz::Mf::Ramp { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::Rectangle { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::Sigmoid { inflection: 2.0f64, slope: -3.0f64, h: 1.0f64, }",
+        "fz::Mf::Spike { center: 2.0f64, width: 1.0f64, h: 1.0f64, }",
+        "fz::Mf::Cosine { center: 2.0f64, width: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::SShape { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::ZShape { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
+    ] {
+        assert!(code.contains(variant), "{variant} missing from\n{code}");
+    }
+}

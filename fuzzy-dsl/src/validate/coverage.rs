@@ -44,8 +44,28 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
         Mf::Trap { a, b, c, d, .. } => {
             Some(Piece { lo: a, hi: d, lo_closed: a == b, hi_closed: c == d })
         }
-        // Positive everywhere.
+        Mf::Rectangle { start, end, .. } => {
+            Some(Piece { lo: start, hi: end, lo_closed: true, hi_closed: true })
+        }
+        Mf::Cosine { center, width, .. } => Some(Piece {
+            lo: center - width / 2.0,
+            hi: center + width / 2.0,
+            lo_closed: false,
+            hi_closed: false,
+        }),
+        // Rising (positive right of `start`) or falling (left of it).
+        Mf::Ramp { start, end, .. } | Mf::SShape { start, end, .. } if start <= end => {
+            Some(Piece { lo: start, hi: f64::INFINITY, lo_closed: false, hi_closed: true })
+        }
+        Mf::Ramp { start, .. } | Mf::SShape { start, .. } => {
+            Some(Piece { lo: f64::NEG_INFINITY, hi: start, lo_closed: true, hi_closed: false })
+        }
+        Mf::ZShape { end, .. } => {
+            Some(Piece { lo: f64::NEG_INFINITY, hi: end, lo_closed: true, hi_closed: false })
+        }
+        // Positive everywhere (mathematically; far tails may underflow to 0).
         Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
+        Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } => None,
     }
 }
 

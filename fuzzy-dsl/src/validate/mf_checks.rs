@@ -110,6 +110,18 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
             ok = false;
         }
     }
+    for &(i, j) in shape.distinct {
+        if v[i] == v[j] {
+            let msg = format!(
+                "`{}` and `{}` of `{fname}` must differ, found {}",
+                params[i],
+                params[j],
+                num(v[i])
+            );
+            ctx.error(msg, mf.args[j].span);
+            ok = false;
+        }
+    }
     for &(i, j) in order {
         if v[i] > v[j] || (strict && v[i] == v[j]) {
             let op = if strict { "<" } else { "<=" };

@@ -10,11 +10,19 @@ use super::Interval;
 // shape is a new variant of [`Mf`] plus its file; every `match` below (and in
 // validation and code generation) is exhaustive, so the compiler lists each
 // place that must handle it.
+mod bell;
+mod cosine;
 mod gauss;
 mod gauss_plateau;
 mod gauss_valley;
+mod ramp;
+mod rectangle;
+mod s_shape;
+mod sigmoid;
+mod spike;
 mod trap;
 mod tri;
+mod z_shape;
 
 /// One membership function (usable as an upper or a lower MF).
 ///
@@ -90,6 +98,85 @@ pub enum Mf {
         /// Height.
         h: f64,
     },
+    /// Generalised bell `h / (1 + |(x − center) / width|^(2·slope))`
+    /// (FuzzyLite's `Bell`).
+    Bell {
+        /// Centre.
+        center: f64,
+        /// Half-width at half height (> 0).
+        width: f64,
+        /// Steepness (> 0).
+        slope: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Ramp: 0 at `start`, `h` at `end`, linear between, constant beyond;
+    /// rising if `start < end`, falling if `start > end` (FuzzyLite's `Ramp`).
+    Ramp {
+        /// Where the MF is 0.
+        start: f64,
+        /// Where it reaches `h`.
+        end: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Rectangle: `h` on `[start, end]`, 0 elsewhere (FuzzyLite's `Rectangle`).
+    Rectangle {
+        /// Left edge.
+        start: f64,
+        /// Right edge.
+        end: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Sigmoid `h / (1 + exp(−slope (x − inflection)))` (FuzzyLite's `Sigmoid`).
+    Sigmoid {
+        /// Where the MF is `h/2`.
+        inflection: f64,
+        /// Steepness; negative falls.
+        slope: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Spike `h · exp(−|10 (x − center) / width|)` (FuzzyLite's `Spike`).
+    Spike {
+        /// Centre.
+        center: f64,
+        /// Width (> 0).
+        width: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Raised cosine `h (1 + cos(2π (x − center) / width)) / 2` on
+    /// `[center − width/2, center + width/2]` (FuzzyLite's `Cosine`).
+    Cosine {
+        /// Centre.
+        center: f64,
+        /// Width of the support (> 0).
+        width: f64,
+        /// Height.
+        h: f64,
+    },
+    /// S-shape: a smooth (two-parabola) step from 0 at `start` to `h` at
+    /// `end` (FuzzyLite's `SShape`).
+    SShape {
+        /// Where the MF leaves 0.
+        start: f64,
+        /// Where it reaches `h` (> `start`).
+        end: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Z-shape: a smooth step from `h` at `start` down to 0 at `end`
+    /// (FuzzyLite's `ZShape`).
+    ZShape {
+        /// Where the MF leaves `h`.
+        start: f64,
+        /// Where it reaches 0 (> `start`).
+        end: f64,
+        /// Height.
+        h: f64,
+    },
 }
 
 impl Mf {
@@ -109,6 +196,14 @@ impl Mf {
             Mf::Tri { a, b, c, .. } => tri::slopes(a, b, c),
             Mf::Trap { a, b, c, d, .. } => trap::slopes(a, b, c, d),
             Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => [0.0, 0.0],
+            Mf::Bell { .. }
+            | Mf::Ramp { .. }
+            | Mf::Rectangle { .. }
+            | Mf::Sigmoid { .. }
+            | Mf::Spike { .. }
+            | Mf::Cosine { .. }
+            | Mf::SShape { .. }
+            | Mf::ZShape { .. } => [0.0, 0.0],
         }
     }
 
@@ -132,6 +227,14 @@ impl Mf {
             Mf::Gauss { mean, sigma, h } => gauss::eval(x, mean, sigma, h),
             Mf::GaussPlateau { m1, m2, sigma, h } => gauss_plateau::eval(x, m1, m2, sigma, h),
             Mf::GaussValley { m1, m2, sigma, h } => gauss_valley::eval(x, m1, m2, sigma, h),
+            Mf::Bell { center, width, slope, h } => bell::eval(x, center, width, slope, h),
+            Mf::Ramp { start, end, h } => ramp::eval(x, start, end, h),
+            Mf::Rectangle { start, end, h } => rectangle::eval(x, start, end, h),
+            Mf::Sigmoid { inflection, slope, h } => sigmoid::eval(x, inflection, slope, h),
+            Mf::Spike { center, width, h } => spike::eval(x, center, width, h),
+            Mf::Cosine { center, width, h } => cosine::eval(x, center, width, h),
+            Mf::SShape { start, end, h } => s_shape::eval(x, start, end, h),
+            Mf::ZShape { start, end, h } => z_shape::eval(x, start, end, h),
         }
     }
 
@@ -142,17 +245,32 @@ impl Mf {
             | Mf::Trap { h, .. }
             | Mf::Gauss { h, .. }
             | Mf::GaussPlateau { h, .. }
-            | Mf::GaussValley { h, .. } => h,
+            | Mf::GaussValley { h, .. }
+            | Mf::Bell { h, .. }
+            | Mf::Ramp { h, .. }
+            | Mf::Rectangle { h, .. }
+            | Mf::Sigmoid { h, .. }
+            | Mf::Spike { h, .. }
+            | Mf::Cosine { h, .. }
+            | Mf::SShape { h, .. }
+            | Mf::ZShape { h, .. } => h,
         }
     }
 
-    /// The closed interval outside which the MF is 0 (`None`: a Gaussian,
-    /// positive everywhere).
+    /// The closed interval outside which the MF is 0, possibly unbounded
+    /// on one side (`None`: positive everywhere, like a Gaussian).
     pub fn support(&self) -> Option<(f64, f64)> {
         match *self {
             Mf::Tri { a, c, .. } => Some((a, c)),
             Mf::Trap { a, d, .. } => Some((a, d)),
             Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
+            Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } => None,
+            Mf::Ramp { start, end, .. } | Mf::SShape { start, end, .. } => {
+                Some(if start <= end { (start, f64::INFINITY) } else { (f64::NEG_INFINITY, start) })
+            }
+            Mf::ZShape { end, .. } => Some((f64::NEG_INFINITY, end)),
+            Mf::Rectangle { start, end, .. } => Some((start, end)),
+            Mf::Cosine { center, width, .. } => Some((center - width / 2.0, center + width / 2.0)),
         }
     }
 
@@ -160,8 +278,10 @@ impl Mf {
     /// exactly at its [`Mf::breakpoints`]).
     pub fn is_piecewise_linear(&self) -> bool {
         match self {
-            Mf::Tri { .. } | Mf::Trap { .. } => true,
+            Mf::Tri { .. } | Mf::Trap { .. } | Mf::Ramp { .. } | Mf::Rectangle { .. } => true,
             Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => false,
+            Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } | Mf::Cosine { .. } => false,
+            Mf::SShape { .. } | Mf::ZShape { .. } => false,
         }
     }
 
@@ -175,6 +295,17 @@ impl Mf {
             Mf::Gauss { mean, .. } => ([mean, 0.0, 0.0, 0.0], 1),
             Mf::GaussPlateau { m1, m2, .. } => ([m1, m2, 0.0, 0.0], 2),
             Mf::GaussValley { m1, m2, .. } => ([m1, (m1 + m2) / 2.0, m2, 0.0], 3),
+            Mf::Bell { center, .. } | Mf::Spike { center, .. } => ([center, 0.0, 0.0, 0.0], 1),
+            Mf::Sigmoid { inflection, .. } => ([inflection, 0.0, 0.0, 0.0], 1),
+            Mf::Ramp { start, end, .. } | Mf::Rectangle { start, end, .. } => {
+                ([start, end, 0.0, 0.0], 2)
+            }
+            Mf::Cosine { center, width, .. } => {
+                ([center - width / 2.0, center, center + width / 2.0, 0.0], 3)
+            }
+            Mf::SShape { start, end, .. } | Mf::ZShape { start, end, .. } => {
+                ([start, (start + end) / 2.0, end, 0.0], 3)
+            }
         }
     }
 }

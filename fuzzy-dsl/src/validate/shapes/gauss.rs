@@ -9,6 +9,7 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     params: &["mean", "sigma"],
     order: &[],
     strict: false,
+    distinct: &[],
     positive: &[1],
     located: &[0],
     form: Form::Single,

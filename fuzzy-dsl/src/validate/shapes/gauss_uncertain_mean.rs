@@ -11,6 +11,7 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     params: &["m1", "m2", "sigma"],
     order: &[(0, 1)],
     strict: false,
+    distinct: &[],
     positive: &[2],
     located: &[0, 1],
     form: Form::Constructor,

@@ -11,6 +11,7 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     params: &["mean", "s1", "s2"],
     order: &[(1, 2)],
     strict: true,
+    distinct: &[],
     positive: &[1, 2],
     located: &[0],
     form: Form::Constructor,

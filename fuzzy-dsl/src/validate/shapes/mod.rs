@@ -11,11 +11,19 @@
 
 use crate::core::It2Set;
 
+mod bell;
+mod cosine;
 mod gauss;
 mod gauss_uncertain_mean;
 mod gauss_uncertain_sigma;
+mod ramp;
+mod rectangle;
+mod s_shape;
+mod sigmoid;
+mod spike;
 mod trap;
 mod tri;
+mod z_shape;
 
 /// What a shape's call defines.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,6 +48,8 @@ pub struct ShapeSpec {
     pub order: &'static [(usize, usize)],
     /// Whether `order` is strict.
     pub strict: bool,
+    /// Pairs `(i, j)` of parameters that must differ.
+    pub distinct: &'static [(usize, usize)],
     /// Parameters that must be positive.
     pub positive: &'static [usize],
     /// Parameters that must lie in the variable's universe.
@@ -64,16 +74,40 @@ pub enum ShapeKind {
     GaussUncertainMean,
     /// `gauss_uncertain_sigma(mean, s1, s2)`: IT2 constructor.
     GaussUncertainSigma,
+    /// `bell(center, width, slope)`.
+    Bell,
+    /// `ramp(start, end)`.
+    Ramp,
+    /// `rectangle(start, end)`.
+    Rectangle,
+    /// `sigmoid(inflection, slope)`.
+    Sigmoid,
+    /// `spike(center, width)`.
+    Spike,
+    /// `cosine(center, width)`.
+    Cosine,
+    /// `s_shape(start, end)`.
+    SShape,
+    /// `z_shape(start, end)`.
+    ZShape,
 }
 
 impl ShapeKind {
     /// Every shape, in documentation order (`ALL[k.index()] == k`).
-    pub const ALL: [ShapeKind; 5] = [
+    pub const ALL: [ShapeKind; 13] = [
         ShapeKind::Tri,
         ShapeKind::Trap,
         ShapeKind::Gauss,
         ShapeKind::GaussUncertainMean,
         ShapeKind::GaussUncertainSigma,
+        ShapeKind::Bell,
+        ShapeKind::Ramp,
+        ShapeKind::Rectangle,
+        ShapeKind::Sigmoid,
+        ShapeKind::Spike,
+        ShapeKind::Cosine,
+        ShapeKind::SShape,
+        ShapeKind::ZShape,
     ];
 
     /// The shape's facts.
@@ -84,6 +118,14 @@ impl ShapeKind {
             ShapeKind::Gauss => &gauss::SPEC,
             ShapeKind::GaussUncertainMean => &gauss_uncertain_mean::SPEC,
             ShapeKind::GaussUncertainSigma => &gauss_uncertain_sigma::SPEC,
+            ShapeKind::Bell => &bell::SPEC,
+            ShapeKind::Ramp => &ramp::SPEC,
+            ShapeKind::Rectangle => &rectangle::SPEC,
+            ShapeKind::Sigmoid => &sigmoid::SPEC,
+            ShapeKind::Spike => &spike::SPEC,
+            ShapeKind::Cosine => &cosine::SPEC,
+            ShapeKind::SShape => &s_shape::SPEC,
+            ShapeKind::ZShape => &z_shape::SPEC,
         }
     }
 
@@ -95,6 +137,14 @@ impl ShapeKind {
             ShapeKind::Gauss => 2,
             ShapeKind::GaussUncertainMean => 3,
             ShapeKind::GaussUncertainSigma => 4,
+            ShapeKind::Bell => 5,
+            ShapeKind::Ramp => 6,
+            ShapeKind::Rectangle => 7,
+            ShapeKind::Sigmoid => 8,
+            ShapeKind::Spike => 9,
+            ShapeKind::Cosine => 10,
+            ShapeKind::SShape => 11,
+            ShapeKind::ZShape => 12,
         }
     }
 
@@ -134,6 +184,9 @@ mod tests {
             assert_eq!(ShapeKind::from_keyword(k.keyword()), Some(k));
             let spec = k.spec();
             for &(i, j) in spec.order {
+                assert!(i < spec.params.len() && j < spec.params.len(), "{}", spec.keyword);
+            }
+            for &(i, j) in spec.distinct {
                 assert!(i < spec.params.len() && j < spec.params.len(), "{}", spec.keyword);
             }
             for &i in spec.positive.iter().chain(spec.located) {

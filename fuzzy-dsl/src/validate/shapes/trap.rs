@@ -9,6 +9,7 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     params: &["a", "b", "c", "d"],
     order: &[(0, 1), (1, 2), (2, 3)],
     strict: false,
+    distinct: &[],
     positive: &[],
     located: &[0, 1, 2, 3],
     form: Form::Single,
