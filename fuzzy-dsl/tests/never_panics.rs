@@ -54,6 +54,17 @@ fn assert_finite(src: &str) {
                     | Mf::SShape { start, end, h }
                     | Mf::ZShape { start, end, h } => vec![start, end, h],
                     Mf::Sigmoid { inflection, slope, h } => vec![inflection, slope, h],
+                    Mf::Concave { inflection, end, h } => vec![inflection, end, h],
+                    Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
+                        vec![bottom_left, top_left, top_right, bottom_right, h]
+                    }
+                    Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
+                        vec![mean_a, sigma_a, mean_b, sigma_b, h]
+                    }
+                    Mf::SigmoidProduct { left, rising, falling, right, h }
+                    | Mf::SigmoidDifference { left, rising, falling, right, h } => {
+                        vec![left, rising, falling, right, h]
+                    }
                     Mf::Spike { center, width, h } | Mf::Cosine { center, width, h } => {
                         vec![center, width, h]
                     }

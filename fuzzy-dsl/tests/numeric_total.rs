@@ -53,6 +53,21 @@ fn mf() -> BoxedStrategy<Mf> {
         (f(), f(), f()).prop_map(|(center, width, h)| Mf::Cosine { center, width, h }),
         (f(), f(), f()).prop_map(|(start, end, h)| Mf::SShape { start, end, h }),
         (f(), f(), f()).prop_map(|(start, end, h)| Mf::ZShape { start, end, h }),
+        (f(), f(), f()).prop_map(|(inflection, end, h)| Mf::Concave { inflection, end, h }),
+        (f(), f(), f(), f(), f()).prop_map(
+            |(bottom_left, top_left, top_right, bottom_right, h)| {
+                Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h }
+            }
+        ),
+        (f(), f(), f(), f(), f()).prop_map(|(mean_a, sigma_a, mean_b, sigma_b, h)| {
+            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h }
+        }),
+        (f(), f(), f(), f(), f()).prop_map(|(left, rising, falling, right, h)| {
+            Mf::SigmoidProduct { left, rising, falling, right, h }
+        }),
+        (f(), f(), f(), f(), f()).prop_map(|(left, rising, falling, right, h)| {
+            Mf::SigmoidDifference { left, rising, falling, right, h }
+        }),
     ]
     .boxed()
 }

@@ -126,6 +126,37 @@ pub fn mf(m: &Mf) -> TokenStream {
             let (start, end, h) = (float(start), float(end), float(h));
             quote!(fz::Mf::ZShape { start: #start, end: #end, h: #h })
         }
+        Mf::Concave { inflection, end, h } => {
+            let (inflection, end, h) = (float(inflection), float(end), float(h));
+            quote!(fz::Mf::Concave { inflection: #inflection, end: #end, h: #h })
+        }
+        Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
+            let (bl, tl, tr, br, h) = (
+                float(bottom_left),
+                float(top_left),
+                float(top_right),
+                float(bottom_right),
+                float(h),
+            );
+            quote!(fz::Mf::PiShape {
+                bottom_left: #bl, top_left: #tl, top_right: #tr, bottom_right: #br, h: #h
+            })
+        }
+        Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
+            let (ma, sa, mb, sb, h) =
+                (float(mean_a), float(sigma_a), float(mean_b), float(sigma_b), float(h));
+            quote!(fz::Mf::GaussProduct { mean_a: #ma, sigma_a: #sa, mean_b: #mb, sigma_b: #sb, h: #h })
+        }
+        Mf::SigmoidProduct { left, rising, falling, right, h } => {
+            let (l, r, f, rt, h) =
+                (float(left), float(rising), float(falling), float(right), float(h));
+            quote!(fz::Mf::SigmoidProduct { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
+        }
+        Mf::SigmoidDifference { left, rising, falling, right, h } => {
+            let (l, r, f, rt, h) =
+                (float(left), float(rising), float(falling), float(right), float(h));
+            quote!(fz::Mf::SigmoidDifference { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
+        }
     }
 }
 

@@ -126,11 +126,15 @@ fn every_shape_generates() {
         input x [0, 4] {
             A = bell(2, 1, 2); B = ramp(0, 4); C = rectangle(0, 4); D = sigmoid(2, -3);
             E = spike(2, 1); F = cosine(2, 4); G = s_shape(0, 4); H = z_shape(0, 4);
+            I = concave(1, 3); J = pi_shape(0, 1, 2, 4); K = gauss_product(1, 0.5, 3, 1);
+            M = sigmoid_product(1, 4, -4, 3); N = sigmoid_difference(1, 4, 4, 3);
         }
         output y [0, 1] { L = tri(0, 0, 1); }
         rules { if x is A then y is L; if x is B then y is L; if x is C then y is L;
                 if x is D then y is L; if x is E then y is L; if x is F then y is L;
-                if x is G then y is L; if x is H then y is L; }
+                if x is G then y is L; if x is H then y is L; if x is I then y is L;
+                if x is J then y is L; if x is K then y is L; if x is M then y is L;
+                if x is N then y is L; }
     }";
     let model = crate::validate::check("c.fzl", src).unwrap().model;
     let code = generate_pretty(&model, &Options::new("C")).unwrap();
@@ -144,6 +148,11 @@ fn every_shape_generates() {
         "fz::Mf::Cosine { center: 2.0f64, width: 4.0f64, h: 1.0f64, }",
         "fz::Mf::SShape { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
         "fz::Mf::ZShape { start: 0.0f64, end: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::Concave { inflection: 1.0f64, end: 3.0f64, h: 1.0f64, }",
+        "fz::Mf::PiShape { bottom_left: 0.0f64, top_left: 1.0f64, top_right: 2.0f64, bottom_right: 4.0f64, h: 1.0f64, }",
+        "fz::Mf::GaussProduct { mean_a: 1.0f64, sigma_a: 0.5f64, mean_b: 3.0f64, sigma_b: 1.0f64, h: 1.0f64, }",
+        "fz::Mf::SigmoidProduct { left: 1.0f64, rising: 4.0f64, falling: -4.0f64, right: 3.0f64, h: 1.0f64, }",
+        "fz::Mf::SigmoidDifference { left: 1.0f64, rising: 4.0f64, falling: 4.0f64, right: 3.0f64, h: 1.0f64, }",
     ] {
         assert!(code.contains(variant), "{variant} missing from\n{code}");
     }

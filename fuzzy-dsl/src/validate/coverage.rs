@@ -66,6 +66,18 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
         // Positive everywhere (mathematically; far tails may underflow to 0).
         Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
         Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } => None,
+        Mf::GaussProduct { .. } | Mf::SigmoidProduct { .. } => None,
+        // Validation requires `inflection ≠ end`: positive everywhere.
+        Mf::Concave { .. } => None,
+        // Positive except where the two sigmoids cross (isolated points,
+        // not reported as gaps).
+        Mf::SigmoidDifference { .. } => None,
+        Mf::PiShape { bottom_left, top_right, bottom_right, .. } => Some(Piece {
+            lo: bottom_left,
+            hi: bottom_right,
+            lo_closed: false,
+            hi_closed: top_right == bottom_right,
+        }),
     }
 }
 

@@ -11,14 +11,19 @@ use super::Interval;
 // validation and code generation) is exhaustive, so the compiler lists each
 // place that must handle it.
 mod bell;
+mod concave;
 mod cosine;
 mod gauss;
 mod gauss_plateau;
+mod gauss_product;
 mod gauss_valley;
+mod pi_shape;
 mod ramp;
 mod rectangle;
 mod s_shape;
 mod sigmoid;
+mod sigmoid_difference;
+mod sigmoid_product;
 mod spike;
 mod trap;
 mod tri;
@@ -177,6 +182,74 @@ pub enum Mf {
         /// Height.
         h: f64,
     },
+    /// Concave edge: `h/2` at `inflection`, `h` from `end` on (increasing if
+    /// `inflection < end`, decreasing if `inflection > end`; FuzzyLite's
+    /// `Concave`).
+    Concave {
+        /// Where the MF is `h/2`.
+        inflection: f64,
+        /// Where it reaches `h`.
+        end: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Π-shape: S-shape up on `[bottom_left, top_left]` times Z-shape down on
+    /// `[top_right, bottom_right]` (FuzzyLite's `PiShape`).
+    PiShape {
+        /// Left foot.
+        bottom_left: f64,
+        /// Left end of the plateau.
+        top_left: f64,
+        /// Right end of the plateau.
+        top_right: f64,
+        /// Right foot.
+        bottom_right: f64,
+        /// Height.
+        h: f64,
+    },
+    /// Two-sided Gaussian: the Gaussian at `mean_a` left of it, 1 between the
+    /// means, the Gaussian at `mean_b` right of it (FuzzyLite's
+    /// `GaussianProduct`).
+    GaussProduct {
+        /// Left mean.
+        mean_a: f64,
+        /// Left standard deviation (> 0).
+        sigma_a: f64,
+        /// Right mean.
+        mean_b: f64,
+        /// Right standard deviation (> 0).
+        sigma_b: f64,
+        /// Height.
+        h: f64,
+    },
+    /// `h / ((1 + e^{−rising (x − left)}) (1 + e^{−falling (x − right)}))`
+    /// (FuzzyLite's `SigmoidProduct`).
+    SigmoidProduct {
+        /// Inflection of the first sigmoid.
+        left: f64,
+        /// Slope of the first sigmoid.
+        rising: f64,
+        /// Slope of the second sigmoid.
+        falling: f64,
+        /// Inflection of the second sigmoid.
+        right: f64,
+        /// Height.
+        h: f64,
+    },
+    /// `h |σ(rising (x − left)) − σ(falling (x − right))|` (FuzzyLite's
+    /// `SigmoidDifference`).
+    SigmoidDifference {
+        /// Inflection of the first sigmoid.
+        left: f64,
+        /// Slope of the first sigmoid.
+        rising: f64,
+        /// Slope of the second sigmoid.
+        falling: f64,
+        /// Inflection of the second sigmoid.
+        right: f64,
+        /// Height.
+        h: f64,
+    },
 }
 
 impl Mf {
@@ -204,6 +277,11 @@ impl Mf {
             | Mf::Cosine { .. }
             | Mf::SShape { .. }
             | Mf::ZShape { .. } => [0.0, 0.0],
+            Mf::Concave { .. }
+            | Mf::PiShape { .. }
+            | Mf::GaussProduct { .. }
+            | Mf::SigmoidProduct { .. }
+            | Mf::SigmoidDifference { .. } => [0.0, 0.0],
         }
     }
 
@@ -235,6 +313,19 @@ impl Mf {
             Mf::Cosine { center, width, h } => cosine::eval(x, center, width, h),
             Mf::SShape { start, end, h } => s_shape::eval(x, start, end, h),
             Mf::ZShape { start, end, h } => z_shape::eval(x, start, end, h),
+            Mf::Concave { inflection, end, h } => concave::eval(x, inflection, end, h),
+            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
+                pi_shape::eval(x, bottom_left, top_left, top_right, bottom_right, h)
+            }
+            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
+                gauss_product::eval(x, mean_a, sigma_a, mean_b, sigma_b, h)
+            }
+            Mf::SigmoidProduct { left, rising, falling, right, h } => {
+                sigmoid_product::eval(x, left, rising, falling, right, h)
+            }
+            Mf::SigmoidDifference { left, rising, falling, right, h } => {
+                sigmoid_difference::eval(x, left, rising, falling, right, h)
+            }
         }
     }
 
@@ -253,7 +344,12 @@ impl Mf {
             | Mf::Spike { h, .. }
             | Mf::Cosine { h, .. }
             | Mf::SShape { h, .. }
-            | Mf::ZShape { h, .. } => h,
+            | Mf::ZShape { h, .. }
+            | Mf::Concave { h, .. }
+            | Mf::PiShape { h, .. }
+            | Mf::GaussProduct { h, .. }
+            | Mf::SigmoidProduct { h, .. }
+            | Mf::SigmoidDifference { h, .. } => h,
         }
     }
 
@@ -271,6 +367,10 @@ impl Mf {
             Mf::ZShape { end, .. } => Some((f64::NEG_INFINITY, end)),
             Mf::Rectangle { start, end, .. } => Some((start, end)),
             Mf::Cosine { center, width, .. } => Some((center - width / 2.0, center + width / 2.0)),
+            Mf::PiShape { bottom_left, bottom_right, .. } => Some((bottom_left, bottom_right)),
+            Mf::Concave { inflection, end, .. } if inflection == end => Some((end, f64::INFINITY)),
+            Mf::Concave { .. } | Mf::GaussProduct { .. } => None,
+            Mf::SigmoidProduct { .. } | Mf::SigmoidDifference { .. } => None,
         }
     }
 
@@ -281,7 +381,12 @@ impl Mf {
             Mf::Tri { .. } | Mf::Trap { .. } | Mf::Ramp { .. } | Mf::Rectangle { .. } => true,
             Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => false,
             Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } | Mf::Cosine { .. } => false,
-            Mf::SShape { .. } | Mf::ZShape { .. } => false,
+            Mf::SShape { .. } | Mf::ZShape { .. } | Mf::Concave { .. } | Mf::PiShape { .. } => {
+                false
+            }
+            Mf::GaussProduct { .. } | Mf::SigmoidProduct { .. } | Mf::SigmoidDifference { .. } => {
+                false
+            }
         }
     }
 
@@ -305,6 +410,14 @@ impl Mf {
             }
             Mf::SShape { start, end, .. } | Mf::ZShape { start, end, .. } => {
                 ([start, (start + end) / 2.0, end, 0.0], 3)
+            }
+            Mf::Concave { inflection, end, .. } => ([inflection, end, 0.0, 0.0], 2),
+            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, .. } => {
+                ([bottom_left, top_left, top_right, bottom_right], 4)
+            }
+            Mf::GaussProduct { mean_a, mean_b, .. } => ([mean_a, mean_b, 0.0, 0.0], 2),
+            Mf::SigmoidProduct { left, right, .. } | Mf::SigmoidDifference { left, right, .. } => {
+                ([left, right, 0.0, 0.0], 2)
             }
         }
     }

@@ -12,14 +12,19 @@
 use crate::core::It2Set;
 
 mod bell;
+mod concave;
 mod cosine;
 mod gauss;
+mod gauss_product;
 mod gauss_uncertain_mean;
 mod gauss_uncertain_sigma;
+mod pi_shape;
 mod ramp;
 mod rectangle;
 mod s_shape;
 mod sigmoid;
+mod sigmoid_difference;
+mod sigmoid_product;
 mod spike;
 mod trap;
 mod tri;
@@ -90,11 +95,21 @@ pub enum ShapeKind {
     SShape,
     /// `z_shape(start, end)`.
     ZShape,
+    /// `concave(inflection, end)`.
+    Concave,
+    /// `pi_shape(bottom_left, top_left, top_right, bottom_right)`.
+    PiShape,
+    /// `gauss_product(mean_a, sigma_a, mean_b, sigma_b)`.
+    GaussProduct,
+    /// `sigmoid_product(left, rising, falling, right)`.
+    SigmoidProduct,
+    /// `sigmoid_difference(left, rising, falling, right)`.
+    SigmoidDifference,
 }
 
 impl ShapeKind {
     /// Every shape, in documentation order (`ALL[k.index()] == k`).
-    pub const ALL: [ShapeKind; 13] = [
+    pub const ALL: [ShapeKind; 18] = [
         ShapeKind::Tri,
         ShapeKind::Trap,
         ShapeKind::Gauss,
@@ -108,6 +123,11 @@ impl ShapeKind {
         ShapeKind::Cosine,
         ShapeKind::SShape,
         ShapeKind::ZShape,
+        ShapeKind::Concave,
+        ShapeKind::PiShape,
+        ShapeKind::GaussProduct,
+        ShapeKind::SigmoidProduct,
+        ShapeKind::SigmoidDifference,
     ];
 
     /// The shape's facts.
@@ -126,6 +146,11 @@ impl ShapeKind {
             ShapeKind::Cosine => &cosine::SPEC,
             ShapeKind::SShape => &s_shape::SPEC,
             ShapeKind::ZShape => &z_shape::SPEC,
+            ShapeKind::Concave => &concave::SPEC,
+            ShapeKind::PiShape => &pi_shape::SPEC,
+            ShapeKind::GaussProduct => &gauss_product::SPEC,
+            ShapeKind::SigmoidProduct => &sigmoid_product::SPEC,
+            ShapeKind::SigmoidDifference => &sigmoid_difference::SPEC,
         }
     }
 
@@ -145,6 +170,11 @@ impl ShapeKind {
             ShapeKind::Cosine => 10,
             ShapeKind::SShape => 11,
             ShapeKind::ZShape => 12,
+            ShapeKind::Concave => 13,
+            ShapeKind::PiShape => 14,
+            ShapeKind::GaussProduct => 15,
+            ShapeKind::SigmoidProduct => 16,
+            ShapeKind::SigmoidDifference => 17,
         }
     }
 
