@@ -94,6 +94,69 @@ pub fn mf(m: &Mf) -> TokenStream {
             let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
             quote!(fz::Mf::GaussValley { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
         }
+        Mf::Bell { center, width, slope, h } => {
+            let (center, width, slope, h) = (float(center), float(width), float(slope), float(h));
+            quote!(fz::Mf::Bell { center: #center, width: #width, slope: #slope, h: #h })
+        }
+        Mf::Ramp { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::Ramp { start: #start, end: #end, h: #h })
+        }
+        Mf::Rectangle { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::Rectangle { start: #start, end: #end, h: #h })
+        }
+        Mf::Sigmoid { inflection, slope, h } => {
+            let (inflection, slope, h) = (float(inflection), float(slope), float(h));
+            quote!(fz::Mf::Sigmoid { inflection: #inflection, slope: #slope, h: #h })
+        }
+        Mf::Spike { center, width, h } => {
+            let (center, width, h) = (float(center), float(width), float(h));
+            quote!(fz::Mf::Spike { center: #center, width: #width, h: #h })
+        }
+        Mf::Cosine { center, width, h } => {
+            let (center, width, h) = (float(center), float(width), float(h));
+            quote!(fz::Mf::Cosine { center: #center, width: #width, h: #h })
+        }
+        Mf::SShape { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::SShape { start: #start, end: #end, h: #h })
+        }
+        Mf::ZShape { start, end, h } => {
+            let (start, end, h) = (float(start), float(end), float(h));
+            quote!(fz::Mf::ZShape { start: #start, end: #end, h: #h })
+        }
+        Mf::Concave { inflection, end, h } => {
+            let (inflection, end, h) = (float(inflection), float(end), float(h));
+            quote!(fz::Mf::Concave { inflection: #inflection, end: #end, h: #h })
+        }
+        Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
+            let (bl, tl, tr, br, h) = (
+                float(bottom_left),
+                float(top_left),
+                float(top_right),
+                float(bottom_right),
+                float(h),
+            );
+            quote!(fz::Mf::PiShape {
+                bottom_left: #bl, top_left: #tl, top_right: #tr, bottom_right: #br, h: #h
+            })
+        }
+        Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
+            let (ma, sa, mb, sb, h) =
+                (float(mean_a), float(sigma_a), float(mean_b), float(sigma_b), float(h));
+            quote!(fz::Mf::GaussProduct { mean_a: #ma, sigma_a: #sa, mean_b: #mb, sigma_b: #sb, h: #h })
+        }
+        Mf::SigmoidProduct { left, rising, falling, right, h } => {
+            let (l, r, f, rt, h) =
+                (float(left), float(rising), float(falling), float(right), float(h));
+            quote!(fz::Mf::SigmoidProduct { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
+        }
+        Mf::SigmoidDifference { left, rising, falling, right, h } => {
+            let (l, r, f, rt, h) =
+                (float(left), float(rising), float(falling), float(right), float(h));
+            quote!(fz::Mf::SigmoidDifference { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
+        }
     }
 }
 

@@ -8,8 +8,9 @@
 //! depend on the inputs comes from [`Plan`] (term centroids, sort orders,
 //! sampled output sets) and is embedded as literals that round-trip exactly.
 //!
-//! The generated code calls the numeric core ([`crate::core`], through the
-//! hidden re-export `fuzzy_dsl::__private::core`) in exactly the order the
+//! The generated code calls the numeric core ([`crate::core`], as
+//! `::fuzzy_dsl::core`; its public types are spelled [`crate::Interval`] and
+//! [`crate::Universe`]) in exactly the order the
 //! interpreter's [`crate::Spec::eval_with`] does, so both give the same bits:
 //!
 //! 1. [`Universe::clamp`](crate::core::Universe::clamp) each input, then
@@ -44,15 +45,12 @@ mod inference;
 mod items;
 mod literals;
 
-use std::fmt;
-
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 
 pub use literals::float_literal_text;
 
-use crate::core::{TNorm, TrAlgorithm};
-use crate::model::{Model, Settings, TypeReduction};
+use crate::model::Model;
 use crate::plan::Plan;
 
 /// How to name and document the generated items.
@@ -95,22 +93,37 @@ impl Options {
 
 /// Why code could not be generated for a model (a model that the
 /// validator accepts always generates; these guard hand-built models).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct CodegenError {
-    /// What is wrong.
-    pub message: String,
-}
-
-impl fmt::Display for CodegenError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
-    }
-}
-
-impl std::error::Error for CodegenError {}
-
-fn err<T>(message: impl Into<String>) -> Result<T, CodegenError> {
-    Err(CodegenError { message: message.into() })
+#[derive(Debug, thiserror::Error)]
+pub enum CodegenError {
+    /// The model has no input or no output.
+    #[error("a controller needs at least one input and one output")]
+    NoVariables,
+    /// A variable has no terms.
+    #[error("variable `{variable}` has no terms")]
+    NoTerms {
+        /// The variable.
+        variable: String,
+    },
+    /// A rule refers to a variable or term index that does not exist.
+    #[error("rule {rule} refers to a variable or term that does not exist")]
+    BadReference {
+        /// The rule, 1-based.
+        rule: usize,
+    },
+    /// A name cannot be a Rust identifier (`self`, `3D`, or a leading `__`,
+    /// which the generated code reserves).
+    #[error("{what} `{name}` {reason}")]
+    BadName {
+        /// What the name is of ("type name", "input", …).
+        what: String,
+        /// The name.
+        name: String,
+        /// Why not.
+        reason: &'static str,
+    },
+    /// The generated tokens do not parse as a Rust file (a bug).
+    #[error("generated code does not parse")]
+    Unparsable(#[source] syn::Error),
 }
 
 /// The generated items of a controller.
@@ -128,7 +141,7 @@ pub fn generate_pretty(model: &Model, options: &Options) -> Result<String, Codeg
     let tokens = generate(model, options)?;
     match syn::parse2::<syn::File>(tokens) {
         Ok(file) => Ok(prettyplease::unparse(&file)),
-        Err(e) => err(format!("generated code does not parse: {e}")),
+        Err(e) => Err(CodegenError::Unparsable(e)),
     }
 }
 
@@ -139,90 +152,36 @@ pub fn stub(options: &Options) -> TokenStream {
     items::stub(options)
 }
 
-/// Applies one `key = value` setting override (as accepted by
-/// `controller!(… , key = value)` and written in `.fzl` settings):
-/// `and = min | product`, `type_reduction = centre_of_sets | centroid`,
-/// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`,
-/// `resolution = N` (an integer ≥ 2).
-///
-/// ```
-/// use fuzzy_dsl::{codegen::apply_setting, model::{Settings, TypeReduction}};
-/// let mut s = Settings::default();
-/// apply_setting(&mut s, "type_reduction", "centroid").unwrap();
-/// apply_setting(&mut s, "resolution", "1001").unwrap();
-/// assert_eq!((s.type_reduction, s.resolution), (TypeReduction::Centroid, 1001));
-/// assert!(apply_setting(&mut s, "algorithm", "fast").is_err());
-/// ```
-pub fn apply_setting(settings: &mut Settings, key: &str, value: &str) -> Result<(), String> {
-    let bad =
-        |expected: &str| Err(format!("`{value}` is not a valid `{key}`: expected {expected}"));
-    match key {
-        "and" => {
-            settings.t_norm = match value {
-                "min" => TNorm::Min,
-                "product" => TNorm::Product,
-                _ => return bad("`min` or `product`"),
-            }
-        }
-        "type_reduction" => {
-            settings.type_reduction = match value {
-                "centre_of_sets" => TypeReduction::CentreOfSets,
-                "centroid" => TypeReduction::Centroid,
-                _ => return bad("`centre_of_sets` or `centroid`"),
-            }
-        }
-        "algorithm" => match TrAlgorithm::ALL.iter().find(|a| a.keyword() == value) {
-            Some(&a) => settings.algorithm = a,
-            None => {
-                let names: Vec<String> =
-                    TrAlgorithm::ALL.iter().map(|a| format!("`{}`", a.keyword())).collect();
-                return bad(&format!("one of {}", names.join(", ")));
-            }
-        },
-        "resolution" => match value.parse::<usize>() {
-            Ok(n) if (2..=100_001).contains(&n) => settings.resolution = n,
-            _ => return bad("an integer from 2 to 100001"),
-        },
-        _ => {
-            return Err(format!(
-                "unknown setting `{key}`: expected `and`, `type_reduction`, `algorithm` or `resolution`"
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// A Rust identifier for a spec name: raw (`r#type`) for keywords, an error
 /// for names that cannot be identifiers (`self`, `_`) or that the generated
 /// code reserves (leading `__`).
 pub(crate) fn ident(name: &str, what: &str) -> Result<Ident, CodegenError> {
+    let bad = |reason| Err(CodegenError::BadName { what: what.into(), name: name.into(), reason });
     if name.starts_with("__") {
-        return err(format!("{what} `{name}`: names starting with `__` are reserved"));
+        return bad("starts with `__`, which the generated code reserves");
     }
     if syn::parse_str::<Ident>(name).is_ok() {
         return Ok(Ident::new(name, Span::call_site()));
     }
     match name {
-        "self" | "Self" | "super" | "crate" | "_" | "" => {
-            err(format!("{what} `{name}` cannot be a Rust identifier"))
-        }
+        "self" | "Self" | "super" | "crate" | "_" | "" => bad("cannot be a Rust identifier"),
         _ if name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
             && !name.starts_with(|c: char| c.is_ascii_digit()) =>
         {
             Ok(Ident::new_raw(name, Span::call_site()))
         }
-        _ => err(format!("{what} `{name}` is not a Rust identifier")),
+        _ => bad("is not a Rust identifier"),
     }
 }
 
 /// Index and shape checks (a validated model passes them all).
 fn check_model(m: &Model) -> Result<(), CodegenError> {
     if m.inputs.is_empty() || m.outputs.is_empty() {
-        return err("a controller needs at least one input and one output");
+        return Err(CodegenError::NoVariables);
     }
     for v in m.inputs.iter().chain(&m.outputs) {
         if v.terms.is_empty() {
-            return err(format!("variable `{}` has no terms", v.name));
+            return Err(CodegenError::NoTerms { variable: v.name.clone() });
         }
     }
     for (i, r) in m.rules.iter().enumerate() {
@@ -235,7 +194,7 @@ fn check_model(m: &Model) -> Result<(), CodegenError> {
             .iter()
             .all(|&(v, t)| m.outputs.get(v).is_some_and(|var| t < var.terms.len()));
         if !ok_in || !ok_out {
-            return err(format!("rule {} refers to a variable or term that does not exist", i + 1));
+            return Err(CodegenError::BadReference { rule: i + 1 });
         }
     }
     Ok(())

@@ -8,17 +8,19 @@ use super::{Side, Sums};
 /// The sums for switch point `k + 1` follow from those for `k` by one
 /// update (`+ x_k (up_k − lo_k)`), and candidates are compared by cross
 /// multiplication (`N_k · D_best < N_best · D_k`), so the whole end costs
-/// O(n) multiply-adds, one division and no data-dependent branches: for the
-/// few points of centre-of-sets type reduction it beats KM's iterations,
-/// which branch on the data. Exact: it returns the minimum (left) or maximum
-/// (right) over all switch points, the value KM converges to, up to
-/// rounding. Returns NaN when `Σ up = 0`.
+/// O(n) multiply-adds, one division and no data-dependent branches (KM's
+/// iterations branch on the data; `inference/flc_rt_exhaustive` in
+/// `cargo bench -p integration-tests --bench inference` compares them).
+/// Meant for the few points of centre-of-sets type reduction. Exact: it
+/// returns the minimum (left) or maximum (right) over all switch points, the
+/// value KM converges to, up to rounding. Returns NaN when `Σ up = 0`.
 ///
 /// ```
-/// use fuzzy_dsl::core::tr::{exhaustive::exhaustive, Side};
+/// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
 /// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
 /// // y_l = (0.25·0.75 + 0.75·0.125) / 0.875 = 9/28
-/// assert!((exhaustive(Side::Left, &x, &lo, &up) - 9.0 / 28.0).abs() < 1e-15);
+/// let y = reduce(TrAlgorithm::Exhaustive, Side::Left, &x, &lo, &up);
+/// assert!((y - 9.0 / 28.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
 pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
