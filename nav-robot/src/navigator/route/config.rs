@@ -60,7 +60,7 @@ impl Default for RouteConfig {
             margin: 6.0,
             inflate: 0.3,
             caution: 0.6,
-            map_range: 3.0,
+            map_range: 2.0,
             replan_every: 3,
             lookahead: 1.0,
             free_radius: 0.4,

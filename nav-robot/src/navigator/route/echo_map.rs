@@ -149,9 +149,14 @@ impl EchoMap {
 
     /// Adds the evidence of an echo at `p`.
     pub fn echo(&mut self, p: Vec2) {
+        self.add(p, HIT);
+    }
+
+    /// Adds `k` points of evidence to the cell containing `p`.
+    pub fn add(&mut self, p: Vec2, k: u8) {
         if let Some(c) = self.cell_of(p) {
             let s = self.score[self.index(c)];
-            self.set(c, (s + HIT).min(MAX_SCORE));
+            self.set(c, s.saturating_add(k).min(MAX_SCORE));
         }
     }
 

@@ -66,6 +66,7 @@ impl NavigatorFactory for RouteFactory {
             self.config,
             self.loaded.controllers(),
             scenario.sonar.max_range,
+            scenario.sonar.cone_deg,
         ))
     }
 
@@ -92,6 +93,8 @@ pub struct RouteNavigator {
     config: RouteConfig,
     controllers: Controllers,
     max_range: f64,
+    /// Full beam width, radians.
+    cone: f64,
     governor: NavigatorConfig,
     map: Option<EchoMap>,
     route: Option<Route>,
@@ -104,11 +107,17 @@ pub struct RouteNavigator {
 
 impl RouteNavigator {
     /// A navigator with an empty memory.
-    pub fn new(config: RouteConfig, controllers: Controllers, max_range: f64) -> RouteNavigator {
+    pub fn new(
+        config: RouteConfig,
+        controllers: Controllers,
+        max_range: f64,
+        cone_deg: f64,
+    ) -> RouteNavigator {
         RouteNavigator {
             config,
             controllers,
             max_range,
+            cone: cone_deg.to_radians(),
             governor: NavigatorConfig::default(),
             map: None,
             route: None,
@@ -128,19 +137,26 @@ impl RouteNavigator {
             EchoMap::new(lo, hi, c.cell, c.inflate, c.caution)
         });
         let (s, co) = obs.pose.theta.sin_cos();
+        let half = self.cone / 2.0;
         for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges) {
             if !(r < self.max_range) {
                 continue;
             }
             let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
-            let (ds, dc) = (obs.pose.theta + a).sin_cos();
-            let at = |d: f64| [origin[0] + d * dc, origin[1] + d * ds];
-            let clear_to = r.min(c.map_range) - 2.0 * c.cell;
-            if clear_to > 0.0 {
-                map.pass_through(origin, at(clear_to));
-            }
-            if r <= c.map_range {
-                map.echo(at(r));
+            // The echo came from somewhere on the arc of radius r across the
+            // cone, and nothing nearer echoed on any ray of it: one point of
+            // evidence on each of five arc points, and one point off every
+            // cell the five rays cross short of the arc.
+            let clear_to = r.min(c.map_range) - 1.5 * c.cell;
+            for k in [-1.0, -0.5, 0.0, 0.5, 1.0] {
+                let (ds, dc) = (obs.pose.theta + a + k * half).sin_cos();
+                let at = |d: f64| [origin[0] + d * dc, origin[1] + d * ds];
+                if clear_to > 0.0 {
+                    map.pass_through(origin, at(clear_to));
+                }
+                if r <= c.map_range {
+                    map.add(at(r), 1);
+                }
             }
         }
     }
