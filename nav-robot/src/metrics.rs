@@ -4,6 +4,22 @@
 
 use serde::Serialize;
 
+/// Who hit whom, when an episode ended in a collision.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Contact {
+    /// No collision.
+    #[default]
+    None,
+    /// The robot's own motion brought it into contact: its new pose
+    /// overlaps the obstacles where they were before the step (always the
+    /// case for a static obstacle).
+    RobotHit,
+    /// A moving obstacle ran into the robot: the robot's new pose was clear
+    /// of where the obstacles were, and the mover's motion closed the gap.
+    HitByMover,
+}
+
 /// The metrics of one episode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Metrics {
@@ -13,6 +29,8 @@ pub struct Metrics {
     pub reached: bool,
     /// The footprint touched an obstacle (the episode stops there).
     pub collision: bool,
+    /// Who hit whom (`none` without a collision).
+    pub contact: Contact,
     /// Simulated time at the end, seconds.
     pub time_s: f64,
     /// Control steps taken.
@@ -93,6 +111,7 @@ impl MetricsAcc {
             scenario: scenario.to_string(),
             reached,
             collision,
+            contact: Contact::None,
             time_s,
             steps,
             path_length_m: self.path,

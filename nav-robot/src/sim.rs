@@ -3,7 +3,7 @@
 
 use crate::controllers::Controllers;
 use crate::geometry::Vec2;
-use crate::metrics::{Metrics, MetricsAcc};
+use crate::metrics::{Contact, Metrics, MetricsAcc};
 use crate::navigator::fuzzy::FuzzyNavigator;
 use crate::navigator::{Label, LegendEntry, Navigator, Observation, target_errors};
 use crate::robot::{Pose, RobotParams};
@@ -63,6 +63,7 @@ pub struct Sim {
     acc: MetricsAcc,
     reached: bool,
     collision: bool,
+    contact: Contact,
     switches: u32,
     last_source: Option<&'static str>,
 }
@@ -99,6 +100,7 @@ impl Sim {
             acc: MetricsAcc::default(),
             reached: false,
             collision: false,
+            contact: Contact::None,
             switches: 0,
             last_source: None,
         };
@@ -128,6 +130,7 @@ impl Sim {
         self.steps = 0;
         self.acc = MetricsAcc::default();
         self.collision = false;
+        self.contact = Contact::None;
         self.switches = 0;
         self.last_source = None;
         self.reached = self.distance_to_target() < self.scenario.tolerance;
@@ -203,6 +206,14 @@ impl Sim {
         self.t = self.steps as f64 * dt;
         self.world.set_time(self.t);
         self.collision = self.world.footprint_collides(&self.robot, self.pose);
+        if self.collision {
+            // Who hit whom: does the new pose overlap the obstacles as they
+            // were before this step?
+            self.world.set_time(rec.t);
+            let own = self.world.footprint_collides(&self.robot, self.pose);
+            self.world.set_time(self.t);
+            self.contact = if own { Contact::RobotHit } else { Contact::HitByMover };
+        }
         let clearance = if self.collision {
             0.0
         } else {
@@ -218,7 +229,7 @@ impl Sim {
         let s = self.scenario.start;
         let tg = self.scenario.target;
         let straight = ((tg[0] - s.x).powi(2) + (tg[1] - s.y).powi(2)).sqrt();
-        self.acc.finish(
+        let mut m = self.acc.finish(
             &self.scenario.name,
             self.reached,
             self.collision,
@@ -227,7 +238,9 @@ impl Sim {
             self.switches,
             self.distance_to_target(),
             straight,
-        )
+        );
+        m.contact = self.contact;
+        m
     }
 
     /// Runs the episode to the end.

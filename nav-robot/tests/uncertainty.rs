@@ -136,3 +136,25 @@ fn disturbed_episodes_are_deterministic_and_differ_from_clean_ones() {
     let first: Vec<&str> = x.lines().nth(1).unwrap().split(',').collect();
     assert_eq!(first[1..4], second[1..4]);
 }
+
+#[test]
+fn collisions_say_who_hit_whom() {
+    use nav_robot::metrics::Contact;
+    // A box ahead: driving into it is the robot's doing.
+    let wall = "time_limit = 20\ntolerance = 0.2\nstart = { x = 0, y = 0 }\ntarget = [4, 0]\n\
+                [[obstacles]]\nvertices = [[1, -1], [1.2, -1], [1.2, 1], [1, 1]]\n\
+                [sonar]\nrings = []\n";
+    let sc = Scenario::from_str_at(wall, "wall.toml".as_ref()).unwrap();
+    let m = Sim::with_controllers(sc, Controllers::default_pair().unwrap()).run().metrics;
+    assert!(m.collision, "{m:?}");
+    assert_eq!(m.contact, Contact::RobotHit);
+    // A box overtaking the robot from behind at 1 m/s (the robot drives at
+    // about 0.45 m/s, blind behind): the mover's doing.
+    let mover = "time_limit = 20\ntolerance = 0.2\nstart = { x = 0, y = 0 }\ntarget = [8, 0]\n\
+                 [[moving]]\nvertices = [[-0.1, -0.3], [0.1, -0.3], [0.1, 0.3], [-0.1, 0.3]]\n\
+                 waypoints = [[-1.5, 0], [9, 0]]\nspeed = 1.0\n[sonar]\nrings = []\n";
+    let sc = Scenario::from_str_at(mover, "mover.toml".as_ref()).unwrap();
+    let m = Sim::with_controllers(sc, Controllers::default_pair().unwrap()).run().metrics;
+    assert!(m.collision, "{m:?}");
+    assert_eq!(m.contact, Contact::HitByMover);
+}
