@@ -34,6 +34,8 @@ pub mod core;
 #[cfg(feature = "std")]
 pub mod diagnostic;
 #[cfg(feature = "std")]
+pub mod interop;
+#[cfg(feature = "std")]
 pub mod model;
 #[cfg(feature = "std")]
 pub mod plan;
@@ -43,6 +45,8 @@ mod spec;
 pub mod syntax;
 #[cfg(feature = "std")]
 pub mod validate;
+#[cfg(feature = "std")]
+pub mod view;
 
 #[cfg(feature = "codegen")]
 pub mod codegen;

@@ -1,0 +1,112 @@
+//! Export to the FuzzyLite Language (FLL) of FuzzyLite 6: one `Engine` with
+//! an `InputVariable` per input, an `OutputVariable` per output (maximum
+//! aggregation, centroid defuzzifier, the spec's default) and one
+//! `RuleBlock` (conjunction and implication the spec's t-norm). See the
+//! module [`crate::interop`] for what maps.
+
+use std::fmt::Write;
+
+use super::{ExportError, ExportOptions, Exported, Format, num, prepare, term_mfs, tnorm_name};
+use crate::core::Mf;
+use crate::model::{Model, Variable};
+
+const FORMAT: &str = "FLL";
+
+/// The model as an FLL engine.
+///
+/// ```
+/// use fuzzy_dsl::{Spec, interop::{fll, ExportOptions}};
+/// let spec = Spec::from_source("t.fzl", "controller t {
+///     type_reduction = centroid;
+///     input x [0, 1] { A = tri(0, 0, 1); B = tri(0, 1, 1); }
+///     output y [0, 1] { L = tri(0, 0, 0.5); H = tri(0.5, 1, 1); }
+///     rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
+/// let fll = fll::export(spec.model(), ExportOptions::default()).unwrap();
+/// assert!(fll.text.contains("  term: A Triangle 0 0 1\n"));
+/// assert!(fll.text.contains("  rule: if x is B then y is H\n"));
+/// ```
+pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportError> {
+    let (choice, warnings) = prepare(model, options, FORMAT)?;
+    let mut s = String::new();
+    // `write!` to a String cannot fail.
+    let _ = writeln!(s, "Engine: {}", model.name);
+    let _ = writeln!(s, "description: exported by fzl from the .fzl controller `{}`", model.name);
+    for v in &model.inputs {
+        let _ = writeln!(s, "InputVariable: {}", v.name);
+        header(&mut s, v);
+        terms(&mut s, v, choice)?;
+    }
+    let resolution = model.settings.resolution;
+    for v in &model.outputs {
+        let _ = writeln!(s, "OutputVariable: {}", v.name);
+        header(&mut s, v);
+        let _ = writeln!(s, "  aggregation: Maximum");
+        let _ = writeln!(s, "  defuzzifier: Centroid {resolution}");
+        let default = v.default.unwrap_or(v.universe.midpoint());
+        let _ = writeln!(s, "  default: {}", num(default));
+        let _ = writeln!(s, "  lock-previous: false");
+        terms(&mut s, v, choice)?;
+    }
+    let t = tnorm_name(model.settings.t_norm, Format::Fll);
+    let _ = writeln!(s, "RuleBlock: rules");
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  conjunction: {t}");
+    let _ = writeln!(s, "  disjunction: none");
+    let _ = writeln!(s, "  implication: {t}");
+    let _ = writeln!(s, "  activation: General");
+    for r in &model.rules {
+        let clause = |vars: &[Variable], &(v, t): &(usize, usize)| {
+            format!("{} is {}", vars[v].name, vars[v].terms[t].name)
+        };
+        let ants: Vec<String> = r.antecedents.iter().map(|a| clause(&model.inputs, a)).collect();
+        let cons: Vec<String> = r.consequents.iter().map(|c| clause(&model.outputs, c)).collect();
+        let _ = write!(s, "  rule: if {} then {}", ants.join(" and "), cons.join(" and "));
+        if r.weight != 1.0 {
+            let _ = write!(s, " with {}", num(r.weight));
+        }
+        s.push('\n');
+    }
+    Ok(Exported { text: s, warnings })
+}
+
+fn header(s: &mut String, v: &Variable) {
+    let _ = writeln!(s, "  enabled: true");
+    let _ = writeln!(s, "  range: {} {}", num(v.universe.lo), num(v.universe.hi));
+    let _ = writeln!(s, "  lock-range: false");
+}
+
+fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), ExportError> {
+    for (t, mf) in term_mfs(v, choice) {
+        let (kind, params, h) = match mf {
+            Mf::Tri { a, b, c, h } => ("Triangle", vec![a, b, c], h),
+            Mf::Trap { a, b, c, d, h } => ("Trapezoid", vec![a, b, c, d], h),
+            Mf::Gauss { mean, sigma, h } => ("Gaussian", vec![mean, sigma], h),
+            // GaussianProduct(m1, s, m2, s): the left Gaussian below m1, 1 on
+            // [m1, m2], the right one above m2: exactly the plateau.
+            Mf::GaussPlateau { m1, m2, sigma, h } => {
+                ("GaussianProduct", vec![m1, sigma, m2, sigma], h)
+            }
+            Mf::GaussValley { .. } => {
+                return Err(ExportError::Shape {
+                    variable: v.name.clone(),
+                    term: t.name.clone(),
+                    shape: "the lower MF of a Gaussian with uncertain mean (gauss_valley)",
+                    format: FORMAT,
+                    location: t.location,
+                });
+            }
+        };
+        let mut line = format!("  term: {} {kind}", t.name);
+        for p in params {
+            line.push(' ');
+            line.push_str(&num(p));
+        }
+        if h != 1.0 {
+            line.push(' ');
+            line.push_str(&num(h));
+        }
+        s.push_str(&line);
+        s.push('\n');
+    }
+    Ok(())
+}
