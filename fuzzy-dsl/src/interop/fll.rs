@@ -3,6 +3,19 @@
 //! aggregation, centroid defuzzifier, the spec's default) and one
 //! `RuleBlock` (conjunction and implication the spec's t-norm). See the
 //! module [`crate::interop`] for what maps.
+//!
+//! Two details make FuzzyLite compute what the interpreter computes:
+//!
+//! - inputs get `lock-range: true`: FuzzyLite then clamps an input to its
+//!   range, as [`crate::Spec`] clamps to the universe;
+//! - an output's range is its universe `[lo, hi]` widened by half a sample
+//!   step `h = (hi − lo) / (N − 1)` on each side. FuzzyLite's centroid is the
+//!   midpoint rule over `N` intervals of its range, and the midpoints of
+//!   `N` intervals of `[lo − h/2, hi + h/2]` are exactly our samples
+//!   `linspace(lo, hi, N)`. Exported with the plain universe, the two
+//!   centroids differ by O(h): our sum gives the universe's end points a
+//!   full weight where the midpoint rule has none (3e-5 at N = 20,000 on the
+//!   type-1 FLC-RT, see `fzl/tests/export_fuzzylite.rs`).
 
 use std::fmt::Write;
 
@@ -33,13 +46,19 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     let _ = writeln!(s, "description: exported by fzl from the .fzl controller `{}`", model.name);
     for v in &model.inputs {
         let _ = writeln!(s, "InputVariable: {}", v.name);
-        header(&mut s, v);
+        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  range: {} {}", num(v.universe.lo), num(v.universe.hi));
+        let _ = writeln!(s, "  lock-range: true");
         terms(&mut s, v, choice)?;
     }
     let resolution = model.settings.resolution;
     for v in &model.outputs {
         let _ = writeln!(s, "OutputVariable: {}", v.name);
-        header(&mut s, v);
+        let (lo, hi) = (v.universe.lo, v.universe.hi);
+        let half_step = (hi - lo) / (resolution.max(2) - 1) as f64 / 2.0;
+        let _ = writeln!(s, "  enabled: true");
+        let _ = writeln!(s, "  range: {} {}", num(lo - half_step), num(hi + half_step));
+        let _ = writeln!(s, "  lock-range: false");
         let _ = writeln!(s, "  aggregation: Maximum");
         let _ = writeln!(s, "  defuzzifier: Centroid {resolution}");
         let default = v.default.unwrap_or(v.universe.midpoint());
@@ -67,12 +86,6 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
         s.push('\n');
     }
     Ok(Exported { text: s, warnings })
-}
-
-fn header(s: &mut String, v: &Variable) {
-    let _ = writeln!(s, "  enabled: true");
-    let _ = writeln!(s, "  range: {} {}", num(v.universe.lo), num(v.universe.hi));
-    let _ = writeln!(s, "  lock-range: false");
 }
 
 fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), ExportError> {

@@ -7,11 +7,12 @@
 //!   an IT2 spec exports its upper or its lower MFs ([`MfChoice`]), with a
 //!   warning: the exported controller is a type-1 controller, not the IT2 one;
 //! - `type_reduction = centroid` maps to a centroid defuzzifier over
-//!   `resolution` points. For a type-1 spec our centroid samples
-//!   `linspace(lo, hi, resolution)` (both ends), FuzzyLite integrates by the
-//!   midpoint rule over `resolution` intervals: the two agree as the
-//!   resolution grows (to ~1e-8 at 20,000 points on the paper's
-//!   controllers, see `fzl/tests/export_fuzzylite.rs`), not bit for bit;
+//!   `resolution` points. Our centroid samples `linspace(lo, hi, N)`, both
+//!   ends included; FuzzyLite's integrates by the midpoint rule over `N`
+//!   intervals of the output's range. FLL export widens each output's range
+//!   by half a sample step on each side, which makes FuzzyLite's midpoints
+//!   our samples exactly (see [`fll`]); FCL has no resolution, and keeps the
+//!   universe;
 //! - `type_reduction = centre_of_sets` has no equivalent for Mamdani terms in
 //!   either format (FuzzyLite's weighted average needs Takagi–Sugeno
 //!   terms): refused unless [`ExportOptions::tr_as_centroid`] is set, which
