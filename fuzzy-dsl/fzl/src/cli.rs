@@ -67,7 +67,7 @@ pub struct EvalArgs {
 #[derive(Debug, clap::Args)]
 #[command(after_help = "Examples:\n  fzl plot specs/flc_rt.fzl --out docs/mfs\n  \
                         fzl plot specs/flc_rt.fzl --surface --out docs/surfaces\n  \
-                        fzl plot specs/flc_ro.fzl --surface --inputs d_f,d_l --at d_r=2")]
+                        fzl plot specs/flc_ro.fzl --surface --inputs theta_ro,d_ro --cells 60")]
 pub struct PlotArgs {
     /// The specs to plot.
     #[arg(required = true, value_name = "FILE")]
@@ -86,16 +86,22 @@ pub struct PlotArgs {
     /// midpoint); repeatable.
     #[arg(long, value_name = "NAME=VALUE", requires = "surface")]
     pub at: Vec<String>,
+    /// Also write each surface's values as CSV (`A,B,OUT,OUT_yl,OUT_yr`, one
+    /// row per cell) beside its SVG.
+    #[arg(long, requires = "surface")]
+    pub csv: bool,
     /// Surface cells per axis.
-    #[arg(long, value_name = "N", default_value_t = 120, requires = "surface",
+    #[arg(long, value_name = "N", default_value_t = 60, requires = "surface",
           value_parser = clap::value_parser!(u32).range(2..=2000))]
     pub cells: u32,
 }
 
 /// `fzl export`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Examples:\n  fzl export specs/variants/type1/flc_rt.fzl --to fll --tr-as-centroid\n  \
-                        fzl export specs/flc_rt.fzl --to fll --mfs upper --tr-as-centroid --out flc_rt.fll")]
+#[command(
+    after_help = "Examples:\n  fzl export specs/variants/type1/flc_rt.fzl --to fll --tr-as-centroid\n  \
+                        fzl export specs/flc_rt.fzl --to fll --mfs upper --tr-as-centroid --out flc_rt.fll"
+)]
 pub struct ExportArgs {
     /// The spec.
     #[arg(value_name = "FILE")]

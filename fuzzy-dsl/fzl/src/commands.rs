@@ -189,7 +189,8 @@ fn eval_csv(spec: &Spec, names: &[&str], interval: bool) -> Result<(), Fail> {
         }
         let mut x = vec![0.0; names.len()];
         for (f, &i) in fields.iter().zip(&index) {
-            x[i] = f.parse().map_err(|_| bad(format!("CSV line {}: `{f}` is not a number", k + 1)))?;
+            x[i] =
+                f.parse().map_err(|_| bad(format!("CSV line {}: `{f}` is not a number", k + 1)))?;
         }
         let mut cells: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
         cells.extend(row(spec, &x, interval)?.into_iter().map(|(_, v)| v.to_string()));

@@ -1,8 +1,8 @@
 //! `fzl plot --surface`: per output, a heatmap SVG of the crisp output over
 //! two inputs with the rule grid overlaid (dashed lines where the inputs'
 //! terms peak); for an IT2 spec a second panel shows the width `y_r − y_l`
-//! of the type-reduced interval. Beside each SVG a CSV holds the sampled
-//! values (`a,b,y,y_l,y_r`, one row per cell).
+//! of the type-reduced interval. With `--csv`, a CSV beside each SVG holds
+//! the sampled values (`a,b,y,y_l,y_r`, one row per cell).
 
 use fuzzy_dsl::Spec;
 use fuzzy_dsl::view::surface::{self, Surface, colour, grid_lines};
@@ -12,7 +12,8 @@ use crate::cli::PlotArgs;
 use crate::commands::{assign, input_index};
 use crate::{Fail, bad, usage};
 
-/// Writes `<dir>/<controller>_<output>_surface.{svg,csv}` for every output.
+/// Writes `<dir>/<controller>_<output>_surface.svg` (and `.csv`) for every
+/// output; returns the files written.
 pub fn write_all(spec: &Spec, args: &PlotArgs) -> Result<Vec<String>, Fail> {
     let m = spec.model();
     let names: Vec<&str> = m.inputs.iter().map(|v| v.name.as_str()).collect();
@@ -50,7 +51,8 @@ pub fn write_all(spec: &Spec, args: &PlotArgs) -> Result<Vec<String>, Fail> {
                 csv.push_str(&format!("{x},{y},{},{},{}\n", v.midpoint(), v.lo, v.hi));
             }
         }
-        for (ext, text) in [("svg", svg), ("csv", csv)] {
+        let files = [("svg", Some(svg)), ("csv", args.csv.then_some(csv))];
+        for (ext, text) in files.into_iter().filter_map(|(e, t)| t.map(|t| (e, t))) {
             let path = stem.with_extension(ext);
             std::fs::write(&path, text)
                 .map_err(|e| bad(format!("cannot write `{}`: {e}", path.display())))?;
@@ -83,7 +85,8 @@ fn render(
             .filter(|(k, _)| *k != a && *k != b)
             .map(|(k, v)| format!("{} = {}", v.name, fixed[k]))
             .collect();
-        let at = if others.is_empty() { String::new() } else { format!(" at {}", others.join(", ")) };
+        let at =
+            if others.is_empty() { String::new() } else { format!(" at {}", others.join(", ")) };
         let root = root
             .titled(&format!("{}: output `{}`{at}", m.name, o.name), ("sans-serif", 20))
             .map_err(|e| err(&e))?;
@@ -122,7 +125,7 @@ fn panel(
 ) -> Result<(), DrawingAreaErrorKind<std::io::Error>> {
     let m = spec.model();
     let (va, vb) = (&m.inputs[a], &m.inputs[b]);
-    let (map_area, bar_area) = area.split_horizontally(area.dim_in_pixel().0 - 90);
+    let (map_area, bar_area) = area.split_horizontally(area.dim_in_pixel().0 - 100);
     let mut chart = ChartBuilder::on(&map_area)
         .caption(label, ("sans-serif", 16))
         .margin(10)
@@ -180,11 +183,15 @@ fn panel(
     let mut bar = ChartBuilder::on(&bar_area)
         .margin_top(36)
         .margin_bottom(50)
-        .margin_right(40)
-        .y_label_area_size(0)
-        .right_y_label_area_size(40)
+        .margin_right(25)
+        .y_label_area_size(55)
         .build_cartesian_2d(0.0..1.0, range.0..range.1)?;
-    bar.configure_mesh().disable_mesh().disable_x_axis().y_labels(6).draw()?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(6)
+        .y_label_style(("sans-serif", 12))
+        .draw()?;
     let steps = 100;
     bar.draw_series((0..steps).map(|k| {
         let lo = range.0 + (range.1 - range.0) * k as f64 / steps as f64;

@@ -49,10 +49,14 @@ fn centre_of_sets_and_gaussian_valleys_are_refused_with_their_location() {
     let dir = std::env::temp_dir().join(format!("fzl-export-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let cos = dir.join("cos.fzl");
-    std::fs::write(&cos, "controller c {
+    std::fs::write(
+        &cos,
+        "controller c {
     input x [0, 1] { A = tri(0, 0, 1); B = tri(0, 1, 1); }
     output y [0, 1] { L = tri(0, 0, 1); H = tri(0, 1, 1); }
-    rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
+    rules { if x is A then y is L; if x is B then y is H; } }",
+    )
+    .unwrap();
     let out = fzl(&["export", cos.to_str().unwrap(), "--to", "fll"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(text(&out.stderr).contains("`type_reduction = centre_of_sets` has no FLL equivalent"));
@@ -61,14 +65,18 @@ fn centre_of_sets_and_gaussian_valleys_are_refused_with_their_location() {
     assert!(text(&out.stderr).contains("is exported as a centroid defuzzifier"));
 
     let gauss = dir.join("gauss.fzl");
-    std::fs::write(&gauss, "controller g {
+    std::fs::write(
+        &gauss,
+        "controller g {
     type_reduction = centroid;
     input x [0, 1] {
         A = gauss(0, 0.3);
         B = gauss(1, 0.3);
     }
     output y [0, 1] { L = tri(0, 0, 1); H = tri(0, 1, 1); }
-    rules { if x is A then y is L; if x is B then y is H; } }").unwrap();
+    rules { if x is A then y is L; if x is B then y is H; } }",
+    )
+    .unwrap();
     let out = fzl(&["export", gauss.to_str().unwrap(), "--to", "fcl"]);
     assert_eq!(out.status.code(), Some(1));
     let err = text(&out.stderr);

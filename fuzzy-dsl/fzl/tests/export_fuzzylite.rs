@@ -84,10 +84,16 @@ fn fuzzylite(fll: &Path, xs: &[(f64, f64)]) -> Vec<(f64, f64)> {
     }
     std::fs::write(&fld, data).unwrap();
     let fll = fll.to_str().unwrap();
-    let out = run(FUZZYLITE, &["-i", fll, "-of", "fld", "-d", fld.to_str().unwrap(), "-decimals", "12"], "");
+    let out = run(
+        FUZZYLITE,
+        &["-i", fll, "-of", "fld", "-d", fld.to_str().unwrap(), "-decimals", "12"],
+        "",
+    );
     let mut lines = out.lines();
-    assert_eq!(lines.next().map(str::split_whitespace).map(Iterator::collect::<Vec<_>>),
-        Some(vec!["d_rt", "theta_rt", "v_r", "v_l"]));
+    assert_eq!(
+        lines.next().map(str::split_whitespace).map(Iterator::collect::<Vec<_>>),
+        Some(vec!["d_rt", "theta_rt", "v_r", "v_l"])
+    );
     let rows: Vec<(f64, f64)> = lines
         .map(|l| {
             let f: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();

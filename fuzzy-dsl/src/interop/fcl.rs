@@ -7,7 +7,9 @@
 
 use std::fmt::Write;
 
-use super::{ExportError, ExportOptions, Exported, Format, MfChoice, num, prepare, term_mfs, tnorm_name};
+use super::{
+    ExportError, ExportOptions, Exported, Format, MfChoice, num, prepare, term_mfs, tnorm_name,
+};
 use crate::core::Mf;
 use crate::model::{Model, Variable};
 
@@ -64,7 +66,8 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
         };
         let ants: Vec<String> = r.antecedents.iter().map(|a| clause(&model.inputs, a)).collect();
         let cons: Vec<String> = r.consequents.iter().map(|c| clause(&model.outputs, c)).collect();
-        let _ = write!(s, "    RULE {} : IF {} THEN {}", k + 1, ants.join(" AND "), cons.join(", "));
+        let _ =
+            write!(s, "    RULE {} : IF {} THEN {}", k + 1, ants.join(" AND "), cons.join(", "));
         if r.weight != 1.0 {
             let _ = write!(s, " WITH {}", num(r.weight));
         }
@@ -104,7 +107,8 @@ fn terms(s: &mut String, v: &Variable, choice: MfChoice) -> Result<(), ExportErr
             format: FORMAT,
             location: t.location,
         })?;
-        let list: Vec<String> = pts.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
+        let list: Vec<String> =
+            pts.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
         let _ = writeln!(s, "    TERM {} := {};", t.name, list.join(" "));
     }
     Ok(())

@@ -157,7 +157,8 @@ fn prepare(
     format: &'static str,
 ) -> Result<(MfChoice, Vec<ExportWarning>), ExportError> {
     let mut warnings = Vec::new();
-    let type1 = model.inputs.iter().chain(&model.outputs).all(|v| v.terms.iter().all(|t| t.set.is_type1()));
+    let type1 =
+        model.inputs.iter().chain(&model.outputs).all(|v| v.terms.iter().all(|t| t.set.is_type1()));
     let choice = match (type1, options.mfs) {
         (true, choice) => choice.unwrap_or(MfChoice::Upper),
         (false, Some(choice)) => {
@@ -170,7 +171,9 @@ fn prepare(
     };
     match (model.settings.type_reduction, options.tr_as_centroid) {
         (TypeReduction::Centroid, _) => {}
-        (TypeReduction::CentreOfSets, true) => warnings.push(ExportWarning::CentroidForCentreOfSets),
+        (TypeReduction::CentreOfSets, true) => {
+            warnings.push(ExportWarning::CentroidForCentreOfSets)
+        }
         (TypeReduction::CentreOfSets, false) => return Err(ExportError::CentreOfSets { format }),
     }
     Ok((choice, warnings))

@@ -60,7 +60,12 @@ pub fn sample(
     let xs = cell_centres(ua.lo, ua.hi, n);
     let ys = cell_centres(ub.lo, ub.hi, n);
     let mut out: Vec<Surface> = (0..m.outputs.len())
-        .map(|o| Surface { output: o, xs: xs.clone(), ys: ys.clone(), values: Vec::with_capacity(n * n) })
+        .map(|o| Surface {
+            output: o,
+            xs: xs.clone(),
+            ys: ys.clone(),
+            values: Vec::with_capacity(n * n),
+        })
         .collect();
     let mut x = fixed.to_vec();
     let mut scratch = Scratch::default();

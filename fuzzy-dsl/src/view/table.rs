@@ -55,7 +55,8 @@ pub fn render(model: &Model, style: Style) -> String {
         if inputs.len() == 2 && !duplicate_tests {
             // The first rule's order decides rows and columns.
             let first = rules[0].antecedents[0].0;
-            let (row, col) = if first == inputs[0] { (inputs[0], inputs[1]) } else { (inputs[1], inputs[0]) };
+            let (row, col) =
+                if first == inputs[0] { (inputs[0], inputs[1]) } else { (inputs[1], inputs[0]) };
             two_input_table(&mut out, model, row, col, rules, style);
         } else {
             list(&mut out, model, rules, style);
@@ -72,7 +73,8 @@ fn two_input_table(
     rules: &[&Rule],
     style: Style,
 ) {
-    let mut outputs: Vec<usize> = rules.iter().flat_map(|r| r.consequents.iter().map(|c| c.0)).collect();
+    let mut outputs: Vec<usize> =
+        rules.iter().flat_map(|r| r.consequents.iter().map(|c| c.0)).collect();
     outputs.sort_unstable();
     outputs.dedup();
     let (rv, cv) = (&model.inputs[row], &model.inputs[col]);
@@ -84,7 +86,10 @@ fn two_input_table(
         let mut text = outputs
             .iter()
             .map(|&o| {
-                r.consequents.iter().find(|c| c.0 == o).map_or("-", |c| model.outputs[o].terms[c.1].name.as_str())
+                r.consequents
+                    .iter()
+                    .find(|c| c.0 == o)
+                    .map_or("-", |c| model.outputs[o].terms[c.1].name.as_str())
             })
             .collect::<Vec<_>>()
             .join("/");
@@ -94,7 +99,8 @@ fn two_input_table(
         cells.entry((rt, ct)).or_default().push(text);
     }
     let names: Vec<&str> = outputs.iter().map(|&o| model.outputs[o].name.as_str()).collect();
-    let title = format!("{}: rules ({}, {}) -> ({})", model.name, rv.name, cv.name, names.join(", "));
+    let title =
+        format!("{}: rules ({}, {}) -> ({})", model.name, rv.name, cv.name, names.join(", "));
     let corner = format!("{} \\ {}", rv.name, cv.name);
     let mut grid: Vec<Vec<String>> = Vec::new();
     grid.push(std::iter::once(corner).chain(cv.terms.iter().map(|t| t.name.clone())).collect());
@@ -120,7 +126,11 @@ fn two_input_table(
         Style::Markdown => {
             let _ = writeln!(out, "**{title}**\n");
             let esc = |s: &str| s.replace('|', "\\|");
-            let _ = writeln!(out, "| {} |", grid[0].iter().map(|s| esc(s)).collect::<Vec<_>>().join(" | "));
+            let _ = writeln!(
+                out,
+                "| {} |",
+                grid[0].iter().map(|s| esc(s)).collect::<Vec<_>>().join(" | ")
+            );
             let _ = writeln!(out, "|{}", "---|".repeat(grid[0].len()));
             for line in &grid[1..] {
                 let mut cells = vec![format!("**{}**", esc(&line[0]))];
