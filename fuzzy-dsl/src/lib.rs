@@ -34,6 +34,8 @@ pub mod core;
 #[cfg(feature = "std")]
 pub mod diagnostic;
 #[cfg(feature = "std")]
+pub mod format;
+#[cfg(feature = "std")]
 pub mod interop;
 #[cfg(feature = "std")]
 pub mod model;

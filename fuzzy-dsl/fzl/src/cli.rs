@@ -30,6 +30,8 @@ pub enum Command {
     Export(ExportArgs),
     /// Print the rule tables, as the paper prints them.
     Table(TableArgs),
+    /// Format specs in the canonical layout (comments kept), or check them.
+    Fmt(FmtArgs),
 }
 
 /// `fzl check`.
@@ -150,4 +152,19 @@ pub struct TableArgs {
     /// Markdown tables (for a README) instead of aligned text.
     #[arg(long)]
     pub markdown: bool,
+}
+
+/// `fzl fmt`.
+#[derive(Debug, clap::Args)]
+#[command(
+    after_help = "Examples:\n  fzl fmt specs/*.fzl\n  fzl fmt --check specs/*.fzl   (CI: exit 1 and a diff if any is not formatted)"
+)]
+pub struct FmtArgs {
+    /// The specs to format (in place).
+    #[arg(required = true, value_name = "FILE")]
+    pub files: Vec<PathBuf>,
+    /// Change nothing: print a diff of each file that is not formatted and
+    /// exit 1 if there is any.
+    #[arg(long)]
+    pub check: bool,
 }

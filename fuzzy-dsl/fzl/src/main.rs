@@ -13,6 +13,7 @@ use fuzzy_dsl::{LoadError, Spec};
 
 mod cli;
 mod commands;
+mod fmt;
 mod plot;
 mod surface;
 
@@ -43,6 +44,7 @@ fn main() -> ExitCode {
         Command::Plot(a) => commands::plot(&a),
         Command::Export(a) => commands::export(&a),
         Command::Table(a) => commands::table(&a),
+        Command::Fmt(a) => fmt::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
