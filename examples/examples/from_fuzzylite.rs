@@ -1,7 +1,8 @@
 //! A FuzzyLite engine compiled with `controller!`: `examples/specs/dimmer.fll`
-//! (FuzzyLite Language) was converted to `examples/specs/dimmer.fzl` by hand,
-//! line by line, as that file's header explains (`fzl import` is not built
-//! yet); the compiled controller then runs without FuzzyLite.
+//! (FuzzyLite Language) was converted to `examples/specs/dimmer.fzl` line by
+//! line, as that file's header explains (`cargo run -p fzl -- import
+//! examples/specs/dimmer.fll` gives the same controller); the compiled
+//! controller then runs without FuzzyLite.
 //!
 //! `cargo run -p fzl-examples --example from_fuzzylite`
 

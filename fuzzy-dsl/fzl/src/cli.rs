@@ -32,6 +32,9 @@ pub enum Command {
     Table(TableArgs),
     /// Format specs in the canonical layout (comments kept), or check them.
     Fmt(FmtArgs),
+    /// Import a FuzzyLite (FLL) engine as a type-1 .fzl spec (the subset the
+    /// language expresses; anything else is an error at its FLL line).
+    Import(ImportArgs),
 }
 
 /// `fzl check`.
@@ -167,4 +170,16 @@ pub struct FmtArgs {
     /// exit 1 if there is any.
     #[arg(long)]
     pub check: bool,
+}
+
+/// `fzl import`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Example:\n  fzl import examples/specs/dimmer.fll --out dimmer.fzl")]
+pub struct ImportArgs {
+    /// The FLL engine.
+    #[arg(value_name = "FILE.fll")]
+    pub file: PathBuf,
+    /// Write the spec to FILE instead of stdout.
+    #[arg(long, value_name = "FILE.fzl")]
+    pub out: Option<PathBuf>,
 }

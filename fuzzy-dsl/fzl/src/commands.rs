@@ -6,7 +6,7 @@ use std::io::{BufRead, Write};
 use fuzzy_dsl::interop::{self, ExportOptions, MfChoice};
 use fuzzy_dsl::{Spec, validate, view};
 
-use crate::cli::{CheckArgs, EvalArgs, ExportArgs, Format, Mfs, PlotArgs, TableArgs};
+use crate::cli::{CheckArgs, EvalArgs, ExportArgs, Format, ImportArgs, Mfs, PlotArgs, TableArgs};
 use crate::{Fail, bad, load, usage};
 
 /// `fzl check`.
@@ -249,4 +249,29 @@ pub fn table(args: &TableArgs) -> Result<(), Fail> {
     let style = if args.markdown { view::table::Style::Markdown } else { view::table::Style::Text };
     print!("{}", view::table::render(spec.model(), style));
     Ok(())
+}
+
+/// `fzl import`.
+pub fn import(args: &ImportArgs) -> Result<(), Fail> {
+    let name = args.file.display().to_string();
+    let fll = std::fs::read_to_string(&args.file)
+        .map_err(|e| bad(format!("cannot read `{name}`: {e}")))?;
+    let imported = match interop::fll_import::import(&fll) {
+        Ok(i) => i,
+        Err(interop::fll_import::ImportError::Invalid(d)) => {
+            return Err(Fail(format!("{d}\n\nerror: `{name}` converts to an invalid spec"), 1));
+        }
+        Err(e) => return Err(bad(format!("{name}:{e}"))),
+    };
+    for w in &imported.warnings {
+        eprintln!("warning: {name}: {w}");
+    }
+    match &args.out {
+        Some(path) => std::fs::write(path, &imported.fzl)
+            .map_err(|e| bad(format!("cannot write `{}`: {e}", path.display()))),
+        None => {
+            print!("{}", imported.fzl);
+            Ok(())
+        }
+    }
 }

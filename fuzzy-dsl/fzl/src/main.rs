@@ -45,6 +45,7 @@ fn main() -> ExitCode {
         Command::Export(a) => commands::export(&a),
         Command::Table(a) => commands::table(&a),
         Command::Fmt(a) => fmt::run(&a),
+        Command::Import(a) => commands::import(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

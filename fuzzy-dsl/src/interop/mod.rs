@@ -1,5 +1,6 @@
 //! Exchange with other fuzzy-logic tools: export a validated [`Model`] to
-//! FuzzyLite's FLL ([`fll`]) and to IEC 61131-7 FCL ([`fcl`]).
+//! FuzzyLite's FLL ([`fll`]) and to IEC 61131-7 FCL ([`fcl`]); import an FLL
+//! engine as `.fzl` ([`fll_import`], the subset the language expresses).
 //!
 //! Both formats are type-1 Mamdani. What maps and what does not:
 //!
@@ -27,6 +28,7 @@
 
 pub mod fcl;
 pub mod fll;
+pub mod fll_import;
 
 use std::fmt;
 

@@ -1,0 +1,186 @@
+//! `fzl import`: a FuzzyLite engine imported and checked against the
+//! hand-converted spec and FuzzyLite's binary; located errors for what the
+//! language cannot express; no panic on mangled FLL.
+#![allow(clippy::unwrap_used)]
+
+use std::process::Command;
+
+use fuzzy_dsl::Spec;
+use fuzzy_dsl::interop::fll_import::import;
+use proptest::prelude::*;
+
+const DIMMER: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/specs/dimmer.fll");
+
+#[test]
+fn dimmer_imports_as_the_hand_converted_spec_and_as_fuzzylite_computes() {
+    let fll = std::fs::read_to_string(DIMMER).unwrap();
+    let imported = import(&fll).unwrap();
+    let spec = Spec::from_source("imported.fzl", &imported.fzl).unwrap();
+    let hand_path = DIMMER.replace(".fll", ".fzl");
+    let hand = Spec::from_file(&hand_path).unwrap();
+    let xs: Vec<f64> = (0..=100).map(|k| k as f64 / 100.0).collect();
+    for &x in &xs {
+        let (a, b) = (spec.eval(&[x]).unwrap()[0], hand.eval(&[x]).unwrap()[0]);
+        assert_eq!(a.to_bits(), b.to_bits(), "ambient {x}");
+    }
+    assert!(imported.warnings.iter().any(|w| w.contains("`default: nan`")));
+
+    if !std::path::Path::new("/usr/bin/fuzzylite").exists() {
+        eprintln!(
+            "SKIPPED the FuzzyLite comparison: /usr/bin/fuzzylite not found (`apt-get install -y fuzzylite`)"
+        );
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("fzl-import-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fld = dir.join("ambient.fld");
+    let data: Vec<String> =
+        std::iter::once("ambient".to_string()).chain(xs.iter().map(f64::to_string)).collect();
+    std::fs::write(&fld, data.join("\n") + "\n").unwrap();
+    let out = Command::new("/usr/bin/fuzzylite")
+        .args(["-i", DIMMER, "-of", "fld", "-d", fld.to_str().unwrap(), "-decimals", "12"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let theirs: Vec<f64> = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(theirs.len(), xs.len());
+    for (&x, &y) in xs.iter().zip(&theirs) {
+        let ours = spec.eval(&[x]).unwrap()[0];
+        assert!((ours - y).abs() < 1e-6, "ambient {x}: {ours} vs FuzzyLite {y}");
+    }
+}
+
+const BASE: &str = "Engine: e
+InputVariable: x
+  enabled: true
+  range: 0 1
+  term: A Trapezoid 0 0 0.2 1
+  term: B Trapezoid 0 0.8 1 1
+OutputVariable: y
+  enabled: true
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0.5
+  lock-previous: false
+  term: L Triangle 0 0 1
+  term: H Triangle 0 1 1 0.5
+RuleBlock: rules
+  conjunction: AlgebraicProduct
+  implication: AlgebraicProduct
+  activation: General
+  rule: if x is A then y is L
+  rule: if x is B then y is H with 0.5
+";
+
+#[test]
+fn the_supported_subset_maps_term_by_term() {
+    let fzl = import(BASE).unwrap().fzl;
+    for needle in [
+        "controller e {",
+        "and = product;",
+        "type_reduction = centroid;",
+        "resolution = 101;",
+        "output y [0, 1] default 0.5 {",
+        "H = tri(0, 1, 1) height 0.5;",
+        "if x is B then y is H weight 0.5;",
+    ] {
+        assert!(fzl.contains(needle), "`{needle}` not in\n{fzl}");
+    }
+}
+
+#[test]
+fn unsupported_constructs_are_located_errors() {
+    let cases = [
+        (
+            "term: L Triangle 0 0 1",
+            "term: L Bell 0 0.2 2",
+            "14:11: FLL term kind `Bell` is not supported",
+        ),
+        (
+            "term: L Triangle 0 0 1",
+            "term: L Constant 0.3",
+            "14:11: FLL term kind `Constant` is not supported",
+        ),
+        ("then y is L\n", "or x is B then y is L\n", "20:19: `or` is not supported"),
+        (
+            "if x is A then",
+            "if x is very A then",
+            "20:17: `very` (hedges and `not`) is not supported",
+        ),
+        (
+            "Centroid 100",
+            "Bisector 100",
+            "11:16: defuzzifier `Bisector` (only Centroid) is not supported",
+        ),
+        (
+            "lock-previous: false",
+            "lock-previous: true",
+            "13:3: `lock-previous: true` (a stateful output) is not supported",
+        ),
+        (
+            "implication: AlgebraicProduct",
+            "implication: Minimum",
+            "18:3: a conjunction different from the implication",
+        ),
+        (
+            "activation: General",
+            "activation: Highest 2",
+            "19:15: activation `Highest` (only General) is not supported",
+        ),
+        (
+            "aggregation: Maximum",
+            "aggregation: AlgebraicSum",
+            "10:16: aggregation `AlgebraicSum` (only Maximum) is not supported",
+        ),
+        (
+            "range: 0 1\n  term: A",
+            "range: 0 one\n  term: A",
+            "4:12: expected a finite number, found `one`",
+        ),
+    ];
+    for (from, to, msg) in cases {
+        assert!(BASE.contains(from), "{from}");
+        let err = import(&BASE.replacen(from, to, 1)).unwrap_err().to_string();
+        assert!(err.starts_with(msg), "{to}: {err}");
+    }
+    // Through the command: exit 1, the file name in front.
+    let dir = std::env::temp_dir().join(format!("fzl-import-err-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bell.fll");
+    std::fs::write(&file, BASE.replace("term: L Triangle 0 0 1", "term: L Bell 0 0.2 2")).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_fzl"))
+        .args(["import", file.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("bell.fll:14:11: FLL term kind `Bell` is not supported"), "{err}");
+}
+
+#[test]
+fn a_gap_in_the_terms_is_reported_on_the_converted_spec() {
+    let gap = BASE
+        .replace("term: B Trapezoid 0 0.8 1 1", "term: B Trapezoid 0.5 0.8 1 1")
+        .replace("term: A Trapezoid 0 0 0.2 1", "term: A Trapezoid 0 0 0.2 0.4");
+    let err = import(&gap).unwrap_err().to_string();
+    assert!(err.contains("the converted spec is invalid") && err.contains("not covered"), "{err}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// Never a panic on mangled FLL: a slice cut out, random text put in.
+    #[test]
+    fn import_survives_mangled_fll(at in 0usize..2_000, cut in 0usize..30, insert in "[ a-zA-Z0-9:.#\\n-]{0,10}") {
+        let at = at % (BASE.len() + 1);
+        let end = (at + cut).min(BASE.len());
+        let mangled = format!("{}{insert}{}", &BASE[..at], &BASE[end..]);
+        let _ = import(&mangled);
+    }
+}
