@@ -33,11 +33,13 @@ pub enum Command {
 pub struct SweepArgs {
     /// Scenario files (default: specs/scenarios/paper-1, paper-2, paper-2b).
     pub scenarios: Vec<PathBuf>,
-    /// Seeds: `A..B` (inclusive), `A..=B`, `N`, or a comma-separated mix.
-    #[arg(long, default_value = "1..50")]
-    pub seeds: String,
-    /// Multiply the sonar noise (σ, proportional σ, dropout rate) by X.
-    #[arg(long, value_name = "X", default_value_t = 1.0)]
+    /// Seeds: `A..B` (inclusive), `A..=B`, `N`, or a comma-separated mix
+    /// (at most 100000).
+    #[arg(long, default_value = "1..50", value_parser = seed_list)]
+    pub seeds: SeedList,
+    /// Multiply the sonar noise (σ, proportional σ, dropout rate) by X, in
+    /// [0, 100].
+    #[arg(long, value_name = "X", default_value_t = 1.0, value_parser = noise_scale)]
     pub noise_scale: f64,
     /// Where the controllers come from.
     #[command(flatten)]
@@ -48,6 +50,34 @@ pub struct SweepArgs {
     /// Disable the wall-following escape (the paper's bare Fig. 4 switching).
     #[arg(long)]
     pub no_escape: bool,
+}
+
+/// The seeds of `sweep --seeds`, parsed and checked by [`crate::sweep::parse_seeds`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SeedList(pub Vec<u64>);
+
+fn seed_list(s: &str) -> Result<SeedList, crate::sweep::SeedsError> {
+    crate::sweep::parse_seeds(s).map(SeedList)
+}
+
+/// Largest `--noise-scale`: with the scenario limit on σ (10 m) the scaled
+/// noise stays finite, and the dropout is capped at 1 anyway.
+pub const MAX_NOISE_SCALE: f64 = 100.0;
+
+/// Why a `--noise-scale` value was refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NoiseScaleError {
+    /// Not a number.
+    #[error("not a number: {0}")]
+    NotANumber(#[source] std::num::ParseFloatError),
+    /// NaN, negative or above [`MAX_NOISE_SCALE`].
+    #[error("must be in [0, {MAX_NOISE_SCALE}], got {0}")]
+    OutOfRange(f64),
+}
+
+fn noise_scale(s: &str) -> Result<f64, NoiseScaleError> {
+    let x: f64 = s.trim().parse().map_err(NoiseScaleError::NotANumber)?;
+    if (0.0..=MAX_NOISE_SCALE).contains(&x) { Ok(x) } else { Err(NoiseScaleError::OutOfRange(x)) }
 }
 
 /// Options of `run`.
@@ -101,7 +131,9 @@ impl ControllerArgs {
     }
 }
 
-/// Runs the command; returns the process exit code (0 all reached, 1 some
+/// Runs the command (its arguments were checked by clap's value parsers:
+/// a bad `--seeds` or `--noise-scale` exits with 2 before this); returns the
+/// process exit code (0 all reached, 1 some
 /// scenario did not reach its target, 2 a scenario or spec failed to load
 /// or an output could not be written).
 pub fn main_with(cli: Cli) -> i32 {
@@ -129,17 +161,7 @@ fn load_all(paths: &[PathBuf], code: &mut i32) -> Vec<Scenario> {
 /// `sweep`: exit 0 when every run reached its target, 1 when some did not,
 /// 2 on a load error or a bad option.
 fn sweep(args: SweepArgs) -> i32 {
-    let seeds = match crate::sweep::parse_seeds(&args.seeds) {
-        Ok(s) => s,
-        Err(e) => {
-            eprintln!("error: --seeds: {e}");
-            return 2;
-        }
-    };
-    if !(args.noise_scale.is_finite() && args.noise_scale >= 0.0) {
-        eprintln!("error: --noise-scale must be ≥ 0");
-        return 2;
-    }
+    let seeds = args.seeds.0;
     let mut code = 0;
     let mut scenarios = load_all(&args.scenarios, &mut code);
     if code != 0 {

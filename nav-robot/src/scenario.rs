@@ -1,6 +1,12 @@
 //! Scenario files (TOML): the robot's start pose, the target, obstacles,
 //! moving obstacles, sonar noise, seed, time limit and step. The schema is
-//! documented in the README; unknown keys are errors.
+//! documented in the README; unknown keys are errors, and every number is
+//! checked against its documented range ([`limits`]) with its `file:line:col`.
+
+pub mod limits;
+mod locate;
+mod polygon;
+pub mod validate;
 
 use crate::geometry::{Polygon, Vec2};
 use crate::navigator::NavigatorConfig;
@@ -9,6 +15,7 @@ use crate::sonar::SonarConfig;
 use crate::world::{MovingObstacle, Obstacle, PathMode, World};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
+pub use validate::{Key, KeyPath, Violation};
 
 /// Why a scenario could not be loaded.
 #[derive(Debug, thiserror::Error)]
@@ -19,28 +26,61 @@ pub enum ScenarioError {
         /// The file.
         path: PathBuf,
         /// The underlying error.
+        #[source]
         source: std::io::Error,
     },
+    /// The file is larger than [`limits::MAX_FILE_BYTES`].
+    #[error("`{}` has {bytes} bytes; scenario files are limited to {max}", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size.
+        bytes: u64,
+        /// The limit.
+        max: u64,
+    },
     /// The TOML is malformed or does not match the schema.
-    #[error("{}:{line}:{col}: {message}", path.display())]
+    #[error("{}:{line}:{col}: {}", path.display(), source.message())]
     Parse {
         /// The file.
         path: PathBuf,
-        /// 1-based line (0 if unknown).
+        /// 1-based line.
         line: usize,
-        /// 1-based column (0 if unknown).
+        /// 1-based column.
         col: usize,
-        /// toml's message.
-        message: String,
+        /// toml's error.
+        #[source]
+        source: toml::de::Error,
     },
-    /// The values are inconsistent (bad polygon, non-positive step, …).
-    #[error("{}: {message}", path.display())]
+    /// A value is out of range, a polygon is not simple, or the scenario
+    /// asks for too much work.
+    #[error("{}:{line}:{col}: `{key}` {violation}", path.display())]
     Invalid {
         /// The file.
         path: PathBuf,
+        /// 1-based line of the offending value (or of the table it
+        /// belongs to, when it is a default).
+        line: usize,
+        /// 1-based column.
+        col: usize,
+        /// The key.
+        key: KeyPath,
         /// What is wrong.
-        message: String,
+        #[source]
+        violation: Violation,
     },
+}
+
+impl ScenarioError {
+    /// `(line, col)` of a located error (parse or validation).
+    pub fn location(&self) -> Option<(usize, usize)> {
+        match self {
+            ScenarioError::Parse { line, col, .. } | ScenarioError::Invalid { line, col, .. } => {
+                Some((*line, *col))
+            }
+            ScenarioError::Io { .. } | ScenarioError::TooLarge { .. } => None,
+        }
+    }
 }
 
 /// The start pose as written: position in metres, heading in degrees.
@@ -133,20 +173,20 @@ fn default_dt() -> f64 {
     0.3
 }
 
-/// 1-based line and column of byte offset `pos` in `src`.
-fn line_col(src: &str, pos: usize) -> (usize, usize) {
-    let before = &src[..pos.min(src.len())];
-    let line = before.matches('\n').count() + 1;
-    let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-    (line, col)
-}
-
 impl Scenario {
     /// Reads and validates a scenario file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario, ScenarioError> {
         let path = path.as_ref();
-        let src = std::fs::read_to_string(path)
-            .map_err(|source| ScenarioError::Io { path: path.to_path_buf(), source })?;
+        let io = |source| ScenarioError::Io { path: path.to_path_buf(), source };
+        let bytes = std::fs::metadata(path).map_err(io)?.len();
+        if bytes > limits::MAX_FILE_BYTES {
+            return Err(ScenarioError::TooLarge {
+                path: path.to_path_buf(),
+                bytes,
+                max: limits::MAX_FILE_BYTES,
+            });
+        }
+        let src = std::fs::read_to_string(path).map_err(io)?;
         let mut s = Scenario::from_str_at(&src, path)?;
         if s.name.is_empty() {
             s.name = path
@@ -167,55 +207,34 @@ impl Scenario {
     /// }
     /// ```
     pub fn from_str_at(src: &str, path: &Path) -> Result<Scenario, ScenarioError> {
-        let s: Scenario = toml::from_str(src).map_err(|e| {
-            let (line, col) = e.span().map_or((0, 0), |sp| line_col(src, sp.start));
-            ScenarioError::Parse {
+        let s: Scenario = toml::from_str(src).map_err(|source| {
+            let (line, col) = locate::line_col(src, source.span().map_or(0, |sp| sp.start));
+            ScenarioError::Parse { path: path.to_path_buf(), line, col, source }
+        })?;
+        s.validate().map_err(|e| {
+            let (line, col) = locate::line_col(src, locate::offset(src, &e.key));
+            ScenarioError::Invalid {
                 path: path.to_path_buf(),
                 line,
                 col,
-                message: e.message().to_string(),
+                key: e.key,
+                violation: e.violation,
             }
         })?;
-        s.validate()
-            .map_err(|message| ScenarioError::Invalid { path: path.to_path_buf(), message })?;
         Ok(s)
     }
 
-    fn validate(&self) -> Result<(), String> {
-        let pos = |v: f64, what: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(format!("`{what}` must be positive, got {v}"))
-            }
-        };
-        pos(self.dt, "dt")?;
-        pos(self.time_limit, "time_limit")?;
-        pos(self.tolerance, "tolerance")?;
-        pos(self.robot.wheel_separation, "robot.wheel_separation")?;
-        pos(self.sonar.max_range, "sonar.max_range")?;
-        if !(self.sonar.min_range >= 0.0 && self.sonar.min_range < self.sonar.max_range) {
-            return Err("`sonar.min_range` must be in [0, max_range)".to_string());
-        }
-        if !(0.0..=1.0).contains(&self.sonar.dropout) {
-            return Err("`sonar.dropout` must be a probability".to_string());
-        }
-        if self.navigator.switch_off < self.navigator.switch_on {
-            return Err("`navigator.switch_off` must be ≥ `switch_on` (hysteresis)".to_string());
-        }
-        for (i, o) in self.obstacles.iter().enumerate() {
-            Polygon::new(o.vertices.clone())
-                .ok_or_else(|| format!("obstacle {} needs ≥ 3 finite vertices", i + 1))?;
-        }
-        for (i, m) in self.moving.iter().enumerate() {
-            Polygon::new(m.vertices.clone())
-                .ok_or_else(|| format!("moving obstacle {} needs ≥ 3 finite vertices", i + 1))?;
-            if m.waypoints.is_empty() || !(m.speed >= 0.0) {
-                return Err(format!("moving obstacle {} needs waypoints and a speed ≥ 0", i + 1));
-            }
-        }
+    /// Checks every number against [`limits`], the polygons, the work the
+    /// episode may ask for, and that the robot starts clear of obstacles.
+    /// [`Scenario::from_str_at`] calls it; call it again after changing a
+    /// loaded scenario.
+    pub fn validate(&self) -> Result<(), validate::Invalid> {
+        validate::check(self)?;
         if self.world().footprint_collides(&self.robot, self.start_pose()) {
-            return Err("the start pose collides with an obstacle".to_string());
+            return Err(validate::Invalid {
+                key: KeyPath(vec![Key::Field("start")]),
+                violation: Violation::StartCollides,
+            });
         }
         Ok(())
     }

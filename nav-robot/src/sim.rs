@@ -176,7 +176,8 @@ impl Sim {
 
     /// Runs the episode to the end.
     pub fn run(&mut self) -> Episode {
-        let cap = (self.scenario.time_limit / self.scenario.dt).ceil() as usize + 1;
+        let steps = (self.scenario.time_limit / self.scenario.dt).ceil() as usize;
+        let cap = steps.min(crate::scenario::limits::MAX_STEPS as usize) + 1;
         let mut records = Vec::with_capacity(cap);
         let mut mover_trails: Vec<Vec<Vec2>> =
             self.world.movers.iter().map(|_| Vec::with_capacity(cap)).collect();

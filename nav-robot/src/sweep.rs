@@ -11,31 +11,77 @@ use crate::sim::Sim;
 use rayon::prelude::*;
 use serde::Serialize;
 
+/// Most seeds one sweep may run (per scenario).
+pub const MAX_SEEDS: u64 = 100_000;
+
+/// Why a seed list was refused.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SeedsError {
+    /// A part is not an unsigned integer.
+    #[error("bad seed `{text}`: {source}")]
+    NotANumber {
+        /// The text.
+        text: String,
+        /// The parse error.
+        #[source]
+        source: std::num::ParseIntError,
+    },
+    /// `A..B` with `B < A`.
+    #[error("empty seed range `{part}`")]
+    EmptyRange {
+        /// The range as written.
+        part: String,
+    },
+    /// More than [`MAX_SEEDS`] seeds.
+    #[error("more than {max} seeds")]
+    TooMany {
+        /// The limit.
+        max: u64,
+    },
+    /// Nothing but commas and spaces.
+    #[error("no seeds")]
+    Empty,
+}
+
 /// Parses a seed list: `A..B` or `A..=B` (both inclusive: `1..50` is fifty
-/// seeds), a single `N`, or a comma-separated mix of those.
+/// seeds), a single `N`, or a comma-separated mix of those; at most
+/// [`MAX_SEEDS`] seeds in all.
 ///
 /// ```
 /// use nav_robot::sweep::parse_seeds;
 /// assert_eq!(parse_seeds("1..3").unwrap(), vec![1, 2, 3]);
 /// assert_eq!(parse_seeds("7,9..=10").unwrap(), vec![7, 9, 10]);
 /// assert!(parse_seeds("5..2").is_err());
+/// assert!(parse_seeds("0..18446744073709551615").is_err()); // too many
 /// ```
-pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
-    let num = |t: &str| t.trim().parse::<u64>().map_err(|e| format!("bad seed `{t}`: {e}"));
+pub fn parse_seeds(s: &str) -> Result<Vec<u64>, SeedsError> {
+    let num = |t: &str| {
+        t.trim()
+            .parse::<u64>()
+            .map_err(|source| SeedsError::NotANumber { text: t.to_string(), source })
+    };
     let mut out = Vec::new();
+    let mut total: u64 = 0;
     for part in s.split(',').filter(|p| !p.trim().is_empty()) {
-        if let Some((a, b)) = part.split_once("..") {
-            let (a, b) = (num(a)?, num(b.strip_prefix('=').unwrap_or(b))?);
-            if b < a {
-                return Err(format!("empty seed range `{part}`"));
+        let (a, b) = match part.split_once("..") {
+            Some((a, b)) => (num(a)?, num(b.strip_prefix('=').unwrap_or(b))?),
+            None => {
+                let n = num(part)?;
+                (n, n)
             }
-            out.extend(a..=b);
-        } else {
-            out.push(num(part)?);
+        };
+        if b < a {
+            return Err(SeedsError::EmptyRange { part: part.to_string() });
         }
+        // Checked: `0..18446744073709551615` has 2⁶⁴ seeds, one more than u64 holds.
+        total = match (b - a).checked_add(1).and_then(|n| total.checked_add(n)) {
+            Some(t) if t <= MAX_SEEDS => t,
+            _ => return Err(SeedsError::TooMany { max: MAX_SEEDS }),
+        };
+        out.extend(a..=b);
     }
     if out.is_empty() {
-        return Err("no seeds".to_string());
+        return Err(SeedsError::Empty);
     }
     Ok(out)
 }
@@ -222,6 +268,14 @@ mod tests {
         assert_eq!(parse_seeds("3").unwrap(), vec![3]);
         assert_eq!(parse_seeds("1..50").unwrap().len(), 50);
         assert!(parse_seeds("x").is_err());
-        assert!(parse_seeds("").is_err());
+        assert_eq!(parse_seeds(" , "), Err(SeedsError::Empty));
+        // 1..100000 is exactly MAX_SEEDS; one more is refused, as is the full u64 range.
+        assert_eq!(parse_seeds("1..100000").unwrap().len(), 100_000);
+        assert_eq!(parse_seeds("1..100000,7"), Err(SeedsError::TooMany { max: MAX_SEEDS }));
+        assert_eq!(
+            parse_seeds("0..18446744073709551615"),
+            Err(SeedsError::TooMany { max: MAX_SEEDS })
+        );
+        assert_eq!(parse_seeds("9..2"), Err(SeedsError::EmptyRange { part: "9..2".into() }));
     }
 }
