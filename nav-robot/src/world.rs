@@ -156,6 +156,11 @@ impl World {
     }
 
     /// Nearest hit of a unit ray over all obstacles, `t < t_max`.
+    ///
+    /// A linear pass with a slab test per obstacle box: on scenes of the
+    /// paper's size (5 to 10 obstacles) it is faster than parry's BVHs, which
+    /// win from about 50 obstacles on (`cargo bench -p nav-robot --bench
+    /// raycast`; numbers in the README, *Sonar*).
     pub fn cast_ray(&self, origin: Vec2, dir: Vec2, t_max: f64) -> Option<RayHit> {
         let mut best: Option<RayHit> = None;
         let mut t_best = t_max;
