@@ -10,10 +10,8 @@ fn paper() -> Vec<Scenario> {
     paper_scenarios().iter().map(|p| Scenario::from_file(p).unwrap()).collect()
 }
 
-/// Seeds 1–20 × the three paper scenarios, in parallel (rayon). With the
-/// speed governor and the stricter leave rule: 54 of 60 reach the target
-/// and none collides (paper-1 times out with seeds 4, 8, 16, 17;
-/// paper-2b with 13, 20). A regression in either number fails.
+/// Seeds 1–20 × the three paper scenarios, in parallel (rayon): all 60
+/// reach the target and none collides. A regression in either number fails.
 #[test]
 fn seeds_1_to_20_succeed_without_collisions() {
     let seeds: Vec<u64> = (1..=20).collect();

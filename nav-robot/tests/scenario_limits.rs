@@ -68,7 +68,7 @@ fn too_many_rays_are_refused() {
     assert_eq!((line, col), pos(&src, "100000000"));
     assert_eq!(key, "sonar.rays_per_sonar");
     assert_eq!(v, Violation::OutOfRange { value: 1e8, range: Range::closed(1.0, 64.0) });
-    // 0 rays was silently made 1 before.
+    // 0 rays is refused too (the ring would quietly cast 1).
     let (_, _, _, v) = rejected(&format!("{}rays_per_sonar = 0\n", paper1()));
     assert_eq!(v, Violation::OutOfRange { value: 0.0, range: Range::closed(1.0, 64.0) });
 }

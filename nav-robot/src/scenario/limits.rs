@@ -101,5 +101,6 @@ pub const MAX_FILE_BYTES: u64 = 4 << 20;
 /// edges (bounds' walls included) and `W` the waypoints: an upper bound on
 /// the ray–edge tests of the sonar model and the path lookups of the movers,
 /// ignoring the bounding-box culling that makes real runs far cheaper.
-/// The paper's scenarios ask for 3·10⁶ to 2·10⁷.
+/// The paper's scenarios ask for 5.5·10⁵ (paper-2) to 1.6·10⁶ (paper-1:
+/// 400 steps × 8 · (5 + 20) · 20).
 pub const MAX_WORK: f64 = 2.0e10;
