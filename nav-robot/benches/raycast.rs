@@ -107,7 +107,10 @@ fn bench(c: &mut Criterion) {
         g.throughput(Throughput::Elements(rays.len() as u64));
         g.bench_with_input(BenchmarkId::new("hand", n), &rays, |b, rays| {
             b.iter(|| {
-                rays.iter().filter_map(|&(o, d)| world.cast_ray(o, d, RANGE)).map(|h| h.t).sum::<f64>()
+                rays.iter()
+                    .filter_map(|&(o, d)| world.cast_ray(o, d, RANGE))
+                    .map(|h| h.t)
+                    .sum::<f64>()
             })
         });
         g.bench_with_input(BenchmarkId::new("parry_polyline", n), &rays, |b, rays| {
@@ -122,9 +125,7 @@ fn bench(c: &mut Criterion) {
             })
         });
         g.bench_with_input(BenchmarkId::new("parry_bvh", n), &rays, |b, rays| {
-            b.iter(|| {
-                rays.iter().filter_map(|&(o, d)| bvh_cast(&bvh, &polys, o, d)).sum::<f64>()
-            })
+            b.iter(|| rays.iter().filter_map(|&(o, d)| bvh_cast(&bvh, &polys, o, d)).sum::<f64>())
         });
         black_box(&world);
     }

@@ -48,9 +48,9 @@ pub enum ScenarioError {
         line: usize,
         /// 1-based column.
         col: usize,
-        /// toml's error.
+        /// toml's error (boxed: it is large, and errors travel by value).
         #[source]
-        source: toml::de::Error,
+        source: Box<toml::de::Error>,
     },
     /// A value is out of range, a polygon is not simple, or the scenario
     /// asks for too much work.
@@ -209,7 +209,7 @@ impl Scenario {
     pub fn from_str_at(src: &str, path: &Path) -> Result<Scenario, ScenarioError> {
         let s: Scenario = toml::from_str(src).map_err(|source| {
             let (line, col) = locate::line_col(src, source.span().map_or(0, |sp| sp.start));
-            ScenarioError::Parse { path: path.to_path_buf(), line, col, source }
+            ScenarioError::Parse { path: path.to_path_buf(), line, col, source: Box::new(source) }
         })?;
         s.validate().map_err(|e| {
             let (line, col) = locate::line_col(src, locate::offset(src, &e.key));
