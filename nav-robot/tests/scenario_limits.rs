@@ -170,3 +170,14 @@ fn cli_exits_2_with_the_location() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("--noise-scale"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn deep_nesting_is_an_error_not_a_stack_overflow() {
+    // 100 000 nested arrays and inline tables: toml refuses them (it limits
+    // the nesting depth) instead of recursing off the stack.
+    for (open, close) in [("[", "]"), ("{a=", "}")] {
+        let src = format!("x = {}1{}\n", open.repeat(100_000), close.repeat(100_000));
+        let e = Scenario::from_str_at(&src, Path::new("deep.toml")).unwrap_err();
+        assert!(matches!(e, ScenarioError::Parse { line: 1, .. }), "{e}");
+    }
+}

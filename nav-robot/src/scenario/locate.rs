@@ -58,9 +58,8 @@ mod tests {
             at(vec![Key::Field("obstacles"), Key::Index(1), Key::Field("vertices"), Key::Index(2)]),
             (8, 29)
         );
-        // `sonar.dropout` is not written: the `[sonar]` table's position.
-        let (line, _) = at(vec![Key::Field("sonar"), Key::Field("dropout")]);
-        assert!(line == 9 || line == 10, "{line}");
+        // `sonar.dropout` is not written: the `[sonar]` header, line 9.
+        assert_eq!(at(vec![Key::Field("sonar"), Key::Field("dropout")]).0, 9);
         // Nothing of `robot` is written: the file's start.
         assert_eq!(at(vec![Key::Field("robot"), Key::Field("width")]), (1, 1));
     }
