@@ -173,8 +173,9 @@ fn cli_exits_2_with_the_location() {
 
 #[test]
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
-    // 100 000 nested arrays and inline tables: toml refuses them (it limits
-    // the nesting depth) instead of recursing off the stack.
+    // 100 000 nested arrays and inline tables under an unknown key: a located
+    // error on line 1, with no stack overflow on the way (the process would
+    // abort).
     for (open, close) in [("[", "]"), ("{a=", "}")] {
         let src = format!("x = {}1{}\n", open.repeat(100_000), close.repeat(100_000));
         let e = Scenario::from_str_at(&src, Path::new("deep.toml")).unwrap_err();
