@@ -214,21 +214,25 @@ fn start(key: KeyPath, s: &Start) -> Check {
     num(key.field("heading_deg"), heading_deg, limits::HEADING_DEG)
 }
 
+// The structs are destructured whole, here and below, so that a new field
+// is a compile error until it is checked (or marked `_` for non-numbers).
 fn obstacle(key: KeyPath, o: &ObstacleSpec) -> Check {
-    polygon(key.field("vertices"), &o.vertices)
+    let ObstacleSpec { name: _, vertices } = o;
+    polygon(key.field("vertices"), vertices)
 }
 
 fn moving(key: KeyPath, m: &MovingSpec) -> Check {
-    polygon(key.field("vertices"), &m.vertices)?;
+    let MovingSpec { name: _, vertices, waypoints, speed, mode: _ } = m;
+    polygon(key.field("vertices"), vertices)?;
     let w = key.field("waypoints");
-    if m.waypoints.is_empty() {
+    if waypoints.is_empty() {
         return fail(w, Violation::NoWaypoints);
     }
-    count(w.clone(), m.waypoints.len(), limits::MAX_WAYPOINTS)?;
-    for (i, p) in m.waypoints.iter().enumerate() {
+    count(w.clone(), waypoints.len(), limits::MAX_WAYPOINTS)?;
+    for (i, p) in waypoints.iter().enumerate() {
         point(w.index(i), *p)?;
     }
-    num(key.field("speed"), m.speed, limits::SPEED)
+    num(key.field("speed"), *speed, limits::SPEED)
 }
 
 fn sonar(key: KeyPath, c: &SonarConfig) -> Check {
