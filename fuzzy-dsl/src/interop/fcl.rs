@@ -85,7 +85,23 @@ fn points(mf: Mf) -> Option<Vec<(f64, f64)>> {
     let raw = match mf {
         Mf::Tri { a, b, c, h } => vec![(a, 0.0), (b, h), (c, 0.0)],
         Mf::Trap { a, b, c, d, h } => vec![(a, 0.0), (b, h), (c, h), (d, 0.0)],
-        Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => return None,
+        Mf::Ramp { start, end, h } => vec![(start, 0.0), (end, h)],
+        // Curved shapes, and the rectangle's vertical edges, are no point list.
+        Mf::Gauss { .. }
+        | Mf::GaussPlateau { .. }
+        | Mf::GaussValley { .. }
+        | Mf::Bell { .. }
+        | Mf::Rectangle { .. }
+        | Mf::Sigmoid { .. }
+        | Mf::Spike { .. }
+        | Mf::Cosine { .. }
+        | Mf::SShape { .. }
+        | Mf::ZShape { .. }
+        | Mf::Concave { .. }
+        | Mf::PiShape { .. }
+        | Mf::GaussProduct { .. }
+        | Mf::SigmoidProduct { .. }
+        | Mf::SigmoidDifference { .. } => return None,
     };
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(raw.len());
     for (x, y) in raw {
@@ -103,7 +119,7 @@ fn terms(s: &mut String, v: &Variable, choice: MfChoice) -> Result<(), ExportErr
         let pts = points(mf).ok_or_else(|| ExportError::Shape {
             variable: v.name.clone(),
             term: t.name.clone(),
-            shape: "a Gaussian shape (FCL terms are piecewise-linear point lists)",
+            shape: "a curved or discontinuous shape (FCL terms are piecewise-linear point lists)",
             format: FORMAT,
             location: t.location,
         })?;

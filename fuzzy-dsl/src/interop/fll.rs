@@ -99,6 +99,28 @@ fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), Ex
             Mf::GaussPlateau { m1, m2, sigma, h } => {
                 ("GaussianProduct", vec![m1, sigma, m2, sigma], h)
             }
+            // FuzzyLite's term kinds with the same parameter order.
+            Mf::Bell { center, width, slope, h } => ("Bell", vec![center, width, slope], h),
+            Mf::Ramp { start, end, h } => ("Ramp", vec![start, end], h),
+            Mf::Rectangle { start, end, h } => ("Rectangle", vec![start, end], h),
+            Mf::Sigmoid { inflection, slope, h } => ("Sigmoid", vec![inflection, slope], h),
+            Mf::Spike { center, width, h } => ("Spike", vec![center, width], h),
+            Mf::Cosine { center, width, h } => ("Cosine", vec![center, width], h),
+            Mf::SShape { start, end, h } => ("SShape", vec![start, end], h),
+            Mf::ZShape { start, end, h } => ("ZShape", vec![start, end], h),
+            Mf::Concave { inflection, end, h } => ("Concave", vec![inflection, end], h),
+            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
+                ("PiShape", vec![bottom_left, top_left, top_right, bottom_right], h)
+            }
+            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
+                ("GaussianProduct", vec![mean_a, sigma_a, mean_b, sigma_b], h)
+            }
+            Mf::SigmoidProduct { left, rising, falling, right, h } => {
+                ("SigmoidProduct", vec![left, rising, falling, right], h)
+            }
+            Mf::SigmoidDifference { left, rising, falling, right, h } => {
+                ("SigmoidDifference", vec![left, rising, falling, right], h)
+            }
             Mf::GaussValley { .. } => {
                 return Err(ExportError::Shape {
                     variable: v.name.clone(),

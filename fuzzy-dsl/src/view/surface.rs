@@ -84,7 +84,8 @@ pub fn sample(
 }
 
 /// The rule grid of one input: where each term's upper MF peaks (a
-/// triangle's apex, a trapezoid's plateau ends, a Gaussian's mean), with the
+/// triangle's apex, a trapezoid's plateau ends, a Gaussian's mean; a ramp's
+/// or S-shape's top end, a sigmoid's inflection), with the
 /// term's name, in declaration order.
 pub fn grid_lines(v: &Variable) -> Vec<(f64, &str)> {
     let mut lines = Vec::new();
@@ -94,6 +95,17 @@ pub fn grid_lines(v: &Variable) -> Vec<(f64, &str)> {
             Mf::Trap { b, c, .. } => [b, c],
             Mf::Gauss { mean, .. } => [mean, mean],
             Mf::GaussPlateau { m1, m2, .. } | Mf::GaussValley { m1, m2, .. } => [m1, m2],
+            Mf::Bell { center, .. } | Mf::Spike { center, .. } | Mf::Cosine { center, .. } => {
+                [center, center]
+            }
+            Mf::Ramp { end, .. } | Mf::SShape { end, .. } | Mf::Concave { end, .. } => [end, end],
+            Mf::ZShape { start, .. } => [start, start],
+            Mf::Sigmoid { inflection, .. } => [inflection, inflection],
+            Mf::Rectangle { start, end, .. } => [start, end],
+            Mf::PiShape { top_left, top_right, .. } => [top_left, top_right],
+            Mf::GaussProduct { mean_a, mean_b, .. } => [mean_a, mean_b],
+            Mf::SigmoidProduct { rising, falling, .. }
+            | Mf::SigmoidDifference { rising, falling, .. } => [rising, falling],
         };
         let peaks = if peaks[0] == peaks[1] { &peaks[..1] } else { peaks };
         lines.extend(peaks.iter().map(|&p| (p, t.name.as_str())));
