@@ -11,12 +11,12 @@ pub enum Contact {
     /// No collision.
     #[default]
     None,
-    /// The robot's own motion brought it into contact: its new pose
-    /// overlaps the obstacles where they were before the step (always the
-    /// case for a static obstacle).
+    /// The robot's own motion brought it into contact: had it stood still
+    /// during the last step, nothing would have touched it (always the case
+    /// for a static obstacle).
     RobotHit,
-    /// A moving obstacle ran into the robot: the robot's new pose was clear
-    /// of where the obstacles were, and the mover's motion closed the gap.
+    /// A moving obstacle ran into the robot: it would have touched the robot
+    /// even had the robot stood still during the last step.
     HitByMover,
 }
 

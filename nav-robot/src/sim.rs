@@ -207,12 +207,9 @@ impl Sim {
         self.world.set_time(self.t);
         self.collision = self.world.footprint_collides(&self.robot, self.pose);
         if self.collision {
-            // Who hit whom: does the new pose overlap the obstacles as they
-            // were before this step?
-            self.world.set_time(rec.t);
-            let own = self.world.footprint_collides(&self.robot, self.pose);
-            self.world.set_time(self.t);
-            self.contact = if own { Contact::RobotHit } else { Contact::HitByMover };
+            // Who hit whom: would the robot have been hit had it stood still?
+            let still_hit = self.world.footprint_collides(&self.robot, rec.pose);
+            self.contact = if still_hit { Contact::HitByMover } else { Contact::RobotHit };
         }
         let clearance = if self.collision {
             0.0

@@ -161,31 +161,33 @@ impl RouteNavigator {
         }
     }
 
-    /// An echo within `yield_range` ahead closing faster than the robot's
-    /// own speed explains, in each of the last two periods.
-    fn mover_ahead(&self, obs: &Observation<'_>) -> bool {
+    /// The axis (radians, counter-clockwise from the heading) of the sonar
+    /// within 60° of the heading whose echo, within `yield_range`, closes fastest beyond what the
+    /// robot's own speed explains, in each of the last two periods: a mover.
+    fn mover(&self, obs: &Observation<'_>) -> Option<f64> {
         let c = self.config;
         let [(r1, v1), (r2, v2)] = &self.history;
-        if r1.is_empty() || r2.is_empty() {
-            return false;
-        }
         let now = &obs.scan.ranges;
-        obs.ring.within(0.0, 60f64.to_radians()).any(|i| {
+        let mut best: Option<(f64, f64)> = None;
+        for i in obs.ring.within(0.0, 60f64.to_radians()) {
             let (Some(&a), Some(&b), Some(&x), Some(axis)) =
                 (r2.get(i), r1.get(i), now.get(i), obs.ring.axis(i))
             else {
-                return false;
+                continue;
             };
             if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
-                return false;
+                continue;
             }
             // Closing rate beyond the robot's own approach along the axis.
             let own = |v: f64| v * axis.cos();
             let rate1 = (a - b) / obs.dt - own(*v2);
             let rate2 = (b - x) / obs.dt - own(*v1);
             let plausible = |r: f64| r > c.yield_rate && r < 1.0;
-            plausible(rate1) && plausible(rate2)
-        })
+            if plausible(rate1) && plausible(rate2) && best.is_none_or(|(r, _)| rate2 > r) {
+                best = Some((rate2, axis));
+            }
+        }
+        best.map(|(_, axis)| axis)
     }
 
     fn replan(&mut self, from: Vec2, to: Vec2) {
@@ -247,7 +249,7 @@ impl Navigator for RouteNavigator {
             }
         }
         self.steps += 1;
-        let mover = self.mover_ahead(obs);
+        let mover = self.mover(obs);
         self.history.swap(0, 1);
         self.history[0] = (obs.scan.ranges.clone(), self.last_v);
 
@@ -297,7 +299,10 @@ impl Navigator for RouteNavigator {
             }
         }
         let (mut r, mut l) = govern(&self.governor, obs.ring, obs.scan, r, l);
-        if mover {
+        if mover.is_some() {
+            // Give way to a mover ahead: stop, keep turning. (Backing away,
+            // or outrunning a mover from behind, hit more obstacles on the
+            // dev scenes, the front ring being blind behind.)
             let w = 0.5 * (r - l);
             (r, l) = (w, -w);
             lab = label(lab.source, "yield", WAIT);
