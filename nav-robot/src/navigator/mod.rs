@@ -10,16 +10,23 @@
 //! - [`fuzzy`]: the paper's two IT2 controllers switched as in its Fig. 4,
 //!   with a Bug2-style wall-following escape (`fuzzy-it2`), and the same
 //!   with the type-1 specs (`fuzzy-t1`).
+//! - [`apf`], [`dwa`], [`bug2`]: the conventional baselines (potential
+//!   fields, dynamic window, Bug2), on the same sonar ring, robot limits and
+//!   time step.
 
+pub mod apf;
+pub mod bug2;
+pub mod dwa;
 pub mod fuzzy;
 mod registry;
 mod sensing;
+pub mod steer;
 
 pub use fuzzy::NavigatorConfig;
 pub use registry::{
     NAVIGATORS, NavigatorEntry, NavigatorError, NavigatorOptions, find, names, parse_navigator,
 };
-pub use sensing::{front_min, target_clear, target_errors};
+pub use sensing::{EchoMemory, MERGE_RADIUS, cone_offsets, echo_points, front_min, target_clear, target_errors};
 
 use crate::geometry::Vec2;
 use crate::robot::{Pose, RobotParams};
