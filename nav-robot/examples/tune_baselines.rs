@@ -2,7 +2,7 @@
 //! configuration of one navigator's grid on the dev scenes and seeds, one
 //! line each, best first.
 //!
-//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|bug2`
+//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|dwa2|bug2`
 //!
 //! Dev set: paper-1, paper-2, paper-2b with the odd sonar seeds 1..39 (20
 //! each), plus three scenes of our own (open field, a box on the line, a
@@ -19,7 +19,10 @@ use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sweep::{Outcome, run_all};
 
 const OWN: &[(&str, &str)] = &[
-    ("open", "time_limit = 60.0\ntolerance = 0.25\nstart = { x = 0.0, y = 0.0 }\ntarget = [5.0, 3.0]\n"),
+    (
+        "open",
+        "time_limit = 60.0\ntolerance = 0.25\nstart = { x = 0.0, y = 0.0 }\ntarget = [5.0, 3.0]\n",
+    ),
     (
         "box",
         "time_limit = 90.0\ntolerance = 0.25\nstart = { x = 0.0, y = 0.0 }\ntarget = [5.0, 0.0]\n\
@@ -55,9 +58,12 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 for rho0 in [0.3, 0.5, 0.8] {
                     for memory in [2.0, 4.0] {
                         for escape in [Escape::VirtualObstacle, Escape::RandomWalk] {
-                            let c = ApfConfig { k_rep, rho0, memory, escape, ..ApfConfig::default() };
+                            let c =
+                                ApfConfig { k_rep, rho0, memory, escape, ..ApfConfig::default() };
                             out.push((
-                                format!("k_rep={k_rep} rho0={rho0} memory={memory} escape={escape:?}"),
+                                format!(
+                                    "k_rep={k_rep} rho0={rho0} memory={memory} escape={escape:?}"
+                                ),
                                 Box::new(ApfFactory { config: c }),
                             ));
                         }
@@ -66,13 +72,40 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
             }
         }
         "dwa" => {
+            // Round 1: the weights, the top speed and the memory.
             for alpha in [0.5, 1.0, 2.0] {
                 for beta in [0.5, 2.0] {
                     for v_max in [0.4, 0.6] {
                         for memory in [2.0, 5.0] {
-                            let c = DwaConfig { alpha, beta, v_max, memory, ..DwaConfig::default() };
+                            let c =
+                                DwaConfig { alpha, beta, v_max, memory, ..DwaConfig::default() };
                             out.push((
                                 format!("alpha={alpha} beta={beta} v_max={v_max} memory={memory}"),
+                                Box::new(DwaFactory { config: c }),
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+        "dwa2" => {
+            // Round 2, about round 1's best (v_max 0.6, memory 5): the weights
+            // again and the safety margin.
+            for alpha in [0.25, 0.5] {
+                for beta in [2.0, 4.0] {
+                    for gamma in [0.2, 0.5, 1.0] {
+                        for margin in [0.05, 0.12] {
+                            let c = DwaConfig {
+                                alpha,
+                                beta,
+                                gamma,
+                                margin,
+                                v_max: 0.6,
+                                memory: 5.0,
+                                ..DwaConfig::default()
+                            };
+                            out.push((
+                                format!("alpha={alpha} beta={beta} gamma={gamma} margin={margin}"),
                                 Box::new(DwaFactory { config: c }),
                             ));
                         }
@@ -101,7 +134,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 }
             }
         }
-        other => panic!("no grid for `{other}` (apf, dwa, bug2)"),
+        other => panic!("no grid for `{other}` (apf, dwa, dwa2, bug2)"),
     }
     out
 }
@@ -127,7 +160,9 @@ fn main() {
     }
     rows.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.total_cmp(&b.2)));
     let total: usize = scenes.iter().map(|(_, s)| s.len()).sum();
-    println!("| success /{total} | collisions | mean time s | configuration | per scene success/collision/timeout |");
+    println!(
+        "| success /{total} | collisions | mean time s | configuration | per scene success/collision/timeout |"
+    );
     println!("|---:|---:|---:|---|---|");
     for (ok, col, t, label, cells) in rows {
         println!("| {ok} | {col} | {t:.1} | {label} | {cells} |");

@@ -27,7 +27,10 @@
 //!   timeout), instead of circling for ever.
 
 use super::steer::{heading_control, wheels};
-use super::{Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory, Observation, Rgb, front_min};
+use super::{
+    Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory, Observation, Rgb,
+    front_min,
+};
 use crate::geometry::{Vec2, signed_line_distance};
 use crate::scenario::Scenario;
 use crate::sonar::{RingLayout, Scan};
@@ -194,7 +197,15 @@ pub enum Mode {
 /// // On the line but beyond the target: not on the M-line segment.
 /// assert!(!may_leave([4.5, 0.0], 0.2, s, t, 3.0, 0.2, 0.1));
 /// ```
-pub fn may_leave(p: Vec2, prev_side: f64, s: Vec2, t: Vec2, d_hit: f64, margin: f64, tol: f64) -> bool {
+pub fn may_leave(
+    p: Vec2,
+    prev_side: f64,
+    s: Vec2,
+    t: Vec2,
+    d_hit: f64,
+    margin: f64,
+    tol: f64,
+) -> bool {
     let side = signed_line_distance(p, s, t);
     let e = [t[0] - s[0], t[1] - s[1]];
     let len2 = e[0] * e[0] + e[1] * e[1];
@@ -281,12 +292,9 @@ impl Navigator for Bug2 {
         let front = front_min(obs.ring, obs.scan, c.front_deg.to_radians());
         let side_now = signed_line_distance(p, s, t);
         self.mode = match self.mode {
-            Mode::Goal if front < c.hit_distance && front < d_rt => Mode::Follow {
-                hit: p,
-                d_hit: d_rt,
-                departed: 0.0,
-                prev_side: side_now,
-            },
+            Mode::Goal if front < c.hit_distance && front < d_rt => {
+                Mode::Follow { hit: p, d_hit: d_rt, departed: 0.0, prev_side: side_now }
+            }
             Mode::Follow { hit, d_hit, departed, prev_side } => {
                 let away = (p[0] - hit[0]).hypot(p[1] - hit[1]);
                 let departed = departed.max(away);
@@ -310,7 +318,9 @@ impl Navigator for Bug2 {
             Mode::Follow { .. } => {
                 (self.follow(obs), Label { source: "bug2", mode: "follow", colour: FOLLOW })
             }
-            Mode::GaveUp => ((0.0, 0.0), Label { source: "bug2", mode: "gave-up", colour: GAVE_UP }),
+            Mode::GaveUp => {
+                ((0.0, 0.0), Label { source: "bug2", mode: "gave-up", colour: GAVE_UP })
+            }
         };
         let near = front_min(obs.ring, obs.scan, 60f64.to_radians());
         let k = ((near - c.stop_distance) / (c.slow_distance - c.stop_distance).max(1e-9))

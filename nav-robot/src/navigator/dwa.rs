@@ -129,11 +129,11 @@ impl Default for DwaConfig {
             robot_radius: 0.3,
             margin: 0.05,
             dist_cap: 0.3,
-            alpha: 1.0,
-            beta: 1.0,
+            alpha: 0.5,
+            beta: 2.0,
             gamma: 0.5,
             cone_points: 3,
-            memory: 2.0,
+            memory: 5.0,
         }
     }
 }
@@ -366,7 +366,9 @@ impl Navigator for Dwa {
         let (px, py) = (obs.pose.x, obs.pose.y);
         self.near.clear();
         self.near.extend(
-            self.memory.points().filter(|q| (q[0] - px).powi(2) + (q[1] - py).powi(2) < reach * reach),
+            self.memory
+                .points()
+                .filter(|q| (q[0] - px).powi(2) + (q[1] - py).powi(2) < reach * reach),
         );
         let (vw, label) = match self.choose(obs.pose, obs.target, &self.near, obs.robot, obs.dt) {
             Some(vw) => (vw, Label { source: "dwa", mode: "track", colour: TRACK }),
@@ -378,7 +380,9 @@ impl Navigator for Dwa {
                     .iter()
                     .map(|q| (q, (q[0] - px).powi(2) + (q[1] - py).powi(2)))
                     .min_by(|a, b| a.1.total_cmp(&b.1))
-                    .map_or(0.0, |(q, _)| wrap_angle((q[1] - py).atan2(q[0] - px) - obs.pose.theta));
+                    .map_or(0.0, |(q, _)| {
+                        wrap_angle((q[1] - py).atan2(q[0] - px) - obs.pose.theta)
+                    });
                 let omega = if away > 0.0 { w.w_lo } else { w.w_hi };
                 let v = (self.last.0 - c.a_v * obs.dt).max(0.0);
                 ((v, omega), Label { source: "dwa", mode: "brake", colour: BRAKE })

@@ -26,7 +26,9 @@ pub use fuzzy::NavigatorConfig;
 pub use registry::{
     NAVIGATORS, NavigatorEntry, NavigatorError, NavigatorOptions, find, names, parse_navigator,
 };
-pub use sensing::{EchoMemory, MERGE_RADIUS, cone_offsets, echo_points, front_min, target_clear, target_errors};
+pub use sensing::{
+    EchoMemory, MERGE_RADIUS, cone_offsets, echo_points, front_min, target_clear, target_errors,
+};
 
 use crate::geometry::Vec2;
 use crate::robot::{Pose, RobotParams};

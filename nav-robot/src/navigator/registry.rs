@@ -6,13 +6,8 @@ use super::NavigatorFactory;
 use crate::controllers::{ControllerChoice, ControllerError};
 
 /// The navigators, in the order reports list them.
-pub const NAVIGATORS: &[NavigatorEntry] = &[
-    super::fuzzy::IT2,
-    super::fuzzy::TYPE1,
-    super::apf::APF,
-    super::dwa::DWA,
-    super::bug2::BUG2,
-];
+pub const NAVIGATORS: &[NavigatorEntry] =
+    &[super::fuzzy::IT2, super::fuzzy::TYPE1, super::apf::APF, super::dwa::DWA, super::bug2::BUG2];
 
 /// Options shared by every navigator's set-up.
 #[derive(Debug, Clone, Default)]
