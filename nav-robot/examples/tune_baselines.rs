@@ -2,7 +2,7 @@
 //! configuration of one navigator's grid on the dev scenes and seeds, one
 //! line each, best first.
 //!
-//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|dwa2|bug2`
+//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|dwa2|dwa3|bug2`
 //!
 //! Dev set: paper-1, paper-2, paper-2b with the odd sonar seeds 1..39 (20
 //! each), plus three scenes of our own (open field, a box on the line, a
@@ -113,6 +113,21 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 }
             }
         }
+        "dwa3" => {
+            // Round 3, about round 2's best: where the heading is judged, the
+            // clearance cap and the window's floor.
+            for heading_time in [0.3, 1.0, 2.0] {
+                for dist_cap in [0.3, 0.6] {
+                    for v_min in [0.05, 0.1] {
+                        let c = DwaConfig { heading_time, dist_cap, v_min, ..DwaConfig::default() };
+                        out.push((
+                            format!("heading_time={heading_time} dist_cap={dist_cap} v_min={v_min}"),
+                            Box::new(DwaFactory { config: c }),
+                        ));
+                    }
+                }
+            }
+        }
         "bug2" => {
             for side in [Side::Left, Side::Right] {
                 for follow_distance in [0.4, 0.5, 0.6] {
@@ -134,7 +149,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 }
             }
         }
-        other => panic!("no grid for `{other}` (apf, dwa, dwa2, bug2)"),
+        other => panic!("no grid for `{other}` (apf, dwa, dwa2, dwa3, bug2)"),
     }
     out
 }
