@@ -121,7 +121,9 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                     for v_min in [0.05, 0.1] {
                         let c = DwaConfig { heading_time, dist_cap, v_min, ..DwaConfig::default() };
                         out.push((
-                            format!("heading_time={heading_time} dist_cap={dist_cap} v_min={v_min}"),
+                            format!(
+                                "heading_time={heading_time} dist_cap={dist_cap} v_min={v_min}"
+                            ),
                             Box::new(DwaFactory { config: c }),
                         ));
                     }
