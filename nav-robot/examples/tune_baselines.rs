@@ -2,7 +2,7 @@
 //! configuration of one navigator's grid on the dev scenes and seeds, one
 //! line each, best first.
 //!
-//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|dwa2|dwa3|bug2`
+//! `cargo run --release -p nav-robot --example tune_baselines -- apf|dwa|dwa2|dwa3|bug2|vfh`
 //!
 //! Dev set: paper-1, paper-2, paper-2b with the odd sonar seeds 1..39 (20
 //! each), plus three scenes of our own (open field, a box on the line, a
@@ -15,6 +15,7 @@ use nav_robot::navigator::NavigatorFactory;
 use nav_robot::navigator::apf::{ApfConfig, ApfFactory, Escape};
 use nav_robot::navigator::bug2::{Bug2Config, Bug2Factory, Side};
 use nav_robot::navigator::dwa::{DwaConfig, DwaFactory};
+use nav_robot::navigator::vfh::{VfhConfig, VfhFactory};
 use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sweep::{Outcome, run_all};
 
@@ -130,6 +131,28 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 }
             }
         }
+        "vfh" => {
+            for tau_high in [2.0, 4.0, 8.0] {
+                for window in [1.0, 1.5] {
+                    for safety in [0.05, 0.15] {
+                        for memory in [1.5, 3.0] {
+                            let c = VfhConfig {
+                                tau_high,
+                                tau_low: tau_high * 2.0 / 3.0,
+                                window,
+                                safety,
+                                memory,
+                                ..VfhConfig::default()
+                            };
+                            out.push((
+                                format!("tau_high={tau_high} window={window} safety={safety} memory={memory}"),
+                                Box::new(VfhFactory { config: c }),
+                            ));
+                        }
+                    }
+                }
+            }
+        }
         "bug2" => {
             for side in [Side::Left, Side::Right] {
                 for follow_distance in [0.4, 0.5, 0.6] {
@@ -151,7 +174,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                 }
             }
         }
-        other => panic!("no grid for `{other}` (apf, dwa, dwa2, dwa3, bug2)"),
+        other => panic!("no grid for `{other}` (apf, dwa, dwa2, dwa3, bug2, vfh)"),
     }
     out
 }

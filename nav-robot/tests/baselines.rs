@@ -1,4 +1,4 @@
-//! The conventional baselines (`apf`, `dwa`, `bug2`): they reach the target
+//! The conventional baselines (`apf`, `dwa`, `bug2`, `vfh`): they reach the target
 //! in an open field and in paper-1 without collision, a seed gives one
 //! trajectory, and their pieces match hand-computed values.
 #![allow(clippy::unwrap_used)]
@@ -8,12 +8,13 @@ use nav_robot::navigator::apf::{Apf, ApfConfig, Escape};
 use nav_robot::navigator::bug2::may_leave;
 use nav_robot::navigator::dwa::{DwaConfig, arc_check, window};
 use nav_robot::navigator::find;
+use nav_robot::navigator::vfh::polar_histogram;
 use nav_robot::robot::Pose;
 use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sim::{Episode, Sim};
 use nav_robot::sonar::SonarConfig;
 
-const BASELINES: [&str; 3] = ["apf", "dwa", "bug2"];
+const BASELINES: [&str; 4] = ["apf", "dwa", "bug2", "vfh"];
 
 fn open_field() -> Scenario {
     let src =
@@ -39,7 +40,7 @@ fn each_baseline_reaches_the_target_in_an_open_field() {
     }
 }
 
-/// paper-1 at the scenario's own sonar seed (1) for `apf` and `bug2`. `dwa`
+/// paper-1 at the scenario's own sonar seed (1) for `apf`, `bug2` and `vfh`. `dwa`
 /// reaches the target in only 43 of the 100 dev seeds (README, "Baselines":
 /// 12 collisions, 45 timeouts) and not with seed 1, so its run is pinned to
 /// seed 7, one of its successes: the test guards that it still can, not that
@@ -47,7 +48,7 @@ fn each_baseline_reaches_the_target_in_an_open_field() {
 #[test]
 fn each_baseline_reaches_the_target_in_paper_1() {
     let sc = Scenario::from_file(&paper_scenarios()[0]).unwrap();
-    for (name, seed) in [("apf", sc.seed), ("bug2", sc.seed), ("dwa", 7)] {
+    for (name, seed) in [("apf", sc.seed), ("bug2", sc.seed), ("vfh", sc.seed), ("dwa", 7)] {
         let mut sc = sc.clone();
         sc.seed = seed;
         let m = run(name, &sc).metrics;
@@ -146,6 +147,27 @@ fn dwa_arc_clearance() {
     assert!((free.unwrap() - 1.25).abs() < 1e-9, "{free:?}");
     let expect = (2.0 - 2.0 * 1.25f64.sin()).sqrt() - 0.3;
     assert!((clear - expect).abs() < 1e-9 && (clear - 0.0194).abs() < 1e-3, "{clear}");
+}
+
+#[test]
+fn vfh_polar_histogram() {
+    // 72 sectors of 5°; robot at the origin; r = 0.4.
+    // A point at (0, 1.2): direction 90°, d = 1.2, weight 1.5 − 1.2 = 0.3,
+    // enlargement asin(0.4/1.2) = 19.47°: sector centres 72.5° … 107.5°
+    // (sectors 14..=21) are within it, 67.5° and 112.5° are not.
+    let h = polar_histogram([0.0, 0.0], &[[0.0, 1.2]], 72, 1.5, 0.4);
+    for (k, v) in h.iter().enumerate() {
+        let expect = if (14..=21).contains(&k) { 0.3 } else { 0.0 };
+        assert!((v - expect).abs() < 1e-12, "sector {k}: {v}");
+    }
+    // A point at (−0.5, 0): direction 180°, enlargement asin(0.4/0.5) = 53.13°, weight 1.0:
+    // centres 127.5° … 232.5° (sectors 25..=46); beyond the window: nothing.
+    let h = polar_histogram([0.0, 0.0], &[[-0.5, 0.0], [3.0, 0.0]], 72, 1.5, 0.4);
+    assert_eq!(h.iter().filter(|v| **v > 0.0).count(), 22);
+    assert!((h[25] - 1.0).abs() < 1e-12 && (h[46] - 1.0).abs() < 1e-12);
+    assert_eq!(h[24], 0.0);
+    assert_eq!(h[47], 0.0);
+    assert_eq!(h[0], 0.0);
 }
 
 #[test]

@@ -10,8 +10,8 @@
 //! - [`fuzzy`]: the paper's two IT2 controllers switched as in its Fig. 4,
 //!   with a Bug2-style wall-following escape (`fuzzy-it2`), and the same
 //!   with the type-1 specs (`fuzzy-t1`).
-//! - [`apf`], [`dwa`], [`bug2`]: the conventional baselines (potential
-//!   fields, dynamic window, Bug2), on the same sonar ring, robot limits and
+//! - [`apf`], [`dwa`], [`bug2`], [`vfh`]: the conventional baselines
+//!   (potential fields, dynamic window, Bug2, vector field histogram), on the same sonar ring, robot limits and
 //!   time step.
 
 pub mod apf;
@@ -21,6 +21,7 @@ pub mod fuzzy;
 mod registry;
 mod sensing;
 pub mod steer;
+pub mod vfh;
 
 pub use fuzzy::NavigatorConfig;
 pub use registry::{

@@ -6,8 +6,15 @@ use super::NavigatorFactory;
 use crate::controllers::{ControllerChoice, ControllerError};
 
 /// The navigators, in the order reports list them.
-pub const NAVIGATORS: &[NavigatorEntry] =
-    &[super::fuzzy::IT2, super::fuzzy::TYPE1, super::apf::APF, super::dwa::DWA, super::bug2::BUG2];
+#[rustfmt::skip]
+pub const NAVIGATORS: &[NavigatorEntry] = &[
+    super::fuzzy::IT2,
+    super::fuzzy::TYPE1,
+    super::apf::APF,
+    super::dwa::DWA,
+    super::bug2::BUG2,
+    super::vfh::VFH,
+];
 
 /// Options shared by every navigator's set-up.
 #[derive(Debug, Clone, Default)]
