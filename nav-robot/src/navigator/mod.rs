@@ -12,17 +12,27 @@
 //!   with the type-1 specs (`fuzzy-t1`).
 //! - [`route`]: the same two controllers tracking a route planned on the
 //!   navigator's memory of sonar echoes (`fuzzy-route`).
+//! - [`apf`], [`dwa`], [`bug2`], [`vfh`]: the conventional baselines
+//!   (potential fields, dynamic window, Bug2, vector field histogram), on the same sonar ring, robot limits and
+//!   time step.
 
+pub mod apf;
+pub mod bug2;
+pub mod dwa;
 pub mod fuzzy;
 mod registry;
 pub mod route;
 mod sensing;
+pub mod steer;
+pub mod vfh;
 
 pub use fuzzy::NavigatorConfig;
 pub use registry::{
     NAVIGATORS, NavigatorEntry, NavigatorError, NavigatorOptions, find, names, parse_navigator,
 };
-pub use sensing::{front_min, target_clear, target_errors};
+pub use sensing::{
+    EchoMemory, MERGE_RADIUS, cone_offsets, echo_points, front_min, target_clear, target_errors,
+};
 
 use crate::geometry::Vec2;
 use crate::robot::{Pose, RobotParams};
