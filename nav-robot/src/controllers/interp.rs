@@ -26,21 +26,28 @@ pub struct Interpreted {
 }
 
 impl Loaded {
-    /// Loads and checks a spec: two inputs (distance, angle, in that
-    /// declaration order) and outputs named `v_r` and `v_l`.
+    /// Loads and checks a wheel-speed spec: two inputs (distance, angle, in
+    /// that declaration order) and outputs named `v_r` and `v_l`.
     pub fn load(path: &Path) -> Result<Loaded, ControllerError> {
-        let spec = Spec::from_file(path).map_err(|e| ControllerError::Load {
-            path: path.to_path_buf(),
-            message: e.to_string(),
-        })?;
+        Loaded::load_named(path, ["v_r", "v_l"])
+    }
+
+    /// Loads and checks a spec with two inputs (in declaration order) and
+    /// the two outputs named `outputs`, returned in that order.
+    pub fn load_named(path: &Path, outputs: [&str; 2]) -> Result<Loaded, ControllerError> {
+        let spec = Spec::from_file(path)
+            .map_err(|source| ControllerError::Load { path: path.to_path_buf(), source })?;
         let m = spec.model();
         let shape = |message: String| ControllerError::Shape { path: path.to_path_buf(), message };
         if m.inputs.len() != 2 {
-            return Err(shape(format!("needs 2 inputs (distance, angle), has {}", m.inputs.len())));
+            return Err(shape(format!("needs 2 inputs, has {}", m.inputs.len())));
         }
         let find = |name: &str| m.outputs.iter().position(|v| v.name == name);
-        let (Some(r), Some(l)) = (find("v_r"), find("v_l")) else {
-            return Err(shape("needs outputs named `v_r` and `v_l`".to_string()));
+        let (Some(r), Some(l)) = (find(outputs[0]), find(outputs[1])) else {
+            return Err(shape(format!(
+                "needs outputs named `{}` and `{}`",
+                outputs[0], outputs[1]
+            )));
         };
         Ok(Loaded { spec: Arc::new(spec), out: [r, l] })
     }

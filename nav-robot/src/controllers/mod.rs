@@ -12,7 +12,7 @@
 mod generated;
 mod interp;
 
-pub use generated::{FlcRo, FlcRt};
+pub use generated::{FlcRo, FlcRt, RouteBlend};
 
 use std::path::{Path, PathBuf};
 
@@ -32,13 +32,14 @@ impl<F: Fn(f64, f64) -> (f64, f64) + Send> WheelController for F {
 /// Why controllers could not be set up.
 #[derive(Debug, thiserror::Error)]
 pub enum ControllerError {
-    /// A spec failed to load (diagnostics carry file:line:col).
-    #[error("cannot load `{}`: {message}", path.display())]
+    /// A spec failed to load (its diagnostics carry file:line:col).
+    #[error("cannot load `{}`", path.display())]
     Load {
         /// The spec file.
         path: PathBuf,
-        /// The loader's message.
-        message: String,
+        /// The loader's error.
+        #[source]
+        source: fuzzy_dsl::LoadError,
     },
     /// A spec does not have the shape the navigator needs.
     #[error("`{}`: {message}", path.display())]
@@ -92,7 +93,7 @@ impl Controllers {
 /// ```
 /// use nav_robot::controllers::{ControllerChoice, workspace_specs_dir};
 /// let mirrored = workspace_specs_dir().join("variants/flc_rt_mirrored.fzl");
-/// let c = ControllerChoice { rt: Some(mirrored), ro: None }.build().unwrap();
+/// let c = ControllerChoice { rt: Some(mirrored), ..Default::default() }.build().unwrap();
 /// assert!(c.source.contains("flc_rt_mirrored.fzl") && c.source.contains("generated"));
 /// ```
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -101,12 +102,20 @@ pub struct ControllerChoice {
     pub rt: Option<PathBuf>,
     /// FLC-RO's spec file (`None`: compiled in).
     pub ro: Option<PathBuf>,
+    /// `fuzzy-route`'s blending spec (`route_blend.fzl`; `None`: compiled in).
+    pub blend: Option<PathBuf>,
 }
 
 impl ControllerChoice {
-    /// `DIR/flc_rt.fzl` and `DIR/flc_ro.fzl`.
+    /// `DIR/flc_rt.fzl` and `DIR/flc_ro.fzl`, and `DIR/route_blend.fzl`
+    /// if the directory has one.
     pub fn from_dir(dir: &Path) -> ControllerChoice {
-        ControllerChoice { rt: Some(dir.join("flc_rt.fzl")), ro: Some(dir.join("flc_ro.fzl")) }
+        let blend = dir.join("route_blend.fzl");
+        ControllerChoice {
+            rt: Some(dir.join("flc_rt.fzl")),
+            ro: Some(dir.join("flc_ro.fzl")),
+            blend: blend.exists().then_some(blend),
+        }
     }
 
     /// Loads and checks the chosen specs (typed errors with the
@@ -115,6 +124,11 @@ impl ControllerChoice {
     pub fn load(&self) -> Result<LoadedChoice, ControllerError> {
         let load = |p: &Option<PathBuf>| p.as_deref().map(interp::Loaded::load).transpose();
         let (rt, ro) = (load(&self.rt)?, load(&self.ro)?);
+        let blend = self
+            .blend
+            .as_deref()
+            .map(|p| interp::Loaded::load_named(p, ["avoid", "speed"]))
+            .transpose()?;
         let name = |p: &Option<PathBuf>| {
             p.as_ref().map_or_else(|| "generated".to_string(), |p| p.display().to_string())
         };
@@ -125,7 +139,7 @@ impl ControllerChoice {
             }
             _ => format!("FLC-RT: {}, FLC-RO: {}", name(&self.rt), name(&self.ro)),
         };
-        Ok(LoadedChoice { rt, ro, source })
+        Ok(LoadedChoice { rt, ro, blend, source })
     }
 
     /// [`ControllerChoice::load`], then one pair of controllers.
@@ -140,6 +154,7 @@ impl ControllerChoice {
 pub struct LoadedChoice {
     rt: Option<interp::Loaded>,
     ro: Option<interp::Loaded>,
+    blend: Option<interp::Loaded>,
     source: String,
 }
 
@@ -160,6 +175,20 @@ impl LoadedChoice {
             rt: pick(&self.rt, generated.rt),
             ro: pick(&self.ro, generated.ro),
             source: self.source.clone(),
+        }
+    }
+}
+
+impl LoadedChoice {
+    /// `fuzzy-route`'s blending controller: `(d_front, closing) → (avoid,
+    /// speed)`, from the loaded `route_blend.fzl` or compiled in.
+    pub fn blend(&self) -> Box<dyn WheelController> {
+        match &self.blend {
+            Some(l) => Box::new(l.controller()),
+            None => Box::new(|d: f64, c: f64| {
+                let o = generated::RouteBlend::infer(d, c);
+                (o.avoid, o.speed)
+            }),
         }
     }
 }

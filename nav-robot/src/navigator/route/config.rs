@@ -28,11 +28,6 @@ pub struct RouteConfig {
     /// Cells within this distance of the robot are passable whatever the
     /// map says (so a robot near a wall can plan away from it), metres.
     pub free_radius: f64,
-    /// FLC-RO is blended in from this distance in front (weight 0) to
-    /// `avoid_full` (weight 1), metres.
-    pub avoid_from: f64,
-    /// See `avoid_from`.
-    pub avoid_full: f64,
     /// A waypoint more than this far off the heading is turned to on the
     /// spot, radians.
     pub turn_in_place: f64,
@@ -42,7 +37,8 @@ pub struct RouteConfig {
     /// Wheel speed of an on-the-spot turn, m/s.
     pub turn_speed: f64,
     /// An echo closing faster than this (after the robot's own motion is
-    /// taken out), over two periods in a row, is a mover: yield, m/s.
+    /// taken out), over two periods in a row, is a mover (its rate goes to
+    /// the blending spec), m/s.
     pub yield_rate: f64,
     /// Movers farther than this are ignored, metres.
     pub yield_range: f64,
@@ -64,8 +60,6 @@ impl Default for RouteConfig {
             replan_every: 3,
             lookahead: 1.0,
             free_radius: 0.4,
-            avoid_from: 0.4,
-            avoid_full: 0.2,
             turn_in_place: 1.4,
             backoff: 0.3,
             turn_speed: 0.15,

@@ -34,7 +34,7 @@ use super::{
     Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError, NavigatorFactory,
     Observation, Rgb, front_min, target_errors,
 };
-use crate::controllers::{Controllers, LoadedChoice};
+use crate::controllers::{Controllers, LoadedChoice, WheelController};
 use crate::geometry::{Vec2, wrap_angle};
 use crate::scenario::Scenario;
 use echo_map::EchoMap;
@@ -65,6 +65,7 @@ impl NavigatorFactory for RouteFactory {
         Box::new(RouteNavigator::new(
             self.config,
             self.loaded.controllers(),
+            self.loaded.blend(),
             scenario.sonar.max_range,
             scenario.sonar.cone_deg,
         ))
@@ -88,10 +89,11 @@ const LEGEND: &[LegendEntry] = &[
 ];
 
 /// The route navigator.
-#[derive(Debug)]
 pub struct RouteNavigator {
     config: RouteConfig,
     controllers: Controllers,
+    /// `(d_front, closing) → (avoid, speed)` (specs/route_blend.fzl).
+    blend: Box<dyn WheelController>,
     max_range: f64,
     /// Full beam width, radians.
     cone: f64,
@@ -105,17 +107,29 @@ pub struct RouteNavigator {
     last_v: f64,
 }
 
+impl std::fmt::Debug for RouteNavigator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("RouteNavigator")
+            .field("config", &self.config)
+            .field("controllers", &self.controllers)
+            .field("steps", &self.steps)
+            .finish_non_exhaustive()
+    }
+}
+
 impl RouteNavigator {
     /// A navigator with an empty memory.
     pub fn new(
         config: RouteConfig,
         controllers: Controllers,
+        blend: Box<dyn WheelController>,
         max_range: f64,
         cone_deg: f64,
     ) -> RouteNavigator {
         RouteNavigator {
             config,
             controllers,
+            blend,
             max_range,
             cone: cone_deg.to_radians(),
             governor: NavigatorConfig::default(),
@@ -183,11 +197,12 @@ impl RouteNavigator {
             let rate1 = (a - b) / obs.dt - own(*v2);
             let rate2 = (b - x) / obs.dt - own(*v1);
             let plausible = |r: f64| r > c.yield_rate && r < 1.0;
-            if plausible(rate1) && plausible(rate2) && best.is_none_or(|(r, _)| rate2 > r) {
-                best = Some((rate2, axis));
+            let rate = rate1.min(rate2);
+            if plausible(rate1) && plausible(rate2) && best.is_none_or(|(r, _)| rate > r) {
+                best = Some((rate, axis));
             }
         }
-        best.map(|(_, axis)| axis)
+        best.map(|(rate, _)| rate)
     }
 
     fn replan(&mut self, from: Vec2, to: Vec2) {
@@ -283,29 +298,32 @@ impl Navigator for RouteNavigator {
             let (r, l) = self.controllers.rt.wheel_speeds(d, bearing);
             (r, l, label("RT", "route", TRACK))
         };
-        // FLC-RO blended in as an obstacle comes close in front (not while
-        // turning on the spot toward the route: FLC-RO would turn back).
-        let s = obs.scan;
-        if !turning && s.theta_ro.abs() < 60f64.to_radians() && s.d_ro < d_target {
-            let span = (c.avoid_from - c.avoid_full).max(1e-9);
-            let w = ((c.avoid_from - s.d_ro) / span).clamp(0.0, 1.0);
+        // The blending spec (specs/route_blend.fzl) weighs FLC-RO against
+        // the route and sets the forward speed from the room in front and a
+        // closing mover; not while turning on the spot toward the route
+        // (FLC-RO would turn back).
+        let sc = obs.scan;
+        let d_front = front_min(obs.ring, sc, 60f64.to_radians()).min(self.max_range);
+        let closing = mover.unwrap_or(0.0);
+        let (avoid, speed) = self.blend.wheel_speeds(d_front, closing);
+        let (avoid, speed) = (avoid.clamp(0.0, 1.0), speed.clamp(0.0, 1.0));
+        if !turning {
+            // Obstacles behind the target do not pull the robot off it.
+            let w = if sc.d_ro < d_target { avoid } else { 0.0 };
             if w > 0.0 {
-                let (ro_r, ro_l) = self.controllers.ro.wheel_speeds(s.d_ro, s.theta_ro);
+                let (ro_r, ro_l) = self.controllers.ro.wheel_speeds(sc.d_ro, sc.theta_ro);
                 r = (1.0 - w) * r + w * ro_r;
                 l = (1.0 - w) * l + w * ro_l;
                 if w >= 0.5 {
                     lab = label("RO", "avoid", AVOID);
                 }
             }
-        }
-        let (mut r, mut l) = govern(&self.governor, obs.ring, obs.scan, r, l);
-        if mover.is_some() {
-            // Give way to a mover ahead: stop, keep turning. (Backing away,
-            // or outrunning a mover from behind, hit more obstacles on the
-            // dev scenes, the front ring being blind behind.)
-            let w = 0.5 * (r - l);
-            (r, l) = (w, -w);
-            lab = label(lab.source, "yield", WAIT);
+            // Forward speed scaled, turn rate kept.
+            let (v, om) = (0.5 * (r + l), 0.5 * (r - l));
+            (r, l) = (speed * v + om, speed * v - om);
+            if closing > 0.0 && speed < 0.2 {
+                lab = label(lab.source, "yield", WAIT);
+            }
         }
         self.last_v = 0.5 * (r + l);
         Command { v_r: r, v_l: l, label: lab }
