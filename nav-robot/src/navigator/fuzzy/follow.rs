@@ -7,8 +7,8 @@ use crate::robot::Pose;
 use crate::sonar::{RingLayout, Scan};
 
 /// D_RO below which FLC-RT may not turn toward the nearest obstacle's side
-/// (see `Navigator::turns_into`), metres. 0.45 (`follow_guard`) made
-/// paper-1 slower to escape; 0.3 is enough for the grazing cases.
+/// (see `FuzzyNavigator::turns_into`), metres: nearer than the footprint's
+/// front corners sweep while turning (0.33 m from the axle).
 const TURN_INTO_GUARD: f64 = 0.3;
 
 /// Heading error (counter-clockwise, radians; positive = turned away to the
@@ -21,10 +21,9 @@ const TURN_INTO_GUARD: f64 = 0.3;
 /// incidence cutoff and the −50° sonar loses the wall: the error is then
 /// only known to exceed 15°, and it is capped at `ALPHA_MAX_DEG` = 30°
 /// (the same happens next to a small obstacle, which the −50° sonar misses
-/// at any heading; an uncapped estimate, up to 57°, steered hard into the
-/// moving triangle of paper-2b: one collision in seeds 1–50; 25°: six
-/// paper-1 timeouts, 35°: one). Lower clamp −25°: the −50° cone then holds
-/// the normal and the ratio saturates.
+/// at any heading: the ratio then says nothing, and an uncapped estimate
+/// would steer hard toward the obstacle). Lower clamp −25°: the −50° cone
+/// then holds the normal and the ratio saturates.
 ///
 /// ```
 /// use nav_robot::navigator::fuzzy::wall_heading_error;
@@ -72,9 +71,8 @@ impl FuzzyNavigator {
             // nothing about the wall's angle (its cone reads the
             // perpendicular distance for any heading within ±15° of
             // parallel), so the tangent from θ_RO would be "straight on"
-            // whatever the heading: distance-only steering, undamped, that
-            // drove away from the wall after a corner and lost it. The
-            // heading error comes from the −50° sonar instead.
+            // whatever the heading, and steering on distance alone is
+            // undamped. The heading error comes from the −50° sonar.
             let alpha = wall_heading_error(r90, r50);
             let corr = (1.2 * (scan.d_ro - c.follow_distance)).clamp(-0.7, 0.7);
             -alpha - corr
@@ -122,8 +120,8 @@ impl FuzzyNavigator {
             return false;
         }
         // The sonars toward the target must be clear all the way to it (up
-        // to `leave_clear`), not just nearby: a leave point in the mouth of
-        // the U with the back wall ahead drove the robot back into the trap.
+        // to `leave_clear`), not just nearby: leaving in the mouth of a U
+        // with its back wall between robot and target leads back into it.
         let clear = target_clear(ring, scan, theta_rt, d_rt, c.leave_clear);
         // Off the M-line, leave only when the target itself is in plain view.
         let on_line = side.abs() <= c.mline_tolerance || crossed;
