@@ -35,6 +35,9 @@ pub enum Command {
     /// Import a FuzzyLite (FLL) engine as a type-1 .fzl spec (the subset the
     /// language expresses; anything else is an error at its FLL line).
     Import(ImportArgs),
+    /// Serve the Language Server Protocol on stdin/stdout (for editors:
+    /// diagnostics, hover, completion, definitions, formatting, outline).
+    Lsp,
 }
 
 /// `fzl check`.

@@ -80,5 +80,8 @@ fn centre_of_sets_and_gaussian_valleys_are_refused_with_their_location() {
     let out = fzl(&["export", gauss.to_str().unwrap(), "--to", "fcl"]);
     assert_eq!(out.status.code(), Some(1));
     let err = text(&out.stderr);
-    assert!(err.contains("gauss.fzl: 4:9: term `A` of `x`: a curved or discontinuous shape"), "{err}");
+    assert!(
+        err.contains("gauss.fzl: 4:9: term `A` of `x`: a curved or discontinuous shape"),
+        "{err}"
+    );
 }

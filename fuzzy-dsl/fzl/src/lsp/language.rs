@@ -1,0 +1,131 @@
+//! What the editor features know about the language beyond the syntax tree:
+//! keywords, connectives and hedges offered in completion, what each setting
+//! means, and each shape in words. The lists of connectives and hedges are
+//! the one place to extend when the grammar grows (`or`, `not`, `very`, …).
+
+use fuzzy_dsl::core::{TNorm, TrAlgorithm};
+use fuzzy_dsl::model::TypeReduction;
+use fuzzy_dsl::validate::settings::{MAX_RESOLUTION, SettingKey};
+use fuzzy_dsl::validate::shapes::{Form, ShapeKind};
+
+/// Keywords that start an item of a controller body.
+pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
+
+/// Words that may follow a complete antecedent clause `var is term` (before
+/// the next clause or the consequents).
+pub const ANTECEDENT_CONNECTIVES: &[&str] = &["and", "then"];
+
+/// Words that may precede a term after `is` (hedges such as `very`). The
+/// grammar has none yet.
+pub const HEDGES: &[&str] = &[];
+
+/// What a setting means, for hovers and completion details.
+pub fn setting_meaning(key: SettingKey) -> &'static str {
+    match key {
+        SettingKey::And => {
+            "The t-norm joining antecedent clauses and applied as implication \
+             (default `min`)."
+        }
+        SettingKey::TypeReduction => {
+            "How the aggregated interval type-2 output becomes an interval: the centroid \
+             of each rule's consequent (centre of sets) or the centroid of the aggregated \
+             output set (default `centre_of_sets`)."
+        }
+        SettingKey::Algorithm => {
+            "The type-reduction algorithm computing the centroid interval: Karnik-Mendel and \
+             its variants, or the closed-form approximations (default `km`)."
+        }
+        SettingKey::Resolution => {
+            "The number of sample points of each output universe, both ends included, used \
+             for centroids (default 101)."
+        }
+    }
+}
+
+/// The values a setting accepts (empty: a number).
+pub fn setting_values(key: SettingKey) -> Vec<&'static str> {
+    match key {
+        SettingKey::And => TNorm::ALL.map(TNorm::keyword).to_vec(),
+        SettingKey::TypeReduction => TypeReduction::ALL.map(TypeReduction::keyword).to_vec(),
+        SettingKey::Algorithm => TrAlgorithm::ALL.map(TrAlgorithm::keyword).to_vec(),
+        SettingKey::Resolution => Vec::new(),
+    }
+}
+
+/// The allowed values in words.
+pub fn setting_allowed(key: SettingKey) -> String {
+    let values = setting_values(key);
+    if values.is_empty() {
+        format!("an integer from 2 to {MAX_RESOLUTION}")
+    } else {
+        values.iter().map(|v| format!("`{v}`")).collect::<Vec<_>>().join(", ")
+    }
+}
+
+/// A setting's completion snippet: `and = ${1|min,product|};`.
+pub fn setting_snippet(key: SettingKey) -> String {
+    let values = setting_values(key);
+    if values.is_empty() {
+        format!("{} = ${{1:101}};", key.keyword())
+    } else {
+        format!("{} = ${{1|{}|}};", key.keyword(), values.join(","))
+    }
+}
+
+/// A shape in words.
+pub fn shape_words(kind: ShapeKind) -> &'static str {
+    match kind {
+        ShapeKind::Tri => "a triangle: feet `a`, `c`, peak `b`",
+        ShapeKind::Trap => "a trapezoid: feet `a`, `d`, plateau `b`..`c`",
+        ShapeKind::Gauss => "a Gaussian",
+        ShapeKind::GaussUncertainMean => {
+            "an IT2 Gaussian with uncertain mean in [`m1`, `m2`] (upper and lower MF from one call)"
+        }
+        ShapeKind::GaussUncertainSigma => {
+            "an IT2 Gaussian with uncertain width in [`s1`, `s2`] (upper and lower MF from one call)"
+        }
+        ShapeKind::Bell => "a generalised bell",
+        ShapeKind::Ramp => "a linear ramp from 0 at `start` to the height at `end`",
+        ShapeKind::Rectangle => "a rectangle over [`start`, `end`]",
+        ShapeKind::Sigmoid => "a sigmoid",
+        ShapeKind::Spike => "an exponential spike",
+        ShapeKind::Cosine => "a raised cosine",
+        ShapeKind::SShape => "a smooth S-shaped step",
+        ShapeKind::ZShape => "a smooth Z-shaped step",
+        ShapeKind::Concave => "a concave (hyperbolic) ramp",
+        ShapeKind::PiShape => "a smooth Π shape: an S rise and a Z fall",
+        ShapeKind::GaussProduct => "the product of two Gaussians",
+        ShapeKind::SigmoidProduct => "the product of two sigmoids",
+        ShapeKind::SigmoidDifference => "the difference of two sigmoids",
+    }
+}
+
+/// A shape's completion snippet: `tri(${1:a}, ${2:b}, ${3:c})`.
+pub fn shape_snippet(kind: ShapeKind) -> String {
+    let spec = kind.spec();
+    let params: Vec<String> =
+        spec.params.iter().enumerate().map(|(i, p)| format!("${{{}:{p}}}", i + 1)).collect();
+    format!("{}({})", spec.keyword, params.join(", "))
+}
+
+/// `tri(a, b, c)` and whether it is an IT2 constructor.
+pub fn shape_signature(kind: ShapeKind) -> String {
+    let spec = kind.spec();
+    let form = match spec.form {
+        Form::Single => "membership function",
+        Form::Constructor => "IT2 constructor",
+    };
+    format!("{}({}): {form}", spec.keyword, spec.params.join(", "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn snippets_number_every_parameter() {
+        assert_eq!(shape_snippet(ShapeKind::Tri), "tri(${1:a}, ${2:b}, ${3:c})");
+        assert_eq!(setting_snippet(SettingKey::And), "and = ${1|min,product|};");
+        assert_eq!(setting_snippet(SettingKey::Resolution), "resolution = ${1:101};");
+    }
+}
