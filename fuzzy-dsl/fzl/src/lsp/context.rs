@@ -98,7 +98,7 @@ pub fn slot(text: &str, offset: usize) -> Slot {
         } else if rest.starts_with("//") {
             i += rest.find('\n').unwrap_or(rest.len());
         } else if rest.starts_with("/*") {
-            match rest[2..].find("*/") {
+            match rest.strip_prefix("/*").and_then(|r| r.find("*/")) {
                 Some(k) => i += k + 4,
                 None => return Slot::Nothing,
             }
@@ -216,7 +216,7 @@ fn body_end(body: &str) -> Option<usize> {
         if rest.starts_with("//") {
             i += rest.find('\n').unwrap_or(rest.len());
         } else if rest.starts_with("/*") {
-            i += rest[2..].find("*/").map_or(rest.len(), |k| k + 4);
+            i += rest.strip_prefix("/*").and_then(|r| r.find("*/")).map_or(rest.len(), |k| k + 4);
         } else if rest.starts_with('}') {
             return Some(i);
         } else {
@@ -256,6 +256,7 @@ fn table_place(before: &str) -> TablePlace {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

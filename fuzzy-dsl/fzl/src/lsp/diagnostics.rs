@@ -62,6 +62,7 @@ fn referenced(message: &str) -> Vec<SrcLocation> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

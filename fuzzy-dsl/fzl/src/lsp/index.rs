@@ -272,6 +272,7 @@ fn table(t: &Table, names: &mut Vec<Occurrence>, cells: &mut Vec<CellInfo>) {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

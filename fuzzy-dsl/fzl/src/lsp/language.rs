@@ -119,6 +119,7 @@ pub fn shape_signature(kind: ShapeKind) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
