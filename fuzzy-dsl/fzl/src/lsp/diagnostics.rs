@@ -29,7 +29,7 @@ fn one(uri: &Uri, lines: &Lines<'_>, d: &Diagnostic) -> lsp_types::Diagnostic {
         .into_iter()
         .map(|loc| DiagnosticRelatedInformation {
             location: Location { uri: uri.clone(), range: lines.diagnostic_range(loc, 1) },
-            message: format!("{}:{} (referred to by this diagnostic)", loc.line, loc.col),
+            message: format!("{}:{}, named in the message", loc.line, loc.col),
         })
         .collect();
     lsp_types::Diagnostic {

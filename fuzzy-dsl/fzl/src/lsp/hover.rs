@@ -34,7 +34,12 @@ pub fn hover(doc: &Document, offset: usize) -> Option<(String, Span)> {
         Hit::Cell(c) => {
             let text = match &c.rule {
                 Some(rule) => format!("**rule** `{rule}`"),
-                None => "a `-` cell: no rule".to_string(),
+                None if doc.text.get(c.span.start..c.span.end) == Some("-") => {
+                    "a `-` cell: no rule".to_string()
+                }
+                None => {
+                    "no rule: the cell does not match the table's header or outputs".to_string()
+                }
             };
             Some((text, c.span))
         }
