@@ -2,6 +2,8 @@
 //! before the cursor with a small tokeniser and a block stack, so that it
 //! works on half-written files that do not parse.
 
+use super::language::{CONDITION_STARTS, HEDGES};
+
 /// What may be written at the cursor.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Slot {
@@ -172,17 +174,24 @@ pub fn slot(text: &str, offset: usize) -> Slot {
         },
         Block::RuleList => {
             let then = stmt.contains(&Tok::Word("then"));
-            match last {
-                None => Slot::RuleStart,
-                Some(Tok::Word("if" | "and")) => Slot::Variable { output: false },
-                Some(Tok::Word("then")) | Some(Tok::Punct(",")) => Slot::Variable { output: true },
-                Some(Tok::Word("is")) => match stmt.iter().rev().nth(1) {
+            // After `var is` and any hedges: a term (or another hedge).
+            let is = stmt.iter().rposition(|t| *t == Tok::Word("is"));
+            if let Some(k) = is
+                && stmt[k + 1..].iter().all(|t| matches!(t, Tok::Word(w) if HEDGES.contains(w)))
+            {
+                return match k.checked_sub(1).map(|v| &stmt[v]) {
                     Some(Tok::Word(var)) => Slot::Term { var: (*var).to_string() },
                     _ => Slot::Nothing,
-                },
-                Some(Tok::Word(_))
-                    if !then && matches!(stmt.iter().rev().nth(1), Some(Tok::Word("is"))) =>
-                {
+                };
+            }
+            match last {
+                None => Slot::RuleStart,
+                Some(Tok::Word(w)) if !then && CONDITION_STARTS.contains(w) => {
+                    Slot::Variable { output: false }
+                }
+                Some(Tok::Punct("(")) if !then => Slot::Variable { output: false },
+                Some(Tok::Word("then")) | Some(Tok::Punct(",")) => Slot::Variable { output: true },
+                Some(Tok::Word(_)) if !then && is.is_some_and(|k| k + 2 == stmt.len()) => {
                     Slot::AfterAntecedent
                 }
                 Some(_) => Slot::Nothing,

@@ -15,6 +15,9 @@ pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
 /// the next clause or the consequents).
 pub const ANTECEDENT_CONNECTIVES: &[&str] = &["and", "then"];
 
+/// Words after which a rule condition expects a variable (`if x is A and |`).
+pub const CONDITION_STARTS: &[&str] = &["if", "and"];
+
 /// Words that may precede a term after `is` (hedges such as `very`). The
 /// grammar has none yet.
 pub const HEDGES: &[&str] = &[];
