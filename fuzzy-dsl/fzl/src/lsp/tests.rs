@@ -103,6 +103,25 @@ fn warnings_are_warnings_with_related_places() {
 }
 
 #[test]
+fn a_contradiction_points_at_the_other_rule() {
+    let mut s = Server::default();
+    let text = SPEC
+        .replace("Hx", "Hi")
+        .replace("    }\n}\n", "    }\n    rules { if a is L and b is L then y is Hi; }\n}\n");
+    let d = diagnostics(&open(&mut s, &text));
+    let c = d.iter().find(|d| d["message"].as_str().unwrap().contains("contradictory")).unwrap();
+    let (cell, rule) = (text.find("Lo/Zero").unwrap(), text.find("if a is L").unwrap());
+    let related = &c["relatedInformation"][0]["location"]["range"]["start"];
+    let here = &c["range"]["start"];
+    // One of the two is flagged, and the related place is the other.
+    assert!(
+        (here == &pos(&text, rule) && related == &pos(&text, cell))
+            || (here == &pos(&text, cell) && related == &pos(&text, rule)),
+        "{c}"
+    );
+}
+
+#[test]
 fn completion_in_cells_headers_and_rules() {
     let mut s = Server::default();
     open(&mut s, SPEC);
@@ -219,6 +238,17 @@ fn edit() -> impl Strategy<Value = (f64, f64, String)> {
 
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,200}", line in 0u32..6, character in 0u32..80) {
+        let mut s = Server::default();
+        prop_assert_eq!(open(&mut s, &text).len(), 1);
+        let p = json!({"textDocument": {"uri": URI}, "position": {"line": line, "character": character}});
+        for m in ["textDocument/hover", "textDocument/completion", "textDocument/definition"] {
+            request(&mut s, m, p.clone());
+        }
+        request(&mut s, "textDocument/documentSymbol", json!({"textDocument": {"uri": URI}}));
+    }
 
     #[test]
     fn random_edits_never_panic(edits in prop::collection::vec(edit(), 1..12), probes in prop::collection::vec((0u32..90, 0u32..60), 4)) {
