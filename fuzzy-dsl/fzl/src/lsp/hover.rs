@@ -67,14 +67,16 @@ fn kind_word(kind: VarKind) -> &'static str {
     }
 }
 
-fn universe(v: &ast::VariableDecl) -> String {
+/// `[-pi, pi] rad`, as written.
+fn universe(v: &ast::VariableDecl, text: &str) -> String {
     let unit = v.unit.as_ref().map_or(String::new(), |u| format!(" {}", u.name));
-    format!("[{}, {}]{unit}", v.lo.value, v.hi.value)
+    let written = text.get(v.universe_span.start..v.universe_span.end).unwrap_or("[…]");
+    format!("{written}{unit}")
 }
 
 fn variable(ix: &Index, model: Option<&Model>, name: &str, text: &str) -> Option<String> {
     let v = ix.variable(name)?;
-    let mut s = format!("**{} `{name}`** {}", kind_word(v.kind), universe(v));
+    let mut s = format!("**{} `{name}`** {}", kind_word(v.kind), universe(v, text));
     if let Some((_, d)) = v.default {
         s.push_str(&format!(", default {}", d.value));
     }
@@ -93,8 +95,11 @@ fn variable(ix: &Index, model: Option<&Model>, name: &str, text: &str) -> Option
 fn term(ix: &Index, model: Option<&Model>, var: &str, name: &str, text: &str) -> Option<String> {
     let v = ix.variable(var)?;
     let t = ix.term(var, name)?;
-    let mut s =
-        format!("**term `{name}`** of {} `{var}`, universe {}\n\n", kind_word(v.kind), universe(v));
+    let mut s = format!(
+        "**term `{name}`** of {} `{var}`, universe {}\n\n",
+        kind_word(v.kind),
+        universe(v, text)
+    );
     match &t.lower {
         Some((_, lower)) => {
             s.push_str(&format!("upper MF: {}\n\nlower MF: {}\n", call(&t.upper), call(lower)));
@@ -158,7 +163,7 @@ fn fou(v: &Variable, term: &str) -> Option<String> {
         "FOU: area {} of the upper MF's {} ({} %), widest {} at x = {} (sampled at {FOU_SAMPLES} points)",
         short(area),
         short(upper),
-        short(if upper > 0.0 { 100.0 * area / upper } else { 0.0 }),
+        short(if upper > 0.0 { (1000.0 * area / upper).round() / 10.0 } else { 0.0 }),
         short(widest),
         short(at)
     ))

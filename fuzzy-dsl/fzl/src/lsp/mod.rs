@@ -247,7 +247,7 @@ impl Server {
                     Ok(p) => {
                         Ok(self.docs.get(p.text_document.uri.as_str()).map_or(Value::Null, |doc| {
                             doc.index.as_ref().map_or(Value::Null, |ix| {
-                                let syms = symbols::symbols(ix, &doc.lines(), doc.text.len());
+                                let syms = symbols::symbols(ix, &doc.lines(), &doc.text);
                                 json(DocumentSymbolResponse::Nested(syms))
                             })
                         }))

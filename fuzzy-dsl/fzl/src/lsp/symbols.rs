@@ -8,7 +8,7 @@ use super::index::Index;
 use super::position::Lines;
 
 /// The outline of a parsed document.
-pub fn symbols(ix: &Index, lines: &Lines<'_>, text_len: usize) -> Vec<DocumentSymbol> {
+pub fn symbols(ix: &Index, lines: &Lines<'_>, text: &str) -> Vec<DocumentSymbol> {
     let c = &ix.ast;
     let mut children = Vec::new();
     for item in &c.items {
@@ -19,10 +19,13 @@ pub fn symbols(ix: &Index, lines: &Lines<'_>, text_len: usize) -> Vec<DocumentSy
                     fuzzy_dsl::syntax::ast::SettingValue::Number(n) => n.span.end,
                 };
                 let range = Span::new(s.name.span.start, end);
+                let value = text
+                    .get(s.name.span.end..end)
+                    .map(|v| v.trim_start_matches([' ', '=']).to_string());
                 children.push(symbol(
                     lines,
                     &s.name.name,
-                    None,
+                    value,
                     SymbolKind::PROPERTY,
                     range,
                     s.name.span,
@@ -60,7 +63,8 @@ pub fn symbols(ix: &Index, lines: &Lines<'_>, text_len: usize) -> Vec<DocumentSy
                     })
                 });
                 let range = Span::new(v.name.span.start, end.max(v.universe_span.end));
-                let detail = format!("{word} [{}, {}]", v.lo.value, v.hi.value);
+                let written = text.get(v.universe_span.start..v.universe_span.end).unwrap_or("[…]");
+                let detail = format!("{word} {written}");
                 children.push(symbol(
                     lines,
                     &v.name.name,
@@ -108,7 +112,7 @@ pub fn symbols(ix: &Index, lines: &Lines<'_>, text_len: usize) -> Vec<DocumentSy
             }
         }
     }
-    let range = Span::new(0, text_len);
+    let range = Span::new(0, text.len());
     vec![symbol(
         lines,
         &c.name.name,
