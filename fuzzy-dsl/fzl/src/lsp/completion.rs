@@ -11,8 +11,8 @@ use super::context::{Slot, TablePlace, slot};
 use super::document::Document;
 use super::index::Index;
 use super::language::{
-    ANTECEDENT_CONNECTIVES, HEDGES, ITEM_KEYWORDS, setting_meaning, setting_snippet,
-    setting_values, shape_signature, shape_snippet, shape_words,
+    ANTECEDENT_CONNECTIVES, CONSEQUENT_FOLLOWERS, HEDGES, ITEM_KEYWORDS, SHAPE_FOLLOWERS,
+    setting_meaning, setting_snippet, setting_values, shape_signature, shape_snippet, shape_words,
 };
 
 /// The completions at byte `offset`.
@@ -61,6 +61,8 @@ pub fn complete(doc: &Document, offset: usize) -> Vec<CompletionItem> {
             items
         }
         Slot::AfterAntecedent => ANTECEDENT_CONNECTIVES.iter().map(|c| keyword(c)).collect(),
+        Slot::AfterConsequent => CONSEQUENT_FOLLOWERS.iter().map(|c| keyword(c)).collect(),
+        Slot::AfterShape => SHAPE_FOLLOWERS.iter().map(|c| keyword(c)).collect(),
         Slot::RuleStart => vec![keyword("if")],
         Slot::Table { inputs, outputs, place } => {
             let Some(ix) = names else { return Vec::new() };

@@ -27,6 +27,10 @@ pub enum Slot {
     },
     /// After a complete antecedent clause: `and`, `then`.
     AfterAntecedent,
+    /// After a complete consequent clause: `weight`.
+    AfterConsequent,
+    /// After a shape call in a variable block: `lower`, `height`.
+    AfterShape,
     /// The start of a rule: `if`.
     RuleStart,
     /// In a rule table.
@@ -170,6 +174,7 @@ pub fn slot(text: &str, offset: usize) -> Slot {
         Block::Variable => match last {
             Some(Tok::Punct("=")) if stmt.len() == 2 => Slot::Shape,
             Some(Tok::Word("lower")) => Slot::Shape,
+            Some(Tok::Punct(")")) => Slot::AfterShape,
             _ => Slot::Nothing,
         },
         Block::RuleList => {
@@ -191,8 +196,12 @@ pub fn slot(text: &str, offset: usize) -> Slot {
                 }
                 Some(Tok::Punct("(")) if !then => Slot::Variable { output: false },
                 Some(Tok::Word("then")) | Some(Tok::Punct(",")) => Slot::Variable { output: true },
-                Some(Tok::Word(_)) if !then && is.is_some_and(|k| k + 2 == stmt.len()) => {
-                    Slot::AfterAntecedent
+                Some(Tok::Word(_)) if is.is_some_and(|k| k + 2 == stmt.len()) => {
+                    if then {
+                        Slot::AfterConsequent
+                    } else {
+                        Slot::AfterAntecedent
+                    }
                 }
                 Some(_) => Slot::Nothing,
             }
@@ -293,6 +302,8 @@ mod tests {
             Slot::Term { var: "y".into() }
         );
         assert_eq!(at("controller c { rules { if x is A |"), Slot::AfterAntecedent);
+        assert_eq!(at("controller c { rules { if x is A then y is B |"), Slot::AfterConsequent);
+        assert_eq!(at("controller c { input x [0, 1] { A = tri(0, 0, 1) |"), Slot::AfterShape);
         assert_eq!(at("controller c { rules { if x is A then y is B; |"), Slot::RuleStart);
         assert_eq!(at("controller c { rules (x, |"), Slot::Variable { output: false });
         assert_eq!(at("controller c { rules (x, y) -> (|"), Slot::Variable { output: true });

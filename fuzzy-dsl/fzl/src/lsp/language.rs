@@ -15,6 +15,12 @@ pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
 /// the next clause or the consequents).
 pub const ANTECEDENT_CONNECTIVES: &[&str] = &["and", "then"];
 
+/// Words that may follow a complete consequent clause.
+pub const CONSEQUENT_FOLLOWERS: &[&str] = &["weight"];
+
+/// Words that may follow a shape call in a term definition.
+pub const SHAPE_FOLLOWERS: &[&str] = &["lower", "height"];
+
 /// Words after which a rule condition expects a variable (`if x is A and |`).
 pub const CONDITION_STARTS: &[&str] = &["if", "and"];
 
