@@ -288,9 +288,13 @@ impl Navigator for RouteNavigator {
         let (mut r, mut l, mut lab) = if turning {
             // Clockwise bearing > 0: the waypoint is on the right. Too close
             // ahead to swing the front corners round: back off while turning.
+            // An obstacle near the side instead: creep forward while turning,
+            // so the rear corners swing clear of it.
             let s = c.turn_speed * bearing.signum();
             if front_min(obs.ring, obs.scan, 60f64.to_radians()) < c.backoff {
                 (-c.turn_speed - 0.5 * s, -c.turn_speed + 0.5 * s, label("turn", "back-off", TURN))
+            } else if obs.scan.d_ro < c.backoff {
+                (c.turn_speed - 0.5 * s, c.turn_speed + 0.5 * s, label("turn", "arc", TURN))
             } else {
                 (-s, s, label("turn", "turn", TURN))
             }
