@@ -26,6 +26,10 @@ pub struct Metrics {
     pub switches: u32,
     /// Final distance to the target, metres.
     pub final_distance_m: f64,
+    /// Time with the footprint closer than [`SAFETY_DISTANCE_M`] to an
+    /// obstacle (the clearance after each step, counted as one period),
+    /// seconds.
+    pub time_near_s: f64,
     /// Σ|Δθ| over the episode, radians (lower is smoother).
     pub total_turn_rad: f64,
     /// Mean |Δv|/T of the linear speed, m/s² (lower is smoother).
@@ -45,14 +49,28 @@ pub struct MetricsAcc {
     turn: f64,
     accel_sum: f64,
     last_v: Option<f64>,
+    near: f64,
 }
 
 /// Clearance reported when nothing comes within this distance, metres.
 pub const CLEARANCE_CAP: f64 = 10.0;
 
+/// The safety distance of [`Metrics::time_near_s`], metres: footprint to
+/// obstacle, as BARN and MRPB count time spent close to obstacles. 0.2 m
+/// lets a robot centred in the narrowest generated corridor (0.9 m wide,
+/// 0.43 m robot: 0.235 m each side) count as safe.
+pub const SAFETY_DISTANCE_M: f64 = 0.2;
+
 impl Default for MetricsAcc {
     fn default() -> Self {
-        MetricsAcc { path: 0.0, clearance: CLEARANCE_CAP, turn: 0.0, accel_sum: 0.0, last_v: None }
+        MetricsAcc {
+            path: 0.0,
+            clearance: CLEARANCE_CAP,
+            turn: 0.0,
+            accel_sum: 0.0,
+            last_v: None,
+            near: 0.0,
+        }
     }
 }
 
@@ -67,11 +85,18 @@ impl MetricsAcc {
         }
         self.last_v = Some(v);
         self.clearance = self.clearance.min(clearance);
+        if clearance < SAFETY_DISTANCE_M {
+            self.near += dt;
+        }
     }
 
-    /// The smallest clearance so far (used to cull clearance queries).
+    /// The distance up to which the next clearance must be exact: the
+    /// smallest clearance so far, but at least [`SAFETY_DISTANCE_M`] (the
+    /// simulator culls its clearance queries with it; a culled query
+    /// returns this bound, which changes neither the minimum nor the time
+    /// near obstacles).
     pub fn clearance(&self) -> f64 {
-        self.clearance
+        self.clearance.max(SAFETY_DISTANCE_M)
     }
 
     /// Finishes the metrics.
@@ -99,6 +124,7 @@ impl MetricsAcc {
             min_clearance_m: self.clearance,
             switches,
             final_distance_m,
+            time_near_s: self.near,
             total_turn_rad: self.turn,
             mean_abs_accel: if steps > 1 { self.accel_sum / (steps - 1) as f64 } else { 0.0 },
             spl,
@@ -137,4 +163,24 @@ pub fn table(rows: &[Metrics]) -> String {
         ));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_near_counts_periods_below_the_safety_distance() {
+        let mut acc = MetricsAcc::default();
+        // Clearances 0.5, 0.19, 0.05, 0.2 (not below), 0.1 with T = 0.3:
+        // three periods near, 0.9 s; the minimum is 0.05.
+        for c in [0.5, 0.19, 0.05, 0.2, 0.1] {
+            acc.add(0.1, 0.0, 0.3, 0.3, c);
+        }
+        let m = acc.finish("s", false, false, 1.5, 5, 0, 1.0, 2.0);
+        assert!((m.time_near_s - 0.9).abs() < 1e-12, "{}", m.time_near_s);
+        assert_eq!(m.min_clearance_m, 0.05);
+        // The cull bound never drops below the safety distance.
+        assert_eq!(acc.clearance(), SAFETY_DISTANCE_M);
+    }
 }
