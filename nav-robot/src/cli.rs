@@ -29,6 +29,11 @@ pub enum Command {
     Sweep(SweepArgs),
     /// List the navigators `--navigator` accepts.
     Navigators,
+    /// Every (navigator, family, episode) of generated scenes: rates with
+    /// 95 % intervals, SPL, paired tests; JSON, shards and an HTML report.
+    Bench(crate::bench::command::BenchArgs),
+    /// Merge `bench --shard K/N --json` files into the single-run result.
+    BenchMerge(crate::bench::command::MergeArgs),
 }
 
 /// Options of `sweep`.
@@ -120,6 +125,8 @@ pub fn main_with(cli: Cli) -> i32 {
     match cli.command {
         Command::Run(args) => run(args),
         Command::Sweep(args) => sweep(args),
+        Command::Bench(args) => crate::bench::command::bench(args),
+        Command::BenchMerge(args) => crate::bench::command::bench_merge(args),
         Command::Navigators => {
             for e in crate::navigator::NAVIGATORS {
                 println!("{:<10} {}", e.name, e.summary);

@@ -14,6 +14,7 @@
 //! println!("reached: {}", ep.metrics.reached);
 //! ```
 
+pub mod bench;
 pub mod cli;
 pub mod controllers;
 pub mod csv;

@@ -191,7 +191,10 @@ impl FreeSpace {
         }
         for poly in &self.polygons {
             let b = &poly.aabb;
-            if p[0] < b.mins.x - r || p[0] > b.maxs.x + r || p[1] < b.mins.y - r || p[1] > b.maxs.y + r
+            if p[0] < b.mins.x - r
+                || p[0] > b.maxs.x + r
+                || p[1] < b.mins.y - r
+                || p[1] > b.maxs.y + r
             {
                 continue;
             }
@@ -212,10 +215,8 @@ impl FreeSpace {
             return false;
         }
         let r = self.radius;
-        let (lo, hi) = ([a[0].min(b[0]) - r, a[1].min(b[1]) - r], [
-            a[0].max(b[0]) + r,
-            a[1].max(b[1]) + r,
-        ]);
+        let (lo, hi) =
+            ([a[0].min(b[0]) - r, a[1].min(b[1]) - r], [a[0].max(b[0]) + r, a[1].max(b[1]) + r]);
         self.polygons.iter().all(|poly| {
             let bb = &poly.aabb;
             if bb.maxs.x < lo[0] || bb.mins.x > hi[0] || bb.maxs.y < lo[1] || bb.mins.y > hi[1] {
@@ -261,7 +262,8 @@ impl FreeSpace {
                 for j in 0..=m {
                     let pt = at(j as f64);
                     let prev = if j == 0 { sub(pt, u1) } else { at(j as f64 - 1.0) };
-                    let next = if j == m { [pt[0] + u2[0], pt[1] + u2[1]] } else { at(j as f64 + 1.0) };
+                    let next =
+                        if j == m { [pt[0] + u2[0], pt[1] + u2[1]] } else { at(j as f64 + 1.0) };
                     if self.point_free(pt) {
                         out.push(Node { p: pt, neighbours: Some((prev, next)) });
                     }
@@ -290,10 +292,8 @@ impl FreeSpace {
         if self.segment_free(start, target) {
             return Some(Plan { length_m: dist(start, target), waypoints: vec![start, target] });
         }
-        let mut nodes = vec![
-            Node { p: start, neighbours: None },
-            Node { p: target, neighbours: None },
-        ];
+        let mut nodes =
+            vec![Node { p: start, neighbours: None }, Node { p: target, neighbours: None }];
         nodes.extend(self.chain_nodes());
         let tangent = |node: &Node, other: Vec2| match node.neighbours {
             None => true,
@@ -405,8 +405,7 @@ mod tests {
     #[test]
     fn a_blocked_world_has_no_path() {
         // A wall across the whole bounded field.
-        let fs =
-            FreeSpace::new(vec![rect(1.0, -3.0, 1.2, 3.0)], Some([-2.0, -2.0, 4.0, 2.0]), R);
+        let fs = FreeSpace::new(vec![rect(1.0, -3.0, 1.2, 3.0)], Some([-2.0, -2.0, 4.0, 2.0]), R);
         assert!(fs.shortest_path([0.0, 0.0], [3.0, 0.0]).is_none());
         // A gap of 0.55 m < 2r = 0.6 m in it: still blocked for the disc.
         let fs = FreeSpace::new(
@@ -442,17 +441,24 @@ mod tests {
             * ((s * s - r * r).sqrt() + r * (std::f64::consts::FRAC_PI_4 + (r / s).asin()))
             + 0.2;
         assert!((exact - 3.563548).abs() < 1e-6, "{exact}");
-        let fs =
-            FreeSpace::new(vec![rect(1.0, -3.0, 1.2, 1.0)], Some([-3.0, -3.0, 5.0, 3.0]), r);
+        let fs = FreeSpace::new(vec![rect(1.0, -3.0, 1.2, 1.0)], Some([-3.0, -3.0, 5.0, 3.0]), r);
         let p = fs.shortest_path([0.0, 0.0], [2.2, 0.0]).unwrap();
-        assert!(p.length_m >= exact - 1e-9 && p.length_m - exact < 1e-3, "{} vs {exact}", p.length_m);
+        assert!(
+            p.length_m >= exact - 1e-9 && p.length_m - exact < 1e-3,
+            "{} vs {exact}",
+            p.length_m
+        );
     }
 
     #[test]
     fn segment_distance_cases() {
         // Crossing: 0. Parallel 1 apart: 1. End to interior: 0.5.
         assert_eq!(segment_distance([0.0, -1.0], [0.0, 1.0], [-1.0, 0.0], [1.0, 0.0]), 0.0);
-        assert!((segment_distance([0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]) - 1.0).abs() < 1e-12);
-        assert!((segment_distance([0.5, 0.5], [0.5, 2.0], [0.0, 0.0], [1.0, 0.0]) - 0.5).abs() < 1e-12);
+        assert!(
+            (segment_distance([0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]) - 1.0).abs() < 1e-12
+        );
+        assert!(
+            (segment_distance([0.5, 0.5], [0.5, 2.0], [0.0, 0.0], [1.0, 0.0]) - 0.5).abs() < 1e-12
+        );
     }
 }

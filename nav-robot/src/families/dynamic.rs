@@ -75,7 +75,9 @@ fn path_length(points: &[Vec2], mode: PathMode) -> f64 {
         .sum();
     match mode {
         PathMode::PingPong => 2.0 * open,
-        PathMode::Loop => legs(points, mode).iter().map(|(a, b)| (b[0] - a[0]).hypot(b[1] - a[1])).sum(),
+        PathMode::Loop => {
+            legs(points, mode).iter().map(|(a, b)| (b[0] - a[0]).hypot(b[1] - a[1])).sum()
+        }
     }
 }
 
@@ -120,9 +122,9 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
         let free = d.free_space(rad + 0.05);
         let fits = |pts: &[Vec2]| {
             legs(pts, mode).iter().all(|&(a, b)| free.segment_free(a, b))
-                && legs(pts, mode).iter().all(|&(a, b)| {
-                    point_segment_distance(d.start, a, b) >= r + rad + SWEEP_MARGIN
-                })
+                && legs(pts, mode)
+                    .iter()
+                    .all(|&(a, b)| point_segment_distance(d.start, a, b) >= r + rad + SWEEP_MARGIN)
         };
         let waypoints = if crosses {
             let f = rng.random_range(0.2..0.8);
@@ -179,8 +181,7 @@ mod tests {
     fn point_along_a_plan() {
         // An L: (0,0) → (2,0) → (2,2), length 4. Half-way is the corner,
         // 3/4 is (2, 1) heading +y.
-        let plan =
-            Plan { length_m: 4.0, waypoints: vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]] };
+        let plan = Plan { length_m: 4.0, waypoints: vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]] };
         let (p, u) = along(&plan, 0.75);
         assert!((p[0] - 2.0).abs() < 1e-12 && (p[1] - 1.0).abs() < 1e-12);
         assert!(u[0].abs() < 1e-12 && (u[1] - 1.0).abs() < 1e-12);

@@ -150,7 +150,9 @@ fn attempts(
     seed: u64,
     mut draw: impl FnMut() -> Option<(draft::Draft, crate::planner::Plan)>,
 ) -> Result<(draft::Draft, crate::planner::Plan), GenError> {
-    (0..MAX_ATTEMPTS)
-        .find_map(|_| draw())
-        .ok_or(GenError::Unsolvable { family, seed, attempts: MAX_ATTEMPTS })
+    (0..MAX_ATTEMPTS).find_map(|_| draw()).ok_or(GenError::Unsolvable {
+        family,
+        seed,
+        attempts: MAX_ATTEMPTS,
+    })
 }

@@ -32,7 +32,9 @@ pub fn generate(seed: u64, rng: &mut ChaCha8Rng) -> Result<GeneratedScene, GenEr
     })?;
     let base = file.trim_end_matches(".toml");
     scenario.name = format!("{base}-{seed:016x}");
-    scenario.description =
-        format!("{}; episode seed {seed}; planner shortest path {:.3} m", scenario.description, plan.length_m);
+    scenario.description = format!(
+        "{}; episode seed {seed}; planner shortest path {:.3} m",
+        scenario.description, plan.length_m
+    );
     Ok(GeneratedScene { scenario, shortest_path_m: plan.length_m })
 }

@@ -67,7 +67,8 @@ pub fn random_star(rng: &mut ChaCha8Rng, r: f64) -> Vec<Vec2> {
         .into_iter()
         .enumerate()
         .map(|(i, a)| {
-            let rr = if i % 2 == 0 { rng.random_range(0.8..1.0) } else { rng.random_range(0.3..0.6) };
+            let rr =
+                if i % 2 == 0 { rng.random_range(0.8..1.0) } else { rng.random_range(0.3..0.6) };
             [r * rr * a.cos(), r * rr * a.sin()]
         })
         .collect()
@@ -78,9 +79,16 @@ pub fn random_star(rng: &mut ChaCha8Rng, r: f64) -> Vec<Vec2> {
 /// wide, walls `t` thick.
 pub fn u_trap(depth: f64, width: f64, t: f64) -> Vec<Vec2> {
     let (h, o) = (0.5 * width, 0.5 * width + t);
-    vec![[0.0, o], [depth + t, o], [depth + t, -o], [0.0, -o], [0.0, -h], [depth, -h], [depth, h], [
-        0.0, h,
-    ]]
+    vec![
+        [0.0, o],
+        [depth + t, o],
+        [depth + t, -o],
+        [0.0, -o],
+        [0.0, -h],
+        [depth, -h],
+        [depth, h],
+        [0.0, h],
+    ]
 }
 
 /// A V-shaped cul-de-sac (a chevron), opening toward −x: the inner apex at
@@ -91,10 +99,14 @@ pub fn v_trap(arm: f64, half_angle: f64, t: f64) -> Vec<Vec2> {
     let up = [-arm * c, arm * s];
     let down = [-arm * c, -arm * s];
     // Outward normals of the arms: (sin α, ±cos α).
-    vec![up, [0.0, 0.0], down, [down[0] + t * s, down[1] - t * c], [t / s, 0.0], [
-        up[0] + t * s,
-        up[1] + t * c,
-    ]]
+    vec![
+        up,
+        [0.0, 0.0],
+        down,
+        [down[0] + t * s, down[1] - t * c],
+        [t / s, 0.0],
+        [up[0] + t * s, up[1] + t * c],
+    ]
 }
 
 /// An axis-aligned rectangle `[x0, x1] × [y0, y1]`.

@@ -1,0 +1,118 @@
+//! The text tables `bench` prints: one line per (navigator, family) cell,
+//! then McNemar's test for every pair of navigators.
+
+use super::BenchResult;
+use super::aggregate::{Cell, Summary};
+use crate::metrics::SAFETY_DISTANCE_M;
+use crate::stats::Rate;
+
+fn pct(r: &Rate) -> String {
+    format!("{:5.1} [{:5.1},{:5.1}]", 100.0 * r.rate, 100.0 * r.lo, 100.0 * r.hi)
+}
+
+fn opt(x: Option<f64>, prec: usize) -> String {
+    x.map_or_else(|| "-".to_string(), |v| format!("{v:.prec$}"))
+}
+
+/// A p-value: 4 decimals, or scientific below 10⁻⁴.
+pub fn p_value(p: f64) -> String {
+    if p >= 1e-4 || p == 0.0 { format!("{p:.4}") } else { format!("{p:.1e}") }
+}
+
+/// The cells' table.
+pub fn cells(result: &BenchResult, summary: &Summary) -> String {
+    let mut s = format!(
+        "{:<10} {:<9} {:>6}  {:<19}  {:<19}  {:<19} {:>6} {:>7} {:>7} {:>7} {:>6} {:>7} {:>7} {:>8}\n",
+        "navigator",
+        "family",
+        "n",
+        "success % [95% CI]",
+        "collision %",
+        "timeout %",
+        "SPL",
+        "t_goal",
+        "clr_min",
+        "clr_avg",
+        "near%",
+        "turn",
+        "|dv|/dt",
+        "us/step",
+    );
+    let fams = result.config.families.len();
+    for (i, c) in summary.cells.iter().enumerate() {
+        let t = result.timing.cells.get(i / fams.max(1)).and_then(|v| v.get(i % fams.max(1)));
+        s.push_str(&row(c, t.map(|t| t.us_per_step())));
+    }
+    s.push_str(&format!(
+        "t_goal: median time to goal (s) and turn (Σ|Δθ|, rad), |dv|/dt (m/s²): successful episodes; \
+         clr: smallest clearance (m), of all episodes and mean per episode; \
+         near%: time within {SAFETY_DISTANCE_M} m of an obstacle; us/step: wall time in the navigator\n"
+    ));
+    s
+}
+
+fn row(c: &Cell, us: Option<f64>) -> String {
+    format!(
+        "{:<10} {:<9} {:>6}  {}  {}  {} {:>6} {:>7} {:>7} {:>7} {:>6} {:>7} {:>7} {:>8}\n",
+        c.navigator,
+        c.family.name(),
+        c.n,
+        pct(&c.success),
+        pct(&c.collision),
+        pct(&c.timeout),
+        opt(c.spl, 3),
+        opt(c.median_time_to_goal_s, 1),
+        opt(c.min_clearance_m, 3),
+        opt(c.mean_min_clearance_m, 3),
+        opt(c.near_fraction.map(|f| 100.0 * f), 1),
+        opt(c.mean_turn_rad, 2),
+        opt(c.mean_abs_accel, 3),
+        opt(us, 2),
+    )
+}
+
+/// The paired comparisons' table (empty with fewer than two navigators).
+pub fn paired(summary: &Summary) -> String {
+    if summary.paired.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "McNemar (exact, two-sided) on the same episodes: b = A succeeded where B failed, c = the reverse\n",
+    );
+    s.push_str(&format!(
+        "{:<9} {:<10} {:<10} {:>6} {:>6} {:>6} {:>9}\n",
+        "family", "A", "B", "n", "b", "c", "p"
+    ));
+    for p in &summary.paired {
+        s.push_str(&format!(
+            "{:<9} {:<10} {:<10} {:>6} {:>6} {:>6} {:>9}\n",
+            p.family,
+            p.navigator_a,
+            p.navigator_b,
+            p.n,
+            p.b,
+            p.c,
+            p_value(p.p)
+        ));
+    }
+    s
+}
+
+/// The heading line: what ran.
+pub fn heading(result: &BenchResult) -> String {
+    let c = &result.config;
+    let eps = match c.only {
+        Some(i) => format!("episode {i}"),
+        None => format!("{} episodes", c.episodes),
+    };
+    format!(
+        "bench: {} × {} × {eps}, seed {}, split {}, shard {}, {} runs in {:.1} s\n",
+        c.navigators.join(","),
+        c.families.iter().map(|f| f.name()).collect::<Vec<_>>().join(","),
+        c.seed,
+        c.split.name(),
+        result.shard,
+        result.rows.len() * c.navigators.len(),
+        result.timing.wall_s,
+    )
+}
