@@ -35,6 +35,7 @@ use crate::metrics::SAFETY_DISTANCE_M;
 use crate::sweep::Outcome;
 use clap::ValueEnum;
 use serde::{Deserialize, Serialize};
+use serde_json::Value;
 
 /// The schema tag; changes whenever the layout does.
 pub const SCHEMA: &str = "nav-robot-bench/1";
@@ -240,10 +241,52 @@ pub fn to_string(result: &BenchResult) -> Result<String, serde_json::Error> {
                 .collect(),
         },
     };
-    serde_json::to_string_pretty(&file).map(|mut s| {
-        s.push('\n');
-        s
-    })
+    let value = serde_json::to_value(&file)?;
+    let mut out = String::new();
+    layout(&value, 0, &mut out)?;
+    out.push('\n');
+    Ok(out)
+}
+
+fn has_object(v: &Value) -> bool {
+    match v {
+        Value::Object(_) => true,
+        Value::Array(xs) => xs.iter().any(has_object),
+        _ => false,
+    }
+}
+
+/// Pretty-prints `v` like `serde_json::to_string_pretty`, except that an
+/// array holding no objects goes on one line: one episode's runs, or a
+/// list of names, stay one line each.
+fn layout(v: &Value, indent: usize, out: &mut String) -> Result<(), serde_json::Error> {
+    let pad = |n: usize, out: &mut String| out.extend(std::iter::repeat_n("  ", n));
+    match v {
+        Value::Object(map) if !map.is_empty() => {
+            out.push_str("{\n");
+            for (i, (k, x)) in map.iter().enumerate() {
+                pad(indent + 1, out);
+                out.push_str(&serde_json::to_string(k)?);
+                out.push_str(": ");
+                layout(x, indent + 1, out)?;
+                out.push_str(if i + 1 < map.len() { ",\n" } else { "\n" });
+            }
+            pad(indent, out);
+            out.push('}');
+        }
+        Value::Array(xs) if !xs.is_empty() && has_object(v) => {
+            out.push_str("[\n");
+            for (i, x) in xs.iter().enumerate() {
+                pad(indent + 1, out);
+                layout(x, indent + 1, out)?;
+                out.push_str(if i + 1 < xs.len() { ",\n" } else { "\n" });
+            }
+            pad(indent, out);
+            out.push(']');
+        }
+        _ => out.push_str(&serde_json::to_string(v)?),
+    }
+    Ok(())
 }
 
 /// Reads a run back from JSON text.
