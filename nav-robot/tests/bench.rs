@@ -218,6 +218,28 @@ fn only_reproduces_one_episode() {
     // The written scenario loads as an ordinary scenario file.
     let sc = nav_robot::scenario::Scenario::from_file(dir.join("trace/fuzzy-it2-clutter-2.toml"));
     assert!(sc.is_ok(), "{:?}", sc.err());
+    // The gallery's other command: `gen` the scene, `run` it.
+    let cmd = nav_robot::bench::report::gen_run_command(&full, "fuzzy-it2", &full.rows[2]);
+    let (gen_cmd, run_cmd) = cmd.split_once(" && ").unwrap();
+    let words = |c: &str| c.split(' ').skip(1).map(str::to_string).collect::<Vec<_>>();
+    nav_robot(&words(gen_cmd).iter().map(String::as_str).collect::<Vec<_>>(), &dir);
+    let mut run_args = words(run_cmd);
+    run_args.extend(["--json", "--out", "run-out"].map(String::from));
+    let out = Command::new(env!("CARGO_BIN_EXE_nav-robot"))
+        .args(&run_args)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert_ne!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    let m: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rec = &full.rows[2].runs[0];
+    let close = |k: &str, want: f64| {
+        let got = m[0][k].as_f64().unwrap();
+        assert!((got - want).abs() <= 1e-6, "{k}: run {got}, bench {want}");
+    };
+    close("time_s", rec.time_s);
+    close("path_length_m", rec.path_m);
+    close("min_clearance_m", rec.min_clearance_m);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -206,8 +206,8 @@ pub enum BenchError {
     #[error("cannot write the JSON")]
     Serialize(#[source] serde_json::Error),
     /// A scenario could not be written as TOML.
-    #[error("cannot write the scenario TOML")]
-    Toml(#[source] toml::ser::Error),
+    #[error("cannot write the scenario")]
+    Scene(#[source] crate::families::files::GenFileError),
     /// A trajectory plot failed.
     #[error("episode {index} of {family} with `{navigator}`")]
     Plot {

@@ -82,6 +82,19 @@ pub fn reproduce_command(result: &BenchResult, navigator: &str, row: &EpisodeRow
     )
 }
 
+/// The same episode through scenario files: `nav-robot gen` writes
+/// episodes `0..=index` of the family, `nav-robot run` drives one.
+pub fn gen_run_command(result: &BenchResult, navigator: &str, row: &EpisodeRow) -> String {
+    let (family, split) = (row.family, result.config.split);
+    format!(
+        "nav-robot gen --family {family} --count {} --seed {} --split {} --out scenes && nav-robot run scenes/{}.toml --navigator {navigator}",
+        row.index + 1,
+        result.config.seed,
+        split.name(),
+        crate::families::files::scene_stem(family, split, row.index),
+    )
+}
+
 /// The command that re-runs the whole bench.
 pub fn run_command(result: &BenchResult) -> String {
     let c = &result.config;
@@ -152,7 +165,9 @@ pub fn trace_dir(
         for (n, name) in result.config.navigators.iter().enumerate() {
             let (scene, ep, svg, _) = replay(result, factories, n, row)?;
             let stem = dir.join(file_stem(name, row));
-            let toml = toml::to_string(&scene.scenario).map_err(BenchError::Toml)?;
+            let comment = format!("{}: {name}", reproduce_command(result, name, row));
+            let toml = crate::families::files::to_toml(&scene.scenario, &comment)
+                .map_err(BenchError::Scene)?;
             write_file(&stem.with_extension("toml"), &toml)?;
             write_file(&stem.with_extension("csv"), &crate::csv::to_csv(&ep))?;
             write_file(&stem.with_extension("svg"), &svg)?;
@@ -309,7 +324,7 @@ pub fn write(
         };
         let _ = writeln!(
             h,
-            "<figure><img src=\"gallery/{f_}\" alt=\"{alt}\"><figcaption><b>{n}</b> on {fam} episode {i} (<code>{scene}</code>): {outcome}; {others} of {total} other navigators succeeded; shortest path {sp:.2} m.{check}<br><code>{cmd}</code></figcaption></figure>",
+            "<figure><img src=\"gallery/{f_}\" alt=\"{alt}\"><figcaption><b>{n}</b> on {fam} episode {i} (<code>{scene}</code>): {outcome}; {others} of {total} other navigators succeeded; shortest path {sp:.2} m.{check}<br><code>{cmd}</code><br>or <code>{gen}</code></figcaption></figure>",
             f_ = escape(&file),
             alt = escape(&format!("{name} on {} {}", f.row.family.name(), f.row.index)),
             n = escape(name),
@@ -320,6 +335,7 @@ pub fn write(
             total = cfg.navigators.len() - 1,
             sp = f.row.shortest_m,
             cmd = escape(&reproduce_command(result, name, f.row)),
+            gen = escape(&gen_run_command(result, name, f.row)),
         );
     }
     h.push_str("</div>\n</body></html>\n");
