@@ -11,10 +11,11 @@ use crate::navigator::{NAVIGATORS, NavigatorEntry, parse_navigator};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-/// Episodes per family when `--episodes` is not given: with every
-/// registered navigator and every family, a release build finishes in
-/// well under a minute on two cores.
-pub const DEFAULT_EPISODES: u64 = 20;
+/// Episodes per family when `--episodes` is not given. The fuzzy
+/// navigators take about 3 ms of CPU per episode (release build), so every
+/// registered navigator on every family (250 episodes each) finishes well
+/// under a minute on two cores (README, *Bench*, has the measurement).
+pub const DEFAULT_EPISODES: u64 = 50;
 
 /// Options of `bench`.
 #[derive(Debug, clap::Args)]
