@@ -211,9 +211,11 @@ impl FreeSpace {
     /// no boundary, so it stays outside every polygon, and inside the
     /// convex bounds).
     pub fn segment_free(&self, a: Vec2, b: Vec2) -> bool {
-        if !self.point_free(a) || !self.point_free(b) {
-            return false;
-        }
+        self.point_free(a) && self.point_free(b) && self.segment_clear(a, b)
+    }
+
+    /// The edge part of [`FreeSpace::segment_free`], for ends known free.
+    fn segment_clear(&self, a: Vec2, b: Vec2) -> bool {
         let r = self.radius;
         let (lo, hi) =
             ([a[0].min(b[0]) - r, a[1].min(b[1]) - r], [a[0].max(b[0]) + r, a[1].max(b[1]) + r]);
@@ -347,7 +349,9 @@ impl FreeSpace {
                 if prune && !(tangent(&nodes[u], pv) && tangent(&nodes[v], pu)) {
                     continue;
                 }
-                if self.segment_free(pu, pv) {
+                // Every node is free (start and target checked above, chain
+                // nodes when built): only the edges remain to test.
+                if self.segment_clear(pu, pv) {
                     g[v] = cand;
                     parent[v] = u;
                     heap.push(Open { f: cand + dist(pv, target), node: v });
