@@ -177,7 +177,24 @@ fn merge_rejects_incomplete_or_mixed_shards() {
     let (p, mut r) = part(2);
     r.rows.pop();
     let e = merge::merge(vec![part(1), (p, r)]).unwrap_err();
-    assert_eq!(e, merge::MergeError::Episode { family: Family::Paper, index: 3, count: 0 });
+    assert_eq!(e, merge::MergeError::Missing { family: Family::Paper, index: 3 });
+    // The same episode in two shards (an odd one copied into shard 1).
+    let (p1, mut r1) = part(1);
+    let dup = part(2).1.rows[0].clone();
+    r1.rows.push(dup);
+    let e = merge::merge(vec![(p1, r1), part(2)]).unwrap_err();
+    assert_eq!(e, merge::MergeError::Duplicate { family: Family::Paper, index: 1 });
+    // An episode beyond the config, and a shard count no file could fill.
+    let (p1, mut r1) = part(1);
+    let mut extra = r1.rows[0].clone();
+    extra.index = 9;
+    r1.rows.push(extra);
+    let e = merge::merge(vec![(p1, r1), part(2)]).unwrap_err();
+    assert_eq!(e, merge::MergeError::Unexpected { family: Family::Paper, index: 9 });
+    let (p, mut r) = part(1);
+    r.shard = Shard { index: 1, count: u64::MAX };
+    let e = merge::merge(vec![(p, r)]).unwrap_err();
+    assert_eq!(e, merge::MergeError::MissingShard(Shard { index: 2, count: u64::MAX }));
     assert!(merge::merge(vec![part(2), part(1)]).is_ok());
 }
 

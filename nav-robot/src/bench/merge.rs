@@ -49,15 +49,21 @@ pub enum MergeError {
     /// A shard is missing.
     #[error("shard {0} is missing")]
     MissingShard(Shard),
-    /// An episode is missing or appears twice.
-    #[error("episode {index} of {family} appears {count} times (expected once)")]
-    Episode {
+    /// No file has this episode.
+    #[error("episode {index} of {family} is in no file")]
+    Missing {
         /// The family.
         family: Family,
         /// The episode index.
         index: u64,
-        /// How often it appears.
-        count: usize,
+    },
+    /// Two files (or one twice) have this episode.
+    #[error("episode {index} of {family} appears more than once")]
+    Duplicate {
+        /// The family.
+        family: Family,
+        /// The episode index.
+        index: u64,
     },
     /// An episode the config does not have.
     #[error("episode {index} of {family} is not in the config")]
@@ -75,7 +81,7 @@ pub fn merge(parts: Vec<(PathBuf, BenchResult)>) -> Result<BenchResult, MergeErr
         return Err(MergeError::NoFiles);
     };
     let (config, count) = (first.config.clone(), first.shard.count);
-    let mut owner: Vec<Option<&PathBuf>> = vec![None; count as usize];
+    let mut owner: BTreeMap<u64, &PathBuf> = BTreeMap::new();
     for (path, part) in &parts {
         if part.config != config {
             return Err(MergeError::Config { file: path.clone(), first: first_path.clone() });
@@ -87,18 +93,17 @@ pub fn merge(parts: Vec<(PathBuf, BenchResult)>) -> Result<BenchResult, MergeErr
                 expected: count,
             });
         }
-        let slot = &mut owner[(part.shard.index - 1) as usize];
-        if let Some(other) = slot {
+        if let Some(other) = owner.insert(part.shard.index, path) {
             return Err(MergeError::DuplicateShard {
                 shard: part.shard,
                 file: path.clone(),
-                other: (*other).clone(),
+                other: other.clone(),
             });
         }
-        *slot = Some(path);
     }
-    if let Some(k) = owner.iter().position(Option::is_none) {
-        return Err(MergeError::MissingShard(Shard { index: k as u64 + 1, count }));
+    // The first gap is at most one past the number of files.
+    if let Some(k) = (1..=count).find(|k| !owner.contains_key(k)) {
+        return Err(MergeError::MissingShard(Shard { index: k, count }));
     }
     let mut cells =
         vec![vec![CellTiming::default(); config.families.len()]; config.navigators.len()];
@@ -118,20 +123,29 @@ pub fn merge(parts: Vec<(PathBuf, BenchResult)>) -> Result<BenchResult, MergeErr
         return Err(MergeError::Unexpected { family: r.family, index: r.index });
     }
     rows.sort_by_key(|r| (family_pos(r.family), r.index));
-    let expected = config.indices();
+    // Each family's sorted indices must be exactly the config's range:
+    // checked in step with it (a file's episode count is not trusted with
+    // an allocation).
+    let in_config = |i: u64| config.indices().contains(&i);
     for &family in &config.families {
-        let got: Vec<u64> = rows.iter().filter(|r| r.family == family).map(|r| r.index).collect();
-        if got != expected {
-            let mut counts: BTreeMap<u64, usize> = expected.iter().map(|&i| (i, 0)).collect();
-            for i in got {
-                *counts.entry(i).or_default() += 1;
+        let mut expected = config.indices();
+        for r in rows.iter().filter(|r| r.family == family) {
+            let index = r.index;
+            match expected.next() {
+                Some(want) if want == index => {}
+                // Sorted: an index below the next expected one was seen.
+                Some(want) if index < want => {
+                    return Err(MergeError::Duplicate { family, index });
+                }
+                Some(want) if in_config(index) => {
+                    return Err(MergeError::Missing { family, index: want });
+                }
+                None if in_config(index) => return Err(MergeError::Duplicate { family, index }),
+                _ => return Err(MergeError::Unexpected { family, index }),
             }
-            if let Some((&index, &count)) = counts.iter().find(|&(_, &c)| c != 1) {
-                return Err(MergeError::Episode { family, index, count });
-            }
-            if let Some((&index, _)) = counts.iter().find(|(i, _)| !expected.contains(i)) {
-                return Err(MergeError::Unexpected { family, index });
-            }
+        }
+        if let Some(index) = expected.next() {
+            return Err(MergeError::Missing { family, index });
         }
     }
     Ok(BenchResult { config, shard: Shard::WHOLE, rows, timing: Timing { cells, wall_s } })

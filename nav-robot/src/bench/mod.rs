@@ -57,12 +57,30 @@ pub struct BenchConfig {
 }
 
 impl BenchConfig {
-    /// The episode indices of every family, ascending.
-    pub fn indices(&self) -> Vec<u64> {
+    /// The episode indices of every family, ascending (`--only i`: just
+    /// `i`). A range, never a list: any episode count fits in memory.
+    pub fn indices(&self) -> std::ops::Range<u64> {
         match self.only {
-            Some(i) => vec![i],
-            None => (0..self.episodes).collect(),
+            Some(i) => i..i.saturating_add(1),
+            None => 0..self.episodes,
         }
+    }
+
+    /// How many of [`BenchConfig::indices`] shard `shard` holds.
+    ///
+    /// ```
+    /// use nav_robot::bench::{BenchConfig, shard::Shard};
+    /// use nav_robot::families::{Family, split::Split};
+    /// let c = BenchConfig { navigators: vec![], families: vec![Family::Paper], episodes: 5,
+    ///     seed: 1, split: Split::Test, only: None };
+    /// let n = |k| c.count_in(Shard { index: k, count: 3 });
+    /// assert_eq!((n(1), n(2), n(3)), (2, 2, 1)); // {0, 3}, {1, 4}, {2}
+    /// ```
+    pub fn count_in(&self, shard: shard::Shard) -> u64 {
+        let r = self.indices();
+        // Indices i in [lo, hi) with i mod N = K − 1.
+        let below = |x: u64| x / shard.count + u64::from(x % shard.count >= shard.index);
+        below(r.end) - below(r.start)
     }
 }
 

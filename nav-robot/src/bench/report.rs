@@ -232,7 +232,7 @@ pub fn write(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>nav-robot bench</title><style>{STYLE}</style></head><body>\n<h1>nav-robot bench</h1>\n<p>{} navigators × {} families × {} episodes per family ({} split, base seed {}, shard {}).</p>\n<pre>{}</pre>\n",
         cfg.navigators.len(),
         nf,
-        result.config.indices().len(),
+        result.config.indices().end - result.config.indices().start,
         cfg.split.name(),
         cfg.seed,
         result.shard,

@@ -115,17 +115,16 @@ pub fn run(
     progress: &Progress,
 ) -> Result<BenchResult, BenchError> {
     let start = Instant::now();
-    let episodes: Vec<(usize, Family, u64)> = config
-        .families
-        .iter()
-        .enumerate()
-        .flat_map(|(fi, &f)| {
-            config.indices().into_iter().filter(|&i| shard.contains(i)).map(move |i| (fi, f, i))
-        })
-        .collect();
+    let mut episodes = config.families.iter().enumerate().flat_map(|(fi, &f)| {
+        config.indices().filter(move |&i| shard.contains(i)).map(move |i| (fi, f, i))
+    });
     let mut timing = vec![vec![CellTiming::default(); config.families.len()]; factories.len()];
-    let mut rows = Vec::with_capacity(episodes.len());
-    for block in episodes.chunks(BLOCK) {
+    let mut rows = Vec::new();
+    loop {
+        let block: Vec<(usize, Family, u64)> = episodes.by_ref().take(BLOCK).collect();
+        if block.is_empty() {
+            break;
+        }
         let scenes: Vec<GeneratedScene> = block
             .par_iter()
             .map(|&(_, f, i)| scene(f, config.seed, config.split, i))
