@@ -281,3 +281,44 @@ fn bad_options_are_reported() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A small valid file, made once.
+fn valid_file() -> &'static str {
+    static FILE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    FILE.get_or_init(|| {
+        let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[Family::Paper], 2);
+        json::to_string(&run(&cfg, Shard { index: 1, count: 2 })).unwrap()
+    })
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(300))]
+
+    /// Any text: an error or a run, never a panic.
+    #[test]
+    fn reading_arbitrary_text_never_panics(s in "\\PC*") {
+        let _ = json::from_str(&s);
+    }
+
+    /// A valid file with up to three characters replaced by JSON-ish ones
+    /// (digits, signs, brackets, the shard's slash): reading and merging
+    /// it gives a result or an error, never a panic or a huge allocation.
+    #[test]
+    fn reading_and_merging_a_damaged_file_never_panics(
+        edits in proptest::collection::vec((0usize..100_000, 0usize..18), 1..4)
+    ) {
+        const CHARS: &[u8] = b"0123456789-.,:[]{}/";
+        let mut bytes = valid_file().as_bytes().to_vec();
+        for (pos, c) in edits {
+            let at = pos % bytes.len();
+            bytes[at] = CHARS[c];
+        }
+        if let Ok(text) = String::from_utf8(bytes) {
+            if let Ok(r) = json::from_str(&text) {
+                let _ = nav_robot::bench::aggregate::summarise(&r);
+                let _ = nav_robot::bench::table::cells(&r, &nav_robot::bench::aggregate::summarise(&r));
+                let _ = merge::merge(vec![(PathBuf::from("damaged"), r)]);
+            }
+        }
+    }
+}
