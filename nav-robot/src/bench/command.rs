@@ -110,10 +110,11 @@ fn bench_inner(args: &BenchArgs) -> Result<(), BenchError> {
     let cfg = config(args);
     let shard = args.shard.unwrap_or(Shard::WHOLE);
     let factories = runner::prepare(&cfg)?;
+    // One tick per scene generated and per run.
     let total = cfg
         .count_in(shard)
         .saturating_mul(cfg.families.len() as u64)
-        .saturating_mul(cfg.navigators.len() as u64);
+        .saturating_mul(cfg.navigators.len() as u64 + 1);
     let progress = Progress::new(total, args.json.is_none() && std::io::stdout().is_terminal());
     let result = runner::run(&cfg, shard, &factories, &progress);
     progress.finish();

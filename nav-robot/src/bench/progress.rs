@@ -1,5 +1,5 @@
-//! The terminal progress bar (`indicatif`): one tick per (navigator,
-//! episode) run. It stays hidden for the first second, so short runs print
+//! The terminal progress bar (`indicatif`): one tick per scene generated
+//! and per (navigator, episode) run. It stays hidden for the first second, so short runs print
 //! nothing but their table, and it is off entirely under `--json` or when
 //! stdout is not a terminal (pipes, CI logs, tests). It draws on stderr.
 
@@ -23,21 +23,21 @@ impl Progress {
         Progress { bar: None, shown: AtomicBool::new(false) }
     }
 
-    /// A bar over `total` runs if `enabled`, drawn from [`SHOW_AFTER`] on.
+    /// A bar over `total` ticks if `enabled`, drawn from [`SHOW_AFTER`] on.
     pub fn new(total: u64, enabled: bool) -> Progress {
         if !enabled {
             return Progress::off();
         }
         let bar = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::hidden());
         if let Ok(style) = ProgressStyle::with_template(
-            "{elapsed_precise} [{bar:40}] {pos}/{len} runs, {per_sec}, eta {eta}",
+            "{elapsed_precise} [{bar:30}] {pos}/{len} scenes+runs, eta {eta}",
         ) {
             bar.set_style(style.progress_chars("=> "));
         }
         Progress { bar: Some(bar), shown: AtomicBool::new(false) }
     }
 
-    /// One run done.
+    /// One scene or run done.
     pub fn tick(&self) {
         if let Some(bar) = &self.bar {
             bar.inc(1);

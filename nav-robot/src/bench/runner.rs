@@ -107,7 +107,7 @@ pub fn trace(scene: &GeneratedScene, factory: &dyn NavigatorFactory) -> Episode 
 }
 
 /// Runs `config`'s shard `shard` with `factories` (one per navigator, in
-/// config order), ticking `progress` once per run.
+/// config order), ticking `progress` once per scene and once per run.
 pub fn run(
     config: &BenchConfig,
     shard: Shard,
@@ -127,7 +127,11 @@ pub fn run(
         }
         let scenes: Vec<GeneratedScene> = block
             .par_iter()
-            .map(|&(_, f, i)| scene(f, config.seed, config.split, i))
+            .map(|&(_, f, i)| {
+                let s = scene(f, config.seed, config.split, i);
+                progress.tick();
+                s
+            })
             .collect::<Result<_, _>>()?;
         let pairs: Vec<(usize, usize)> =
             (0..scenes.len()).flat_map(|s| (0..factories.len()).map(move |n| (s, n))).collect();
