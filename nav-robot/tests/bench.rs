@@ -313,12 +313,12 @@ proptest::proptest! {
             let at = pos % bytes.len();
             bytes[at] = CHARS[c];
         }
-        if let Ok(text) = String::from_utf8(bytes) {
-            if let Ok(r) = json::from_str(&text) {
-                let _ = nav_robot::bench::aggregate::summarise(&r);
-                let _ = nav_robot::bench::table::cells(&r, &nav_robot::bench::aggregate::summarise(&r));
-                let _ = merge::merge(vec![(PathBuf::from("damaged"), r)]);
-            }
+        if let Ok(text) = String::from_utf8(bytes)
+            && let Ok(r) = json::from_str(&text)
+        {
+            let summary = nav_robot::bench::aggregate::summarise(&r);
+            let _ = nav_robot::bench::table::cells(&r, &summary);
+            let _ = merge::merge(vec![(PathBuf::from("damaged"), r)]);
         }
     }
 }
