@@ -14,9 +14,23 @@ fn opt(x: Option<f64>, prec: usize) -> String {
     x.map_or_else(|| "-".to_string(), |v| format!("{v:.prec$}"))
 }
 
-/// A p-value: 4 decimals, or scientific below 10⁻⁴.
+/// A p-value: 4 decimals, scientific below 10⁻⁴, and `<1e-300` where
+/// the exact value underflows `f64`.
+///
+/// ```
+/// use nav_robot::bench::table::p_value;
+/// assert_eq!(p_value(0.0625), "0.0625");
+/// assert_eq!(p_value(3.1e-5), "3.1e-5");
+/// assert_eq!(p_value(0.0), "<1e-300");
+/// ```
 pub fn p_value(p: f64) -> String {
-    if p >= 1e-4 || p == 0.0 { format!("{p:.4}") } else { format!("{p:.1e}") }
+    if p >= 1e-4 {
+        format!("{p:.4}")
+    } else if p > 0.0 {
+        format!("{p:.1e}")
+    } else {
+        "<1e-300".to_string()
+    }
 }
 
 /// The cells' table.
