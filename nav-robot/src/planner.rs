@@ -24,8 +24,15 @@
 //! segment between two nodes whose distance to every obstacle edge is at
 //! least `r` (an exact segment–segment distance, not a sampled one), and
 //! that is locally tangent at both ends (both chain neighbours of a node on
-//! the same side of it: the bitangent rule of visibility graphs, which cuts
-//! the candidates by about two orders of magnitude). A* with the Euclidean
+//! the same side of it, within one chain step `δ`: the bitangent rule of
+//! visibility graphs, which cuts the candidates by about two orders of
+//! magnitude; the slack admits paths through gaps that fit the radius-`r`
+//! disc but not the radius-`ρ` chains; edges to the start and the target are
+//! exempt, since either may lie within `ρ` of a vertex). Repeated vertices
+//! are dropped; a segment's ends get half circles, a point a full one. A
+//! property test checks on random triangles that the pruned and unpruned
+//! searches agree on solvability and on the length within 1 mm, and that
+//! every path keeps the disc clear (sampled). A* with the Euclidean
 //! heuristic searches it, testing each edge only when it would improve a
 //! node (lazy edge evaluation).
 //!
@@ -240,19 +247,41 @@ impl FreeSpace {
         let rho = r / (0.5 * step).cos() * (1.0 + 1e-7);
         let mut out = Vec::new();
         for poly in &self.polygons {
-            let v = &poly.vertices;
+            // Repeated vertices carry no edge: drop them (with the wrap).
+            let mut v: Vec<Vec2> = Vec::with_capacity(poly.vertices.len());
+            for &p in &poly.vertices {
+                if v.last() != Some(&p) {
+                    v.push(p);
+                }
+            }
+            while v.len() > 1 && v.first() == v.last() {
+                v.pop();
+            }
             let n = v.len();
-            let orient = if signed_area2(v) >= 0.0 { 1.0 } else { -1.0 };
+            if n == 1 {
+                // A point obstacle: a full circle of nodes.
+                let m = (std::f64::consts::TAU / step).ceil() as usize;
+                let at = |j: usize| {
+                    let a = std::f64::consts::TAU * (j % m) as f64 / m as f64;
+                    [v[0][0] + rho * a.cos(), v[0][1] + rho * a.sin()]
+                };
+                for j in 0..m {
+                    let pt = at(j);
+                    if self.point_free(pt) {
+                        out.push(Node { p: pt, neighbours: Some((at(j + m - 1), at(j + 1))) });
+                    }
+                }
+                continue;
+            }
+            let orient = if signed_area2(&v) >= 0.0 { 1.0 } else { -1.0 };
             for i in 0..n {
                 let (p, c, q) = (v[(i + n - 1) % n], v[i], v[(i + 1) % n]);
                 let (e1, e2) = (sub(c, p), sub(q, c));
                 let (l1, l2) = (e1[0].hypot(e1[1]), e2[0].hypot(e2[1]));
-                if l1 == 0.0 || l2 == 0.0 {
-                    continue;
-                }
                 let (u1, u2) = ([e1[0] / l1, e1[1] / l1], [e2[0] / l2, e2[1] / l2]);
-                // Exterior (turning) angle, positive at a convex vertex.
-                let phi = (orient * cross(u1, u2)).atan2(u1[0] * u2[0] + u1[1] * u2[1]);
+                // Exterior (turning) angle, positive at a convex vertex; an
+                // exact spike (a segment's end, cross = ±0) turns by +π.
+                let phi = (orient * cross(u1, u2) + 0.0).atan2(u1[0] * u2[0] + u1[1] * u2[1]);
                 if phi <= 1e-9 {
                     continue; // reflex or straight: the free boundary has no arc here
                 }
@@ -300,6 +329,7 @@ impl FreeSpace {
         let mut nodes =
             vec![Node { p: start, neighbours: None }, Node { p: target, neighbours: None }];
         nodes.extend(self.chain_nodes());
+        let slack = ARC_STEP_DEG.to_radians().sin();
         let tangent = |node: &Node, other: Vec2| match node.neighbours {
             None => true,
             Some((a, b)) => {
@@ -309,9 +339,12 @@ impl FreeSpace {
                 // Sines of the angles from the segment to both neighbours.
                 let s1 = cross(d, pa) / (ld * pa[0].hypot(pa[1]));
                 let s2 = cross(d, pb) / (ld * pb[0].hypot(pb[1]));
-                // Same side, or on the line within rounding: the segment
-                // supports the chain here.
-                s1 * s2 >= 0.0 || s1.abs() < 1e-9 || s2.abs() < 1e-9
+                // Same side, or within one chain step of it: the segment
+                // supports the chain here, or cuts into the radius-ρ chain
+                // by less than a step, which the radius-r free space may
+                // still allow (between two obstacles a gap can admit the
+                // r-disc and not the ρ-chain; the exact test decides).
+                s1 * s2 >= 0.0 || s1.abs().min(s2.abs()) < slack
             }
         };
         let n = nodes.len();
@@ -346,7 +379,11 @@ impl FreeSpace {
                 if cand >= g[v] {
                     continue;
                 }
-                if prune && !(tangent(&nodes[u], pv) && tangent(&nodes[v], pu)) {
+                // Edges to or from the start and the target are exempt: either
+                // may lie within ρ of a vertex, inside the chain's polygon but
+                // in free space, where no chain node sees it tangentially.
+                let ends = u < 2 || v < 2;
+                if prune && !ends && !(tangent(&nodes[u], pv) && tangent(&nodes[v], pu)) {
                     continue;
                 }
                 // Every node is free (start and target checked above, chain
@@ -499,6 +536,61 @@ mod pruning {
                 a.length_m,
                 b.length_m
             );
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn triangle() -> impl Strategy<Value = Vec<Vec2>> {
+        (0.0..6.0f64, 0.0..4.0f64, prop::collection::vec((-0.8..0.8f64, -0.8..0.8f64), 3))
+            .prop_map(|(x, y, d)| d.into_iter().map(|(a, b)| [x + a, y + b]).collect())
+    }
+
+    fn clearance(polys: &[Polygon], p: Vec2) -> f64 {
+        polys
+            .iter()
+            .map(|q| if q.contains(p) { 0.0 } else { q.boundary_distance(p) })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+        /// On random triangles (overlapping, degenerate or not): no panic;
+        /// a returned path keeps the disc clear (sampled every 1 cm, by the
+        /// polygons' own distance and containment) and is at least the
+        /// straight line; pruning never turns a solvable scene unsolvable
+        /// and never shortens the path.
+        #[test]
+        fn paths_are_clear_and_pruning_is_safe(
+            tris in prop::collection::vec(triangle(), 0..6),
+            s in (-0.5..6.5f64, -0.5..4.5f64),
+            t in (-0.5..6.5f64, -0.5..4.5f64),
+        ) {
+            let polys: Vec<Polygon> = tris.into_iter().filter_map(Polygon::new).collect();
+            let fs = FreeSpace::new(polys.clone(), Some([-1.0, -1.0, 7.0, 5.0]), 0.3);
+            let (s, t) = ([s.0, s.1], [t.0, t.1]);
+            let a = fs.shortest_path(s, t);
+            let b = fs.shortest_path_unpruned(s, t);
+            prop_assert_eq!(a.is_some(), b.is_some());
+            if let (Some(a), Some(b)) = (a, b) {
+                prop_assert!(b.length_m <= a.length_m + 1e-9);
+                prop_assert!(a.length_m - b.length_m < 1e-3);
+                prop_assert!(a.length_m >= dist(s, t) - 1e-9);
+                for w in a.waypoints.windows(2) {
+                    let k = (dist(w[0], w[1]) / 0.01).ceil().max(1.0) as usize;
+                    for i in 0..=k {
+                        let f = i as f64 / k as f64;
+                        let p = [w[0][0] + f * (w[1][0] - w[0][0]), w[0][1] + f * (w[1][1] - w[0][1])];
+                        prop_assert!(clearance(&polys, p) >= 0.3 - 1e-9, "{:?}", p);
+                    }
+                }
+            }
         }
     }
 }
