@@ -11,11 +11,11 @@ use crate::navigator::{NAVIGATORS, NavigatorEntry, parse_navigator};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-/// Episodes per family when `--episodes` is not given. The fuzzy
-/// navigators take about 3 ms of CPU per episode (release build), so every
-/// registered navigator on every family (250 episodes each) finishes well
-/// under a minute on two cores (README, *Bench*, has the measurement).
-pub const DEFAULT_EPISODES: u64 = 50;
+/// Episodes per family when `--episodes` is not given. With every
+/// registered navigator on every family (100 episodes each) a release build
+/// takes about 9 s of CPU, DWA (≈ 0.5–1 ms per step) most of it, so it
+/// stays well under a minute on two shared cores (README, *Bench*).
+pub const DEFAULT_EPISODES: u64 = 20;
 
 /// Options of `bench`.
 #[derive(Debug, clap::Args)]
