@@ -96,23 +96,47 @@ pub fn scale_noise(sc: &mut Scenario, k: f64) {
 
 /// How one run ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum Outcome {
     /// Reached the target.
     Success,
-    /// Touched an obstacle.
+    /// The robot ran into an obstacle (its own motion made the contact:
+    /// [`Contact::RobotHit`](crate::metrics::Contact::RobotHit)).
     Collision,
+    /// A mover ran into the robot, which would have been hit standing still
+    /// ([`Contact::HitByMover`](crate::metrics::Contact::HitByMover)).
+    HitByMover,
     /// Neither within the time limit.
     Timeout,
 }
 
 impl Outcome {
+    /// Every outcome, in report order.
+    pub const ALL: [Outcome; 4] =
+        [Outcome::Success, Outcome::Collision, Outcome::HitByMover, Outcome::Timeout];
+
+    /// Its name in JSON and reports (`success`, `collision`, `hit-by-mover`,
+    /// `timeout`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Success => "success",
+            Outcome::Collision => "collision",
+            Outcome::HitByMover => "hit-by-mover",
+            Outcome::Timeout => "timeout",
+        }
+    }
+
     /// The outcome of an episode's metrics.
     pub fn of(m: &Metrics) -> Outcome {
         if m.reached {
             Outcome::Success
         } else if m.collision {
-            Outcome::Collision
+            match m.contact {
+                crate::metrics::Contact::HitByMover => Outcome::HitByMover,
+                crate::metrics::Contact::RobotHit | crate::metrics::Contact::None => {
+                    Outcome::Collision
+                }
+            }
         } else {
             Outcome::Timeout
         }
@@ -194,7 +218,10 @@ pub fn summarise(results: &[(u64, Metrics)]) -> Vec<Summary> {
                     ok.iter().map(|m| f(m)).sum::<f64>() / ok.len() as f64
                 }
             };
-            let collision_seeds = seeds_of(Outcome::Collision);
+            // Either party's doing: a collision.
+            let mut collision_seeds = seeds_of(Outcome::Collision);
+            collision_seeds.extend(seeds_of(Outcome::HitByMover));
+            collision_seeds.sort_unstable();
             let timeout_seeds = seeds_of(Outcome::Timeout);
             Summary {
                 scenario: name.to_string(),
