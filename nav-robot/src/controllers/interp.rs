@@ -36,7 +36,7 @@ impl Loaded {
     /// the two outputs named `outputs`, returned in that order.
     pub fn load_named(path: &Path, outputs: [&str; 2]) -> Result<Loaded, ControllerError> {
         let spec = Spec::from_file(path)
-            .map_err(|source| ControllerError::Load { path: path.to_path_buf(), source })?;
+            .map_err(|e| ControllerError::Load { path: path.to_path_buf(), source: Box::new(e) })?;
         let m = spec.model();
         let shape = |message: String| ControllerError::Shape { path: path.to_path_buf(), message };
         if m.inputs.len() != 2 {

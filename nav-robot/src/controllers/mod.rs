@@ -37,9 +37,9 @@ pub enum ControllerError {
     Load {
         /// The spec file.
         path: PathBuf,
-        /// The loader's error.
+        /// The loader's error (boxed: its diagnostics are large).
         #[source]
-        source: fuzzy_dsl::LoadError,
+        source: Box<fuzzy_dsl::LoadError>,
     },
     /// A spec does not have the shape the navigator needs.
     #[error("`{}`: {message}", path.display())]
