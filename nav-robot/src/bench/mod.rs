@@ -195,9 +195,9 @@ pub enum BenchError {
         family: Family,
         /// The episode index.
         index: u64,
-        /// The generator's error.
+        /// The generator's error (boxed: it carries a scenario error).
         #[source]
-        source: GenError,
+        source: Box<GenError>,
     },
     /// A file could not be read or written.
     #[error("`{path}`")]

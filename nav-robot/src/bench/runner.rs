@@ -38,8 +38,11 @@ pub fn scene(
     split: Split,
     index: u64,
 ) -> Result<GeneratedScene, BenchError> {
-    generate(family, episode_seed(seed, family, split, index))
-        .map_err(|source| BenchError::Generate { family, index, source })
+    generate(family, episode_seed(seed, family, split, index)).map_err(|e| BenchError::Generate {
+        family,
+        index,
+        source: Box::new(e),
+    })
 }
 
 /// Sets up each navigator of `config` once (its specs loaded and checked).
