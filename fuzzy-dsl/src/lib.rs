@@ -46,6 +46,8 @@ mod spec;
 #[cfg(feature = "std")]
 pub mod syntax;
 #[cfg(feature = "std")]
+pub mod transform;
+#[cfg(feature = "std")]
 pub mod validate;
 #[cfg(feature = "std")]
 pub mod view;

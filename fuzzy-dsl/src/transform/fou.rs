@@ -1,0 +1,354 @@
+//! The footprint of uncertainty (FOU) as a parameter: [`scale_model`] moves
+//! every IT2 term's lower MF toward (scale < 1) or away from (scale > 1) its
+//! upper MF, so that one spec gives a family of controllers from its type-1
+//! twin (scale 0, lower = upper) through itself (scale 1) to wider FOUs.
+//!
+//! What scale `s` does, per pair of (upper, lower) shapes; `u` is an upper
+//! parameter, `l` the lower one, and `l' = u + s·(l − u)`:
+//!
+//! - **`tri` / `trap`** (either side, mixed allowed: a triangle is the
+//!   trapezoid `(a, b, b, c)`): the UMF is kept; every foot, peak, plateau
+//!   end and the height of the LMF become `l'`. Mixed pairs give a `trap`
+//!   lower MF; two triangles stay triangles.
+//! - **`gauss` / `gauss`** with the same mean (`gauss_uncertain_sigma`, or
+//!   `gauss(m, σ₂) lower gauss(m, σ₁) height h`): the UMF is kept, the lower
+//!   σ and height become `l'` (Mendel 2017, §6.3: the FOU of an uncertain
+//!   standard deviation).
+//! - **`gauss_uncertain_mean(m1, m2, σ)`** (plateau UMF, valley LMF): the
+//!   mean interval is scaled about its centre `c = (m1 + m2)/2`:
+//!   `m1' = c − s(c − m1)`, `m2' = c + s(m2 − c)`, σ and the height kept.
+//!   Both MFs change (a wider mean spread widens the UMF's plateau too); at
+//!   scale 0 both become `gauss(c, σ)`.
+//! - **Type-1 terms** (lower = upper, any shape) are left alone at every
+//!   scale.
+//! - **Every other IT2 pair** (bell, sigmoid, cosine, the S/Z/Π shapes,
+//!   concave, Gaussian products, sigmoid products/differences, and any pair
+//!   of different kinds other than tri/trap) has no single agreed "FOU
+//!   width": [`scale_model`] refuses it with [`FouError::Unsupported`] at
+//!   the term's line and column, unless the scale is exactly 1.
+//!
+//! Scale 1 returns each set unchanged (bit for bit), scale 0 gives
+//! `lower == upper` ([`It2Set::is_type1`]). Above 1 the LMF shrinks further
+//! (tri/trap/Gaussian) until it would vanish (height or σ reaching 0, or
+//! its feet crossing its peak or plateau) or cross the UMF; the scale is
+//! clamped per term just short of that point (bisection between 1 and `s`
+//! to 2⁻⁶⁰ of the interval). For `gauss_uncertain_mean` the spread is
+//! clamped so that both means stay in the universe.
+
+use crate::core::{It2Set, Mf, Universe};
+use crate::model::{Location, Model, Variable};
+use crate::{Diagnostics, Spec};
+
+/// Why a spec's FOU cannot be scaled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum FouError {
+    /// The scale is negative, infinite or NaN.
+    #[error("FOU scale must be finite and ≥ 0, got {0}")]
+    Scale(f64),
+    /// A term's pair of shapes has no FOU scaling (see the module docs).
+    #[error(
+        "{}:{}: term `{term}` of `{variable}`: FOU scaling supports tri/trap, gauss with one mean \
+         and gauss_uncertain_mean, not the pair {pair}",
+        location.line,
+        location.col
+    )]
+    Unsupported {
+        /// The variable.
+        variable: String,
+        /// The term.
+        term: String,
+        /// Where the term is defined.
+        location: Location,
+        /// The (upper, lower) shapes, e.g. `bell / bell`.
+        pair: String,
+    },
+}
+
+/// `model` with every term's FOU scaled by `scale` (module docs).
+pub fn scale_model(model: &Model, scale: f64) -> Result<Model, FouError> {
+    if !(scale.is_finite() && scale >= 0.0) {
+        return Err(FouError::Scale(scale));
+    }
+    let mut out = model.clone();
+    for v in out.inputs.iter_mut().chain(out.outputs.iter_mut()) {
+        scale_variable(v, scale)?;
+    }
+    Ok(out)
+}
+
+/// [`scale_model`] on a loaded spec, as an interpreter (no file written).
+/// The spec's warnings are kept.
+pub fn scale_spec(spec: &Spec, scale: f64) -> Result<Spec, FouError> {
+    Ok(Spec::from_model(scale_model(spec.model(), scale)?, spec.warnings().clone()))
+}
+
+fn scale_variable(v: &mut Variable, scale: f64) -> Result<(), FouError> {
+    let universe = v.universe;
+    for t in &mut v.terms {
+        t.set = scale_set(&t.set, scale, universe).ok_or_else(|| FouError::Unsupported {
+            variable: v.name.clone(),
+            term: t.name.clone(),
+            location: t.location,
+            pair: format!("{} / {}", shape_name(&t.set.upper), shape_name(&t.set.lower)),
+        })?;
+    }
+    Ok(())
+}
+
+/// One set with its FOU scaled by `scale ≥ 0` (module docs); `universe`
+/// bounds the means of `gauss_uncertain_mean`. `None`: the pair of shapes
+/// is not supported.
+///
+/// ```
+/// use fuzzy_dsl::core::{It2Set, Mf, Universe};
+/// use fuzzy_dsl::transform::fou::scale_set;
+/// let m = It2Set {
+///     upper: Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 1.0 },
+///     lower: Mf::Tri { a: 0.2, b: 0.6, c: 1.3, h: 0.8 },
+/// };
+/// let u = Universe { lo: 0.0, hi: 6.0 };
+/// let half = scale_set(&m, 0.5, u).unwrap();
+/// assert_eq!(half.lower, Mf::Tri { a: 0.15, b: 0.6, c: 1.4, h: 0.9 });
+/// assert!(scale_set(&m, 0.0, u).unwrap().is_type1());
+/// ```
+pub fn scale_set(set: &It2Set, scale: f64, universe: Universe) -> Option<It2Set> {
+    if scale == 1.0 || set.is_type1() {
+        return Some(*set);
+    }
+    match (set.upper, set.lower) {
+        (Mf::GaussPlateau { m1, m2, sigma, h }, Mf::GaussValley { m1: n1, m2: n2, sigma: s2, h: h2 })
+            if (m1, m2, sigma, h) == (n1, n2, s2, h2) =>
+        {
+            Some(uncertain_mean(m1, m2, sigma, h, scale, universe))
+        }
+        (Mf::Gauss { mean, sigma, h }, Mf::Gauss { mean: m2, sigma: s2, h: h2 }) if mean == m2 => {
+            if scale == 0.0 {
+                return Some(It2Set::type1(set.upper));
+            }
+            let lower = |s: f64| Mf::Gauss { mean, sigma: lerp(sigma, s2, s), h: lerp(h, h2, s) };
+            let valid = |s: f64| match lower(s) {
+                Mf::Gauss { sigma: sl, h: hl, .. } => sl > 0.0 && hl > 0.0,
+                _ => false,
+            };
+            Some(It2Set { upper: set.upper, lower: lower(clamp(scale, valid)) })
+        }
+        (up @ (Mf::Tri { .. } | Mf::Trap { .. }), lo @ (Mf::Tri { .. } | Mf::Trap { .. })) => {
+            if scale == 0.0 {
+                return Some(It2Set::type1(set.upper));
+            }
+            let (pu, pl) = (trap_params(&up)?, trap_params(&lo)?);
+            let both_tri = matches!((up, lo), (Mf::Tri { .. }, Mf::Tri { .. }));
+            let lower = |s: f64| {
+                let p: [f64; 5] = std::array::from_fn(|i| lerp(pu[i], pl[i], s));
+                if both_tri {
+                    Mf::Tri { a: p[0], b: p[1], c: p[3], h: p[4] }
+                } else {
+                    Mf::Trap { a: p[0], b: p[1], c: p[2], d: p[3], h: p[4] }
+                }
+            };
+            let valid = |s: f64| piecewise_valid(&up, &lower(s));
+            let s = clamp(scale, valid);
+            if !valid(s) {
+                // A convex combination of a valid pair inverted: the
+                // original pair is not one this transform understands.
+                return None;
+            }
+            Some(It2Set { upper: up, lower: lower(s) })
+        }
+        _ => None,
+    }
+}
+
+/// `u + s·(l − u)`: exactly `u` at 0 and `l` at 1.
+fn lerp(u: f64, l: f64, s: f64) -> f64 {
+    if s == 1.0 { l } else { u + s * (l - u) }
+}
+
+/// `scale` if `valid(scale)`, else the largest valid scale in `[1, scale)`
+/// found by bisection (scale 1 is the validated spec itself).
+fn clamp(scale: f64, valid: impl Fn(f64) -> bool) -> f64 {
+    if scale <= 1.0 || valid(scale) {
+        return scale;
+    }
+    let (mut ok, mut bad) = (1.0, scale);
+    for _ in 0..60 {
+        let mid = 0.5 * (ok + bad);
+        if valid(mid) { ok = mid } else { bad = mid }
+    }
+    ok
+}
+
+/// `[a, b, c, d, h]` of a triangle (as `(a, b, b, c)`) or trapezoid.
+fn trap_params(m: &Mf) -> Option<[f64; 5]> {
+    match *m {
+        Mf::Tri { a, b, c, h } => Some([a, b, b, c, h]),
+        Mf::Trap { a, b, c, d, h } => Some([a, b, c, d, h]),
+        _ => None,
+    }
+}
+
+/// A triangle/trapezoid LMF that is ordered, has a positive height and a
+/// non-empty support, and lies under the UMF at every breakpoint of both
+/// (exact for piecewise-linear MFs).
+fn piecewise_valid(upper: &Mf, lower: &Mf) -> bool {
+    let Some([a, b, c, d, h]) = trap_params(lower) else { return false };
+    let ordered = a <= b && b <= c && c <= d && a < d;
+    if !(ordered && h > 0.0 && h <= upper.height()) {
+        return false;
+    }
+    let (pu, nu) = upper.breakpoints();
+    let (pl, nl) = lower.breakpoints();
+    pu[..nu].iter().chain(&pl[..nl]).all(|&x| lower.eval(x) <= upper.eval(x) + 1e-12)
+}
+
+/// `gauss_uncertain_mean` with its mean interval scaled about its centre,
+/// the spread clamped so both means stay in `universe`.
+fn uncertain_mean(m1: f64, m2: f64, sigma: f64, h: f64, scale: f64, u: Universe) -> It2Set {
+    let c = 0.5 * (m1 + m2);
+    if scale == 0.0 {
+        return It2Set::type1(Mf::Gauss { mean: c, sigma, h });
+    }
+    let half = 0.5 * (m2 - m1);
+    let room = (c - u.lo).min(u.hi - c);
+    let s = if half * scale > room { room / half } else { scale };
+    let (n1, n2) = (c - s * (c - m1), c + s * (m2 - c));
+    It2Set {
+        upper: Mf::GaussPlateau { m1: n1, m2: n2, sigma, h },
+        lower: Mf::GaussValley { m1: n1, m2: n2, sigma, h },
+    }
+}
+
+/// The shape's name in error messages (the core's variant, which for the
+/// constructor shapes differs from the `.fzl` keyword).
+fn shape_name(m: &Mf) -> &'static str {
+    match m {
+        Mf::Tri { .. } => "tri",
+        Mf::Trap { .. } => "trap",
+        Mf::Gauss { .. } => "gauss",
+        Mf::GaussPlateau { .. } => "gauss plateau",
+        Mf::GaussValley { .. } => "gauss valley",
+        Mf::Bell { .. } => "bell",
+        Mf::Ramp { .. } => "ramp",
+        Mf::Rectangle { .. } => "rectangle",
+        Mf::Sigmoid { .. } => "sigmoid",
+        Mf::Spike { .. } => "spike",
+        Mf::Cosine { .. } => "cosine",
+        Mf::SShape { .. } => "s_shape",
+        Mf::ZShape { .. } => "z_shape",
+        Mf::Concave { .. } => "concave",
+        Mf::PiShape { .. } => "pi_shape",
+        Mf::GaussProduct { .. } => "gauss_product",
+        Mf::SigmoidProduct { .. } => "sigmoid_product",
+        Mf::SigmoidDifference { .. } => "sigmoid_difference",
+    }
+}
+
+/// Why [`scale_source`] failed.
+#[derive(Debug, thiserror::Error)]
+pub enum FouSourceError {
+    /// The input spec is invalid.
+    #[error("the spec is invalid")]
+    Invalid(Diagnostics),
+    /// The FOU cannot be scaled.
+    #[error(transparent)]
+    Fou(#[from] FouError),
+    /// The rewritten text did not format (a bug).
+    #[error("the rewritten spec does not format")]
+    Format(#[source] crate::format::FormatError),
+    /// The rewritten text did not validate (a bug).
+    #[error("the rewritten spec is invalid")]
+    Rewritten(Diagnostics),
+}
+
+/// `.fzl` text of `source` with its FOU scaled by `scale`: each changed
+/// term's MFs are rewritten in place (comments, rules and every unchanged
+/// term kept as written), then formatted by [`crate::format::format`]. The
+/// result is checked to load and to give exactly [`scale_model`]'s sets.
+pub fn scale_source(name: &str, source: &str, scale: f64) -> Result<String, FouSourceError> {
+    let checked = crate::validate::check(name, source).map_err(FouSourceError::Invalid)?;
+    let scaled = scale_model(&checked.model, scale)?;
+    let mut edits: Vec<(usize, usize, String)> = Vec::new();
+    let vars = |m: &Model| m.inputs.iter().chain(&m.outputs).cloned().collect::<Vec<_>>();
+    for (old, new) in vars(&checked.model).iter().zip(vars(&scaled)) {
+        for (t0, t1) in old.terms.iter().zip(&new.terms) {
+            if t0.set != t1.set
+                && let Some((start, end)) = mf_span(source, t0.location)
+            {
+                edits.push((start, end, set_text(&t1.set)));
+            }
+        }
+    }
+    let mut text = source.to_string();
+    edits.sort_by_key(|e| std::cmp::Reverse(e.0));
+    for (start, end, mf) in edits {
+        text.replace_range(start..end, &format!(" {mf}"));
+    }
+    let text = crate::format::format(&text).map_err(FouSourceError::Format)?;
+    let again = crate::validate::check(name, &text).map_err(FouSourceError::Rewritten)?;
+    if vars(&again.model).iter().zip(vars(&scaled)).any(|(a, b)| {
+        a.terms.iter().zip(&b.terms).any(|(x, y)| x.set != y.set)
+    }) {
+        return Err(FouSourceError::Rewritten(Diagnostics::default()));
+    }
+    Ok(text)
+}
+
+/// The byte range between a term's `=` and its `;`, for the term whose
+/// name starts at `at`.
+fn mf_span(source: &str, at: Location) -> Option<(usize, usize)> {
+    let line_start: usize = source
+        .split_inclusive('\n')
+        .take((at.line as usize).saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let line = &source[line_start..];
+    let name = line_start + line.char_indices().nth((at.col as usize).saturating_sub(1))?.0;
+    let eq = name + source[name..].find('=')? + 1;
+    let semi = eq + source[eq..].find(';')?;
+    Some((eq, semi))
+}
+
+/// A set as `.fzl` MF text (`tri(…) lower tri(…) height h`), numbers in
+/// Rust's shortest round-trip form so that they read back bit for bit.
+fn set_text(set: &It2Set) -> String {
+    if let (Mf::GaussPlateau { m1, m2, sigma, h }, Mf::GaussValley { .. }) = (set.upper, set.lower)
+    {
+        return format!("gauss_uncertain_mean({m1}, {m2}, {sigma}){}", height(h));
+    }
+    if set.is_type1() {
+        return mf_text(&set.upper);
+    }
+    format!("{} lower {}", mf_text(&set.upper), mf_text(&set.lower))
+}
+
+fn height(h: f64) -> String {
+    if h == 1.0 { String::new() } else { format!(" height {h}") }
+}
+
+/// One MF of the shapes [`scale_set`] produces.
+fn mf_text(m: &Mf) -> String {
+    match *m {
+        Mf::Tri { a, b, c, h } => format!("tri({a}, {b}, {c}){}", height(h)),
+        Mf::Trap { a, b, c, d, h } => format!("trap({a}, {b}, {c}, {d}){}", height(h)),
+        Mf::Gauss { mean, sigma, h } => format!("gauss({mean}, {sigma}){}", height(h)),
+        // Not produced by scale_set for a changed set (the constructor pair
+        // is written above); kept total so a new caller gets text, not a
+        // panic: the plateau/valley with one mean is a Gaussian.
+        Mf::GaussPlateau { m1, sigma, h, .. } | Mf::GaussValley { m1, sigma, h, .. } => {
+            format!("gauss({m1}, {sigma}){}", height(h))
+        }
+        Mf::Bell { .. }
+        | Mf::Ramp { .. }
+        | Mf::Rectangle { .. }
+        | Mf::Sigmoid { .. }
+        | Mf::Spike { .. }
+        | Mf::Cosine { .. }
+        | Mf::SShape { .. }
+        | Mf::ZShape { .. }
+        | Mf::Concave { .. }
+        | Mf::PiShape { .. }
+        | Mf::GaussProduct { .. }
+        | Mf::SigmoidProduct { .. }
+        | Mf::SigmoidDifference { .. } => String::new(),
+    }
+}
