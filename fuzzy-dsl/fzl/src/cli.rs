@@ -35,6 +35,28 @@ pub enum Command {
     /// Import a FuzzyLite (FLL) engine as a type-1 .fzl spec (the subset the
     /// language expresses; anything else is an error at its FLL line).
     Import(ImportArgs),
+    /// Scale every term's footprint of uncertainty (0: the type-1 twin, 1:
+    /// the spec itself, 2: twice as wide) and write the spec.
+    Fou(FouArgs),
+}
+
+/// `fzl fou`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Scales the lower MF toward (S < 1) or away from (S > 1) the upper one:\n\
+                        tri/trap feet, peaks and height, a Gaussian's lower σ, gauss_uncertain_mean's\n\
+                        mean spread; clamped where the lower MF would vanish. Other IT2 shapes are\n\
+                        refused at their line.\n\nExamples:\n  fzl fou specs/flc_rt.fzl --scale 0 --out flc_rt_t1.fzl\n  \
+                        fzl fou specs/flc_ro.fzl --scale 2")]
+pub struct FouArgs {
+    /// The spec.
+    #[arg(value_name = "SPEC")]
+    pub file: PathBuf,
+    /// The factor on every term's FOU (≥ 0).
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
+    pub scale: f64,
+    /// Where to write the scaled spec (default: stdout).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
 }
 
 /// `fzl check`.

@@ -14,6 +14,7 @@ use fuzzy_dsl::{LoadError, Spec};
 mod cli;
 mod commands;
 mod fmt;
+mod fou;
 mod plot;
 mod surface;
 
@@ -46,6 +47,7 @@ fn main() -> ExitCode {
         Command::Table(a) => commands::table(&a),
         Command::Fmt(a) => fmt::run(&a),
         Command::Import(a) => commands::import(&a),
+        Command::Fou(a) => fou::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -274,7 +274,15 @@ pub fn scale_source(name: &str, source: &str, scale: f64) -> Result<String, FouS
             if t0.set != t1.set
                 && let Some((start, end)) = mf_span(source, t0.location)
             {
-                edits.push((start, end, set_text(&t1.set)));
+                let written = &source[start..end];
+                let text = match upper_text(written) {
+                    Some(up) if t0.set.upper == t1.set.upper && t1.set.is_type1() => up.to_string(),
+                    Some(up) if t0.set.upper == t1.set.upper => {
+                        format!("{up} lower {}", mf_text(&t1.set.lower))
+                    }
+                    _ => set_text(&t1.set),
+                };
+                edits.push((start, end, text));
             }
         }
     }
@@ -306,6 +314,19 @@ fn mf_span(source: &str, at: Location) -> Option<(usize, usize)> {
     let eq = name + source[name..].find('=')? + 1;
     let semi = eq + source[eq..].find(';')?;
     Some((eq, semi))
+}
+
+/// The upper MF's text of a term's MF text (`tri(…) lower tri(…)` →
+/// `tri(…)`), trimmed: an unchanged UMF keeps its spelling (`-pi`).
+fn upper_text(written: &str) -> Option<&str> {
+    let bytes = written.as_bytes();
+    let at = written.match_indices("lower").map(|(i, _)| i).find(|&i| {
+        let before = i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_');
+        let j = i + "lower".len();
+        let after = j >= bytes.len() || !(bytes[j].is_ascii_alphanumeric() || bytes[j] == b'_');
+        before && after
+    });
+    Some(written[..at.unwrap_or(written.len())].trim()).filter(|t| !t.is_empty())
 }
 
 /// A set as `.fzl` MF text (`tri(…) lower tri(…) height h`), numbers in
