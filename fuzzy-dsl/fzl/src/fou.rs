@@ -16,7 +16,9 @@ pub fn run(args: &FouArgs) -> Result<(), Fail> {
         FouSourceError::Rewritten(d) => bad(format!("{name}: the rewritten spec is invalid: {d}")),
         // Unsupported starts with the term's `line:col`.
         e @ FouSourceError::Fou(FouError::Unsupported { .. }) => bad(format!("{name}:{e}")),
-        e @ (FouSourceError::Fou(FouError::Scale(_)) | FouSourceError::Format(_)) => {
+        e @ (FouSourceError::Fou(FouError::Scale(_))
+        | FouSourceError::Format(_)
+        | FouSourceError::Mismatch) => {
             bad(format!("{name}: {e}"))
         }
     })?;

@@ -255,6 +255,10 @@ pub enum FouSourceError {
     /// The rewritten text did not format (a bug).
     #[error("the rewritten spec does not format")]
     Format(#[source] crate::format::FormatError),
+    /// The rewritten text reads back as other sets than the scaled model's
+    /// (a bug).
+    #[error("the rewritten spec does not read back as the scaled sets")]
+    Mismatch,
     /// The rewritten text did not validate (a bug).
     #[error("the rewritten spec is invalid")]
     Rewritten(Diagnostics),
@@ -296,7 +300,7 @@ pub fn scale_source(name: &str, source: &str, scale: f64) -> Result<String, FouS
     if vars(&again.model).iter().zip(vars(&scaled)).any(|(a, b)| {
         a.terms.iter().zip(&b.terms).any(|(x, y)| x.set != y.set)
     }) {
-        return Err(FouSourceError::Rewritten(Diagnostics::default()));
+        return Err(FouSourceError::Mismatch);
     }
     Ok(text)
 }
@@ -318,6 +322,8 @@ fn mf_span(source: &str, at: Location) -> Option<(usize, usize)> {
 
 /// The upper MF's text of a term's MF text (`tri(…) lower tri(…)` →
 /// `tri(…)`), trimmed: an unchanged UMF keeps its spelling (`-pi`).
+/// `None` without a `lower` clause (a constructor such as
+/// `gauss_uncertain_sigma(…)` is rewritten whole).
 fn upper_text(written: &str) -> Option<&str> {
     let bytes = written.as_bytes();
     let at = written.match_indices("lower").map(|(i, _)| i).find(|&i| {
@@ -326,7 +332,7 @@ fn upper_text(written: &str) -> Option<&str> {
         let after = j >= bytes.len() || !(bytes[j].is_ascii_alphanumeric() || bytes[j] == b'_');
         before && after
     });
-    Some(written[..at.unwrap_or(written.len())].trim()).filter(|t| !t.is_empty())
+    Some(written[..at?].trim()).filter(|t| !t.is_empty())
 }
 
 /// A set as `.fzl` MF text (`tri(…) lower tri(…) height h`), numbers in
