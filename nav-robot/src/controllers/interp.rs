@@ -33,6 +33,12 @@ impl Loaded {
             path: path.to_path_buf(),
             message: e.to_string(),
         })?;
+        Loaded::from_spec(spec, path)
+    }
+
+    /// Checks an already loaded spec (e.g. one with its FOU scaled in
+    /// memory) as [`Loaded::load`] does; `path` names it in errors.
+    pub fn from_spec(spec: Spec, path: &Path) -> Result<Loaded, ControllerError> {
         let m = spec.model();
         let shape = |message: String| ControllerError::Shape { path: path.to_path_buf(), message };
         if m.inputs.len() != 2 {

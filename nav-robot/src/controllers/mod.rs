@@ -144,6 +144,21 @@ pub struct LoadedChoice {
 }
 
 impl LoadedChoice {
+    /// Both controllers interpreted from specs already in memory (the
+    /// study's FOU-scaled specs); `source` says where they come from.
+    pub fn from_specs(
+        rt: fuzzy_dsl::Spec,
+        ro: fuzzy_dsl::Spec,
+        source: String,
+    ) -> Result<LoadedChoice, ControllerError> {
+        let name = |what: &str| PathBuf::from(format!("{source} ({what})"));
+        Ok(LoadedChoice {
+            rt: Some(interp::Loaded::from_spec(rt, &name("FLC-RT"))?),
+            ro: Some(interp::Loaded::from_spec(ro, &name("FLC-RO"))?),
+            source,
+        })
+    }
+
     /// Where the controllers come from (`generated`, a directory, or both files).
     pub fn source(&self) -> &str {
         &self.source
