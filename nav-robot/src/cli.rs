@@ -32,6 +32,12 @@ pub enum Command {
     Navigators,
     /// Write generated scenario files of a procedural family.
     Gen(GenArgs),
+    /// Does type-2 help? FOU scale × uncertainty level × family, paired
+    /// episodes on test seeds, IT2 at each scale against type-1.
+    Study(crate::study::command::StudyArgs),
+    /// The fair tuning protocol: the same random-search budget on dev
+    /// episodes for the IT2 specs and their type-1 twins.
+    Tune(crate::study::command::TuneArgs),
 }
 
 /// Options of `gen`.
@@ -182,6 +188,8 @@ pub fn main_with(cli: Cli) -> i32 {
             0
         }
         Command::Gen(args) => gen_scenes(args),
+        Command::Study(args) => crate::study::command::study(args),
+        Command::Tune(args) => crate::study::command::tune_command(args),
     }
 }
 

@@ -28,6 +28,7 @@ pub mod scenario;
 pub mod sim;
 pub mod sonar;
 pub mod stats;
+pub mod study;
 pub mod sweep;
 pub mod uncertainty;
 pub mod world;

@@ -187,10 +187,11 @@ fn trap_params(m: &Mf) -> Option<[f64; 5]> {
     }
 }
 
-/// A triangle/trapezoid LMF that is ordered, has a positive height and a
-/// non-empty support, and lies under the UMF at every breakpoint of both
-/// (exact for piecewise-linear MFs).
-fn piecewise_valid(upper: &Mf, lower: &Mf) -> bool {
+/// Whether a triangle/trapezoid LMF is ordered, has a positive height and a
+/// non-empty support, and lies under the triangle/trapezoid UMF at every
+/// breakpoint of both (exact for piecewise-linear MFs). Tuners that move
+/// the MFs check their candidates with it.
+pub fn piecewise_valid(upper: &Mf, lower: &Mf) -> bool {
     let Some([a, b, c, d, h]) = trap_params(lower) else { return false };
     let ordered = a <= b && b <= c && c <= d && a < d;
     if !(ordered && h > 0.0 && h <= upper.height()) {
@@ -271,10 +272,27 @@ pub enum FouSourceError {
 pub fn scale_source(name: &str, source: &str, scale: f64) -> Result<String, FouSourceError> {
     let checked = crate::validate::check(name, source).map_err(FouSourceError::Invalid)?;
     let scaled = scale_model(&checked.model, scale)?;
+    rewrite_sets(name, source, &checked.model, &scaled)
+}
+
+/// `.fzl` text of `source` (whose model is `old`) with each term's sets
+/// replaced by `new`'s (same variables and terms in the same order, e.g.
+/// from [`scale_model`] or a tuner): each changed term's MF text is
+/// rewritten in place, an unchanged upper MF keeps its spelling, the rest
+/// of the file (comments, rules) is kept, and the result is formatted by
+/// [`crate::format::format`] and checked to read back as `new`'s sets.
+/// Tri, trap and Gaussian sets can be written; a changed set of another
+/// shape is [`FouSourceError::Mismatch`].
+pub fn rewrite_sets(
+    name: &str,
+    source: &str,
+    old: &Model,
+    new: &Model,
+) -> Result<String, FouSourceError> {
     let mut edits: Vec<(usize, usize, String)> = Vec::new();
     let vars = |m: &Model| m.inputs.iter().chain(&m.outputs).cloned().collect::<Vec<_>>();
-    for (old, new) in vars(&checked.model).iter().zip(vars(&scaled)) {
-        for (t0, t1) in old.terms.iter().zip(&new.terms) {
+    for (v0, v1) in vars(old).iter().zip(vars(new)) {
+        for (t0, t1) in v0.terms.iter().zip(&v1.terms) {
             if t0.set != t1.set
                 && let Some((start, end)) = mf_span(source, t0.location)
             {
@@ -297,9 +315,11 @@ pub fn scale_source(name: &str, source: &str, scale: f64) -> Result<String, FouS
     }
     let text = crate::format::format(&text).map_err(FouSourceError::Format)?;
     let again = crate::validate::check(name, &text).map_err(FouSourceError::Rewritten)?;
-    if vars(&again.model).iter().zip(vars(&scaled)).any(|(a, b)| {
-        a.terms.iter().zip(&b.terms).any(|(x, y)| x.set != y.set)
-    }) {
+    if vars(&again.model)
+        .iter()
+        .zip(vars(new))
+        .any(|(a, b)| a.terms.iter().zip(&b.terms).any(|(x, y)| x.set != y.set))
+    {
         return Err(FouSourceError::Mismatch);
     }
     Ok(text)

@@ -1,0 +1,281 @@
+//! `nav-robot study` and `nav-robot tune`.
+
+use super::arms::{ArmsError, SpecPair, arms};
+use super::cells::{Cell, cells, table};
+use super::runner::{Grid, Record, progress, run_grid};
+use super::tune::{Budget, dev_episodes, dimension, tune};
+use super::{LEVELS, SCALES};
+use crate::controllers::workspace_specs_dir;
+use crate::families::Family;
+use crate::families::split::Split;
+use fuzzy_dsl::transform::fou::{rewrite_sets, scale_source};
+use serde::Serialize;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Options of `study`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Examples:\n  nav-robot study --quick\n  \
+    nav-robot study --episodes 1000 --heatmap docs/study/untuned.svg --json > untuned.json\n  \
+    nav-robot study --it2 specs/variants/tuned/it2 --t1 specs/variants/tuned/type1")]
+pub struct StudyArgs {
+    /// A small grid (all scales, levels 0, 2 and 8, every family, 16
+    /// episodes per cell): a smoke run, not a result.
+    #[arg(long)]
+    pub quick: bool,
+    /// Paired episodes per (family, level) cell.
+    #[arg(long, default_value_t = 1000)]
+    pub episodes: u64,
+    /// Families (default: all).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    pub families: Vec<Family>,
+    /// Uncertainty levels (default 0,1,2,4,8).
+    #[arg(long, value_delimiter = ',')]
+    pub levels: Vec<f64>,
+    /// FOU scales; 0 must come first (default 0,0.25,0.5,1,2).
+    #[arg(long, value_delimiter = ',')]
+    pub scales: Vec<f64>,
+    /// Base seed of the episode seeds.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Seed half (`test` for reported numbers; `dev` while tuning).
+    #[arg(long, value_enum, default_value_t = Split::Test)]
+    pub split: Split,
+    /// Directory with the IT2 `flc_rt.fzl` and `flc_ro.fzl` to scale
+    /// (default: the workspace's specs/).
+    #[arg(long)]
+    pub it2: Option<PathBuf>,
+    /// Directory with type-1 specs to use as the scale-0 arm (the equally
+    /// tuned twins) instead of the IT2 specs at scale 0.
+    #[arg(long)]
+    pub t1: Option<PathBuf>,
+    /// Only episodes `i` with `i mod N = K − 1` (K/N, like bench).
+    #[arg(long, default_value = "1/1", value_parser = parse_shard)]
+    pub shard: (u64, u64),
+    /// Print JSON (config, cells, per-episode records) instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the heatmap SVG here.
+    #[arg(long)]
+    pub heatmap: Option<PathBuf>,
+}
+
+/// `K/N` with 1 ≤ K ≤ N.
+fn parse_shard(s: &str) -> Result<(u64, u64), String> {
+    let (k, n) = s.split_once('/').ok_or_else(|| format!("`{s}` is not K/N"))?;
+    let num = |p: &str| p.trim().parse::<u64>().map_err(|_| format!("`{p}` is not a whole number"));
+    let (k, n) = (num(k)?, num(n)?);
+    if k == 0 || n == 0 || k > n {
+        return Err(format!("`{s}`: need 1 ≤ K ≤ N"));
+    }
+    Ok((k, n))
+}
+
+/// What `study --json` prints.
+#[derive(Debug, Serialize)]
+pub struct StudyJson<'a> {
+    /// Where the IT2 specs come from.
+    pub it2: String,
+    /// Where the type-1 arm comes from.
+    pub type1: String,
+    /// FOU scales (arm order).
+    pub scales: &'a [f64],
+    /// Levels.
+    pub levels: &'a [f64],
+    /// Episodes per cell.
+    pub episodes: u64,
+    /// Base seed.
+    pub seed: u64,
+    /// Seed half.
+    pub split: &'static str,
+    /// `[K, N]`.
+    pub shard: [u64; 2],
+    /// Wall-clock seconds.
+    pub seconds: f64,
+    /// The cells.
+    pub cells: &'a [Cell],
+    /// Every episode.
+    pub records: &'a [Record],
+}
+
+/// `study`: exit 0, or 2 on a bad spec or scene.
+pub fn study(args: StudyArgs) -> i32 {
+    let mut levels = if args.levels.is_empty() { LEVELS.to_vec() } else { args.levels.clone() };
+    let scales = if args.scales.is_empty() { SCALES.to_vec() } else { args.scales.clone() };
+    let mut families =
+        if args.families.is_empty() { Family::ALL.to_vec() } else { args.families.clone() };
+    let mut episodes = args.episodes;
+    if args.quick {
+        if args.levels.is_empty() {
+            levels = vec![0.0, 2.0, 8.0];
+        }
+        if args.families.is_empty() {
+            families = Family::ALL.to_vec();
+        }
+        episodes = 16;
+    }
+    if scales.first() != Some(&0.0) || levels.iter().chain(&scales).any(|x| !(x.is_finite() && *x >= 0.0)) {
+        eprintln!("error: --scales must start with 0 and scales and levels must be finite and ≥ 0");
+        return 2;
+    }
+    let it2_dir = args.it2.clone().unwrap_or_else(workspace_specs_dir);
+    let built = (|| -> Result<_, ArmsError> {
+        let it2 = SpecPair::load(&it2_dir)?;
+        let t1 = args.t1.as_deref().map(SpecPair::load).transpose()?;
+        arms(&it2, t1.as_ref(), &scales)
+    })();
+    let arms = match built {
+        Ok(a) => a,
+        Err(e) => {
+            eprintln!("error: {}", crate::cli::error_chain(&e));
+            return 2;
+        }
+    };
+    let grid = Grid { families, levels: levels.clone(), episodes, seed: args.seed, split: args.split, shard: args.shard };
+    let total = (grid.indices().count() * grid.families.len() * grid.levels.len()) as u64;
+    let bar = progress(total, !args.json && std::io::stderr().is_terminal());
+    let t0 = Instant::now();
+    let records = match run_grid(&grid, &arms, &bar) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {}", crate::cli::error_chain(&e));
+            return 2;
+        }
+    };
+    let seconds = t0.elapsed().as_secs_f64();
+    let cells = cells(&records, &scales);
+    if let Some(path) = &args.heatmap {
+        let title = format!(
+            "IT2 (FOU scale s) − type-1 success, {} paired test episodes per cell; IT2 specs: {}{}",
+            grid.indices().count(),
+            it2_dir.display(),
+            args.t1.as_ref().map(|t| format!(", type-1: {}", t.display())).unwrap_or_default()
+        );
+        if let Err(e) = std::fs::write(path, super::heatmap::svg(&cells, &title)) {
+            eprintln!("error: cannot write `{}`: {e}", path.display());
+            return 2;
+        }
+    }
+    if args.json {
+        let out = StudyJson {
+            it2: it2_dir.display().to_string(),
+            type1: args.t1.as_ref().map_or("the IT2 specs at FOU scale 0".into(), |t| t.display().to_string()),
+            scales: &scales,
+            levels: &levels,
+            episodes,
+            seed: args.seed,
+            split: args.split.name(),
+            shard: [args.shard.0, args.shard.1],
+            seconds,
+            cells: &cells,
+            records: &records,
+        };
+        match serde_json::to_string(&out) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("error: {e}");
+                return 2;
+            }
+        }
+    } else {
+        print!("{}", table(&cells));
+        println!(
+            "{} episodes × {} arms in {seconds:.1} s (IT2: {}; type-1: {})",
+            records.len(),
+            arms.len(),
+            it2_dir.display(),
+            args.t1.as_ref().map_or("IT2 at FOU 0".into(), |t| t.display().to_string())
+        );
+    }
+    0
+}
+
+/// Options of `tune`.
+#[derive(Debug, clap::Args)]
+#[command(after_help = "Example:\n  nav-robot tune --candidates 40 --episodes 60 --out specs/variants/tuned")]
+pub struct TuneArgs {
+    /// Candidates per arm (the start included).
+    #[arg(long, default_value_t = 40)]
+    pub candidates: usize,
+    /// Dev episodes per candidate.
+    #[arg(long, default_value_t = 60)]
+    pub episodes: u64,
+    /// Base seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Writes OUT/it2/flc_{rt,ro}.fzl and OUT/type1/flc_{rt,ro}.fzl.
+    #[arg(long, default_value = "specs/variants/tuned")]
+    pub out: PathBuf,
+}
+
+/// `tune`: both arms, same budget; exit 0, or 2 on an error.
+pub fn tune_command(args: TuneArgs) -> i32 {
+    match tune_both(&args) {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("error: {e}");
+            2
+        }
+    }
+}
+
+fn tune_both(args: &TuneArgs) -> Result<(), String> {
+    let dir = workspace_specs_dir();
+    let it2 = SpecPair::load(&dir).map_err(|e| crate::cli::error_chain(&e))?;
+    let t1 = it2.scaled(0.0).map_err(|e| crate::cli::error_chain(&e))?;
+    let budget = Budget { candidates: args.candidates, episodes: args.episodes, seed: args.seed };
+    let episodes = dev_episodes(&budget).map_err(|e| crate::cli::error_chain(&e))?;
+    let command = format!(
+        "nav-robot tune --candidates {} --episodes {} --seed {} --out {}",
+        args.candidates,
+        args.episodes,
+        args.seed,
+        args.out.display()
+    );
+    for (name, start) in [("it2", &it2), ("type1", &t1)] {
+        let t0 = Instant::now();
+        eprintln!("{name}: {} parameters, {} candidates × {} dev episodes", dimension(start), args.candidates, args.episodes);
+        let tuned = tune(start, &budget, &episodes, |k, s, best| {
+            eprintln!("  {name} candidate {k:>3}: {} (best {best:.4})", s.map_or("invalid".into(), |s| format!("{s:.4}")));
+        })
+        .map_err(|e| crate::cli::error_chain(&e))?;
+        eprintln!(
+            "{name}: score {:.4} → {:.4} in {:.0} s",
+            tuned.start_score,
+            tuned.score,
+            t0.elapsed().as_secs_f64()
+        );
+        let out = args.out.join(name);
+        std::fs::create_dir_all(&out).map_err(|e| format!("cannot create `{}`: {e}", out.display()))?;
+        for (file, old, new) in [
+            ("flc_rt.fzl", &it2.rt, &tuned.pair.rt),
+            ("flc_ro.fzl", &it2.ro, &tuned.pair.ro),
+        ] {
+            let path = dir.join(file);
+            let source = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+            // The type-1 arm starts from the scale-0 text, so that its
+            // unchanged terms are written type-1 as well.
+            let (base_text, base_model) = if name == "type1" {
+                let text = scale_source(file, &source, 0.0).map_err(|e| format!("{file}: {e}"))?;
+                let spec = fuzzy_dsl::Spec::from_source(file, &text).map_err(|e| format!("{file}: {e}"))?;
+                (text, spec.model().clone())
+            } else {
+                (source, old.model().clone())
+            };
+            let text = rewrite_sets(file, &base_text, &base_model, new.model())
+                .map_err(|e| format!("{file}: {e}"))?;
+            let header = format!(
+                "// TUNED: made by `{command}` (the {name} arm of the fair protocol,\n\
+                 // nav-robot/src/study/tune.rs: local random search over every term's\n\
+                 // position and width, {} candidates × {} dev episodes; dev score\n\
+                 // {:.4} → {:.4}). The comments below describe the untuned spec.\n",
+                args.candidates, args.episodes, tuned.start_score, tuned.score
+            );
+            let path = out.join(file);
+            std::fs::write(&path, header + &text).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+            println!("wrote {}", path.display());
+        }
+    }
+    Ok(())
+}
