@@ -20,8 +20,8 @@ use std::time::Instant;
     nav-robot study --episodes 1000 --heatmap docs/study/untuned.svg --json > untuned.json\n  \
     nav-robot study --it2 specs/variants/tuned/it2 --t1 specs/variants/tuned/type1")]
 pub struct StudyArgs {
-    /// A small grid (all scales, levels 0, 2 and 8, every family, 16
-    /// episodes per cell): a smoke run, not a result.
+    /// The whole grid with 40 episodes per cell instead of `--episodes`:
+    /// a smoke run, not a result.
     #[arg(long)]
     pub quick: bool,
     /// Paired episodes per (family, level) cell.
@@ -101,19 +101,13 @@ pub struct StudyJson<'a> {
 
 /// `study`: exit 0, or 2 on a bad spec or scene.
 pub fn study(args: StudyArgs) -> i32 {
-    let mut levels = if args.levels.is_empty() { LEVELS.to_vec() } else { args.levels.clone() };
+    let levels = if args.levels.is_empty() { LEVELS.to_vec() } else { args.levels.clone() };
     let scales = if args.scales.is_empty() { SCALES.to_vec() } else { args.scales.clone() };
-    let mut families =
+    let families =
         if args.families.is_empty() { Family::ALL.to_vec() } else { args.families.clone() };
     let mut episodes = args.episodes;
     if args.quick {
-        if args.levels.is_empty() {
-            levels = vec![0.0, 2.0, 8.0];
-        }
-        if args.families.is_empty() {
-            families = Family::ALL.to_vec();
-        }
-        episodes = 16;
+        episodes = 40;
     }
     if scales.first() != Some(&0.0) || levels.iter().chain(&scales).any(|x| !(x.is_finite() && *x >= 0.0)) {
         eprintln!("error: --scales must start with 0 and scales and levels must be finite and ≥ 0");
