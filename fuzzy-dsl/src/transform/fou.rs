@@ -261,7 +261,7 @@ pub enum FouSourceError {
     #[error("the rewritten spec does not read back as the scaled sets")]
     Mismatch,
     /// The rewritten text did not validate (a bug).
-    #[error("the rewritten spec is invalid")]
+    #[error("the rewritten spec is invalid:\n{0}")]
     Rewritten(Diagnostics),
 }
 

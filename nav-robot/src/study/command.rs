@@ -8,6 +8,7 @@ use super::{LEVELS, SCALES};
 use crate::controllers::workspace_specs_dir;
 use crate::families::Family;
 use crate::families::split::Split;
+use fuzzy_dsl::model::Model;
 use fuzzy_dsl::transform::fou::{rewrite_sets, scale_source};
 use serde::Serialize;
 use std::io::IsTerminal;
@@ -227,12 +228,50 @@ fn tune_both(args: &TuneArgs) -> Result<(), String> {
         args.seed,
         args.out.display()
     );
+    // The texts each arm's tuned specs are written from: the spec files,
+    // and for the type-1 arm their scale-0 rewrite (so that unchanged
+    // terms are written type-1 too).
+    let mut bases = Vec::new();
+    for file in ["flc_rt.fzl", "flc_ro.fzl"] {
+        let path = dir.join(file);
+        let source =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let t1_text = scale_source(file, &source, 0.0).map_err(|e| format!("{file}: {e}"))?;
+        bases.push((file, source, t1_text));
+    }
+    let base_of = |name: &str, i: usize| -> Result<(String, Model), String> {
+        let (file, source, t1_text) = &bases[i];
+        let text = if name == "type1" { t1_text } else { source };
+        let spec = fuzzy_dsl::Spec::from_source(file, text).map_err(|e| format!("{file}: {e}"))?;
+        Ok((text.clone(), spec.model().clone()))
+    };
+    let write = |name: &str, pair: &SpecPair| -> Result<[String; 2], String> {
+        let mut out = [String::new(), String::new()];
+        for (i, spec) in [&pair.rt, &pair.ro].into_iter().enumerate() {
+            let (text, model) = base_of(name, i)?;
+            out[i] = rewrite_sets(bases[i].0, &text, &model, spec.model())
+                .map_err(|e| format!("{}: {e}", bases[i].0))?;
+        }
+        Ok(out)
+    };
     for (name, start) in [("it2", &it2), ("type1", &t1)] {
         let t0 = Instant::now();
-        eprintln!("{name}: {} parameters, {} candidates × {} dev episodes", dimension(start), args.candidates, args.episodes);
-        let tuned = tune(start, &budget, &episodes, |k, s, best| {
-            eprintln!("  {name} candidate {k:>3}: {} (best {best:.4})", s.map_or("invalid".into(), |s| format!("{s:.4}")));
-        })
+        eprintln!(
+            "{name}: {} parameters, {} candidates × {} dev episodes",
+            dimension(start),
+            args.candidates,
+            args.episodes
+        );
+        let tuned = tune(
+            start,
+            &budget,
+            &episodes,
+            |p| write(name, p).is_ok(),
+            |k, s, best| {
+                let s = s.map_or("no valid draw".into(), |s| format!("{s:.4}"));
+                eprintln!("  {name} candidate {k:>3}: {s} (best {best:.4})");
+            },
+        )
         .map_err(|e| crate::cli::error_chain(&e))?;
         eprintln!(
             "{name}: score {:.4} → {:.4} in {:.0} s",
@@ -240,25 +279,11 @@ fn tune_both(args: &TuneArgs) -> Result<(), String> {
             tuned.score,
             t0.elapsed().as_secs_f64()
         );
+        let texts = write(name, &tuned.pair)?;
         let out = args.out.join(name);
-        std::fs::create_dir_all(&out).map_err(|e| format!("cannot create `{}`: {e}", out.display()))?;
-        for (file, old, new) in [
-            ("flc_rt.fzl", &it2.rt, &tuned.pair.rt),
-            ("flc_ro.fzl", &it2.ro, &tuned.pair.ro),
-        ] {
-            let path = dir.join(file);
-            let source = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-            // The type-1 arm starts from the scale-0 text, so that its
-            // unchanged terms are written type-1 as well.
-            let (base_text, base_model) = if name == "type1" {
-                let text = scale_source(file, &source, 0.0).map_err(|e| format!("{file}: {e}"))?;
-                let spec = fuzzy_dsl::Spec::from_source(file, &text).map_err(|e| format!("{file}: {e}"))?;
-                (text, spec.model().clone())
-            } else {
-                (source, old.model().clone())
-            };
-            let text = rewrite_sets(file, &base_text, &base_model, new.model())
-                .map_err(|e| format!("{file}: {e}"))?;
+        std::fs::create_dir_all(&out)
+            .map_err(|e| format!("cannot create `{}`: {e}", out.display()))?;
+        for (i, text) in texts.iter().enumerate() {
             let header = format!(
                 "// TUNED: made by `{command}` (the {name} arm of the fair protocol,\n\
                  // nav-robot/src/study/tune.rs: local random search over every term's\n\
@@ -266,8 +291,9 @@ fn tune_both(args: &TuneArgs) -> Result<(), String> {
                  // {:.4} → {:.4}). The comments below describe the untuned spec.\n",
                 args.candidates, args.episodes, tuned.start_score, tuned.score
             );
-            let path = out.join(file);
-            std::fs::write(&path, header + &text).map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
+            let path = out.join(bases[i].0);
+            std::fs::write(&path, header + text)
+                .map_err(|e| format!("cannot write `{}`: {e}", path.display()))?;
             println!("wrote {}", path.display());
         }
     }

@@ -9,13 +9,17 @@
 //! support's centre `c`, clamped to the universe; heights are kept. The map
 //! is the same for both MFs, so a type-1 term stays type-1 and an IT2 term
 //! keeps its FOU's shape; candidates whose LMF leaves the UMF after
-//! clamping are redrawn.
+//! clamping, or that would not validate as a `.fzl` spec (an input no
+//! longer covered), are redrawn.
 //!
 //! **Optimiser.** Local random search (a (1 + 1) strategy with a fixed
 //! step, the simplest of the random-search family; not CMA-ES): candidate 0
-//! is the spec itself, candidate `k` adds `N(0, σ²)` to every parameter of
-//! the best so far (σ = 0.15) and replaces it if it scores higher. The
-//! perturbations come from one seeded stream, the same for both arms.
+//! is the spec itself, candidate `k` adds `N(0, σ²)` (σ = 0.1) to
+//! [`MOVED`] parameters of the best so far, chosen at random, and replaces
+//! it if it scores higher. Moving every one of the ~60 parameters at once
+//! made almost every candidate much worse than the start (measured: 19 of
+//! 19 with σ = 0.15). The draws come from one seeded stream, the same for
+//! both arms.
 //!
 //! **Score.** On the dev episodes: success rate + 0.25 · mean SPL (success
 //! first, path efficiency breaks ties). Dev episode `i` is episode `i` of
@@ -38,8 +42,11 @@ use rand::RngExt;
 use rand_distr::StandardNormal;
 use rayon::prelude::*;
 
-/// The step of the random search (per parameter).
-pub const SIGMA: f64 = 0.15;
+/// The step of the random search (per moved parameter).
+pub const SIGMA: f64 = 0.1;
+
+/// Parameters moved per candidate.
+pub const MOVED: usize = 6;
 
 /// Redraws of an invalid candidate before it is skipped.
 const REDRAWS: usize = 20;
@@ -103,11 +110,15 @@ fn tunable_terms(m: &Model) -> usize {
         .count()
 }
 
-/// Tunes `start` with `budget` (module docs).
+/// Tunes `start` with `budget` (module docs). `accept` has the last word
+/// on a candidate (the command checks that it writes as a valid `.fzl`
+/// spec: input coverage and the other whole-spec checks the interpreter
+/// does not repeat); a rejected one is redrawn.
 pub fn tune(
     start: &SpecPair,
     budget: &Budget,
     episodes: &[(GeneratedScene, f64)],
+    accept: impl Fn(&SpecPair) -> bool,
     mut report: impl FnMut(usize, Option<f64>, f64),
 ) -> Result<Tuned, ArmsError> {
     let dim = dimension(start);
@@ -121,11 +132,12 @@ pub fn tune(
     for k in 1..budget.candidates {
         let mut found = None;
         for _ in 0..REDRAWS {
-            let theta: Vec<f64> = best_theta
-                .iter()
-                .map(|t| t + SIGMA * rng.sample::<f64, _>(StandardNormal))
-                .collect();
-            if let Some(pair) = apply(start, &theta) {
+            let mut theta = best_theta.clone();
+            for _ in 0..MOVED.min(dim) {
+                let i = rng.random_range(0..dim);
+                theta[i] += SIGMA * rng.sample::<f64, _>(StandardNormal);
+            }
+            if let Some(pair) = apply(start, &theta).filter(|p| accept(p)) {
                 found = Some((theta, pair));
                 break;
             }
