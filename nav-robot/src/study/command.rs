@@ -115,6 +115,7 @@ pub fn study(args: StudyArgs) -> i32 {
         return 2;
     }
     let it2_dir = args.it2.clone().unwrap_or_else(workspace_specs_dir);
+    let it2_label = args.it2.as_ref().map_or("specs/".to_string(), |d| d.display().to_string());
     let built = (|| -> Result<_, ArmsError> {
         let it2 = SpecPair::load(&it2_dir)?;
         let t1 = args.t1.as_deref().map(SpecPair::load).transpose()?;
@@ -144,7 +145,7 @@ pub fn study(args: StudyArgs) -> i32 {
         let title = format!(
             "IT2 (FOU scale s) − type-1 success, {} paired test episodes per cell; IT2 specs: {}{}",
             grid.indices().count(),
-            it2_dir.display(),
+            it2_label,
             args.t1.as_ref().map(|t| format!(", type-1: {}", t.display())).unwrap_or_default()
         );
         if let Err(e) = std::fs::write(path, super::heatmap::svg(&cells, &title)) {
@@ -154,7 +155,7 @@ pub fn study(args: StudyArgs) -> i32 {
     }
     if args.json {
         let out = StudyJson {
-            it2: it2_dir.display().to_string(),
+            it2: it2_label.clone(),
             type1: args.t1.as_ref().map_or("the IT2 specs at FOU scale 0".into(), |t| t.display().to_string()),
             scales: &scales,
             levels: &levels,
@@ -179,7 +180,7 @@ pub fn study(args: StudyArgs) -> i32 {
             "{} episodes × {} arms in {seconds:.1} s (IT2: {}; type-1: {})",
             records.len(),
             arms.len(),
-            it2_dir.display(),
+            it2_label,
             args.t1.as_ref().map_or("IT2 at FOU 0".into(), |t| t.display().to_string())
         );
     }

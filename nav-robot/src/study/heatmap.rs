@@ -9,7 +9,7 @@ use std::fmt::Write;
 const CELL_W: f64 = 56.0;
 const CELL_H: f64 = 30.0;
 const LEFT: f64 = 56.0;
-const TOP: f64 = 44.0;
+const TOP: f64 = 60.0;
 const GAP: f64 = 30.0;
 
 /// Blue for positive, red for negative, white at 0; saturated at `±span`.
