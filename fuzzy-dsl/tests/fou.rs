@@ -151,7 +151,11 @@ fn the_text_output_reads_back_as_the_scaled_model() {
         let back = Spec::from_source("scaled.fzl", &text).unwrap();
         let model = scale_model(Spec::from_source("d", DEMO).unwrap().model(), s).unwrap();
         let sets = |m: &fuzzy_dsl::Model| {
-            m.inputs.iter().chain(&m.outputs).flat_map(|v| v.terms.iter().map(|t| t.set)).collect::<Vec<_>>()
+            m.inputs
+                .iter()
+                .chain(&m.outputs)
+                .flat_map(|v| v.terms.iter().map(|t| t.set))
+                .collect::<Vec<_>>()
         };
         assert_eq!(sets(back.model()), sets(&model), "scale {s}");
     }

@@ -70,9 +70,8 @@ fn the_grid_is_the_same_with_one_thread_and_in_shards() {
     let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let single = one.install(|| run_grid(&grid((1, 1)), &a, &progress(0, false)).unwrap());
     assert_eq!(whole, single);
-    let mut parts: Vec<Record> = (1..=3)
-        .flat_map(|k| run_grid(&grid((k, 3)), &a, &progress(0, false)).unwrap())
-        .collect();
+    let mut parts: Vec<Record> =
+        (1..=3).flat_map(|k| run_grid(&grid((k, 3)), &a, &progress(0, false)).unwrap()).collect();
     let key = |r: &Record| (r.family.tag(), r.level.to_bits(), r.index);
     parts.sort_by_key(key);
     let mut sorted = whole.clone();

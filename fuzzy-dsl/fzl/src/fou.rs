@@ -18,9 +18,7 @@ pub fn run(args: &FouArgs) -> Result<(), Fail> {
         e @ FouSourceError::Fou(FouError::Unsupported { .. }) => bad(format!("{name}:{e}")),
         e @ (FouSourceError::Fou(FouError::Scale(_))
         | FouSourceError::Format(_)
-        | FouSourceError::Mismatch) => {
-            bad(format!("{name}: {e}"))
-        }
+        | FouSourceError::Mismatch) => bad(format!("{name}: {e}")),
     })?;
     match &args.out {
         Some(out) => std::fs::write(out, text)

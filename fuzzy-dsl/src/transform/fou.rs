@@ -116,9 +116,10 @@ pub fn scale_set(set: &It2Set, scale: f64, universe: Universe) -> Option<It2Set>
         return Some(*set);
     }
     match (set.upper, set.lower) {
-        (Mf::GaussPlateau { m1, m2, sigma, h }, Mf::GaussValley { m1: n1, m2: n2, sigma: s2, h: h2 })
-            if (m1, m2, sigma, h) == (n1, n2, s2, h2) =>
-        {
+        (
+            Mf::GaussPlateau { m1, m2, sigma, h },
+            Mf::GaussValley { m1: n1, m2: n2, sigma: s2, h: h2 },
+        ) if (m1, m2, sigma, h) == (n1, n2, s2, h2) => {
             Some(uncertain_mean(m1, m2, sigma, h, scale, universe))
         }
         (Mf::Gauss { mean, sigma, h }, Mf::Gauss { mean: m2, sigma: s2, h: h2 }) if mean == m2 => {
@@ -328,11 +329,8 @@ pub fn rewrite_sets(
 /// The byte range between a term's `=` and its `;`, for the term whose
 /// name starts at `at`.
 fn mf_span(source: &str, at: Location) -> Option<(usize, usize)> {
-    let line_start: usize = source
-        .split_inclusive('\n')
-        .take((at.line as usize).saturating_sub(1))
-        .map(str::len)
-        .sum();
+    let line_start: usize =
+        source.split_inclusive('\n').take((at.line as usize).saturating_sub(1)).map(str::len).sum();
     let line = &source[line_start..];
     let name = line_start + line.char_indices().nth((at.col as usize).saturating_sub(1))?.0;
     let eq = name + source[name..].find('=')? + 1;

@@ -96,7 +96,10 @@ impl Arm {
     /// with `scale` (the tuned type-1 specs as the study's scale-0 arm).
     pub fn exact(pair: &SpecPair, scale: f64) -> Result<Arm, ArmsError> {
         let source = pair.dir.display().to_string();
-        Ok(Arm { scale, loaded: LoadedChoice::from_specs(pair.rt.clone(), pair.ro.clone(), source)? })
+        Ok(Arm {
+            scale,
+            loaded: LoadedChoice::from_specs(pair.rt.clone(), pair.ro.clone(), source)?,
+        })
     }
 
     /// A fresh `fuzzy-it2` navigator with this arm's controllers.
@@ -117,7 +120,11 @@ impl Arm {
 /// The arms at `scales` from `it2`; with `type1`, the scale-0 arm is those
 /// specs as they are (the equally tuned type-1 twins) instead of `it2` at
 /// scale 0.
-pub fn arms(it2: &SpecPair, type1: Option<&SpecPair>, scales: &[f64]) -> Result<Vec<Arm>, ArmsError> {
+pub fn arms(
+    it2: &SpecPair,
+    type1: Option<&SpecPair>,
+    scales: &[f64],
+) -> Result<Vec<Arm>, ArmsError> {
     scales
         .iter()
         .map(|&s| match type1 {

@@ -78,7 +78,15 @@ pub fn cells(records: &[Record], scales: &[f64]) -> Vec<Cell> {
 pub fn table(cells: &[Cell]) -> String {
     let mut s = format!(
         "{:<9} {:>5} {:>5} {:>22} {:>7} {:>10} {:>6} {:>8} {:>8}\n",
-        "family", "level", "FOU", "success [95% CI]", "Δ vs 0", "McNemar p", "SPL", "turn rad", "|a| m/s²"
+        "family",
+        "level",
+        "FOU",
+        "success [95% CI]",
+        "Δ vs 0",
+        "McNemar p",
+        "SPL",
+        "turn rad",
+        "|a| m/s²"
     );
     for c in cells {
         s.push_str(&format!(

@@ -110,7 +110,9 @@ pub fn study(args: StudyArgs) -> i32 {
     if args.quick {
         episodes = 40;
     }
-    if scales.first() != Some(&0.0) || levels.iter().chain(&scales).any(|x| !(x.is_finite() && *x >= 0.0)) {
+    if scales.first() != Some(&0.0)
+        || levels.iter().chain(&scales).any(|x| !(x.is_finite() && *x >= 0.0))
+    {
         eprintln!("error: --scales must start with 0 and scales and levels must be finite and ≥ 0");
         return 2;
     }
@@ -128,7 +130,14 @@ pub fn study(args: StudyArgs) -> i32 {
             return 2;
         }
     };
-    let grid = Grid { families, levels: levels.clone(), episodes, seed: args.seed, split: args.split, shard: args.shard };
+    let grid = Grid {
+        families,
+        levels: levels.clone(),
+        episodes,
+        seed: args.seed,
+        split: args.split,
+        shard: args.shard,
+    };
     let total = (grid.indices().count() * grid.families.len() * grid.levels.len()) as u64;
     let bar = progress(total, !args.json && std::io::stderr().is_terminal());
     let t0 = Instant::now();
@@ -156,7 +165,10 @@ pub fn study(args: StudyArgs) -> i32 {
     if args.json {
         let out = StudyJson {
             it2: it2_label.clone(),
-            type1: args.t1.as_ref().map_or("the IT2 specs at FOU scale 0".into(), |t| t.display().to_string()),
+            type1: args
+                .t1
+                .as_ref()
+                .map_or("the IT2 specs at FOU scale 0".into(), |t| t.display().to_string()),
             scales: &scales,
             levels: &levels,
             episodes,
@@ -189,7 +201,9 @@ pub fn study(args: StudyArgs) -> i32 {
 
 /// Options of `tune`.
 #[derive(Debug, clap::Args)]
-#[command(after_help = "Example:\n  nav-robot tune --candidates 40 --episodes 60 --out specs/variants/tuned")]
+#[command(
+    after_help = "Example:\n  nav-robot tune --candidates 40 --episodes 60 --out specs/variants/tuned"
+)]
 pub struct TuneArgs {
     /// Candidates per arm (the start included).
     #[arg(long, default_value_t = 40)]

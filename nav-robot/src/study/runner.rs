@@ -105,9 +105,8 @@ pub fn run_grid(grid: &Grid, arms: &[Arm], bar: &ProgressBar) -> Result<Vec<Reco
         .par_iter()
         .map(|&(f, i)| generate(f, super::seed_of(grid.seed, f, grid.split, i)))
         .collect::<Result<_, _>>()?;
-    let jobs: Vec<(usize, f64)> = (0..keys.len())
-        .flat_map(|k| grid.levels.iter().map(move |&l| (k, l)))
-        .collect();
+    let jobs: Vec<(usize, f64)> =
+        (0..keys.len()).flat_map(|k| grid.levels.iter().map(move |&l| (k, l))).collect();
     let mut records: Vec<Record> = jobs
         .par_iter()
         .map(|&(k, level)| {

@@ -36,9 +36,9 @@ use fuzzy_dsl::Spec;
 use fuzzy_dsl::core::{It2Set, Mf, Universe};
 use fuzzy_dsl::model::Model;
 use fuzzy_dsl::transform::fou::piecewise_valid;
+use rand::RngExt;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rand::RngExt;
 use rand_distr::StandardNormal;
 use rayon::prelude::*;
 
@@ -172,7 +172,8 @@ pub fn apply(start: &SpecPair, theta: &[f64]) -> Option<SpecPair> {
                 let p = it.next()?;
                 let (c, width) = (0.5 * (pu[0] + pu[3]), pu[3] - pu[0]);
                 let map = |x: f64| (c + p[1].exp() * (x - c) + p[0] * width).clamp(u.lo, u.hi);
-                let set = It2Set { upper: moved(&t.set.upper, map), lower: moved(&t.set.lower, map) };
+                let set =
+                    It2Set { upper: moved(&t.set.upper, map), lower: moved(&t.set.lower, map) };
                 if !valid(&set, u) {
                     return None;
                 }
@@ -188,7 +189,8 @@ pub fn apply(start: &SpecPair, theta: &[f64]) -> Option<SpecPair> {
 
 fn valid(set: &It2Set, u: Universe) -> bool {
     let inside = |m: &Mf| points(m).is_some_and(|p| p.iter().all(|&x| x >= u.lo && x <= u.hi));
-    inside(&set.upper) && (set.is_type1() || piecewise_valid(&set.upper, &set.lower))
+    inside(&set.upper)
+        && (set.is_type1() || piecewise_valid(&set.upper, &set.lower))
         && points(&set.upper).is_some_and(|p| p[0] < p[3])
 }
 
