@@ -1,15 +1,18 @@
 """Slope of FLC-RT's turn command v_r - v_l along theta_rt, from the surface
-CSVs of `fzl plot --surface --csv --cells 120` (docs/study/README.md): the
+CSVs of `fzl plot --surface --csv --cells 120 --out DIR/NAME` for NAME in
+type1, it2, fou2 (README.md, "Does type-2 help?"); usage: surface_slopes.py DIR: the
 largest and mean |d(v_r - v_l)/d theta| near the set point (|theta| < 0.3 rad)
 and over the whole theta range, at three distances. Wu 2012 predicts a
 flatter IT2 surface near the set point."""
 import csv
 import sys
 
+DIR = sys.argv[1]
+
 def load(name):
     r = {}
     for out in ["v_r", "v_l"]:
-        path = f"docs/study/surfaces/{name}/flc_rt_{out}_surface.csv"
+        path = f"{DIR}/{name}/flc_rt_{out}_surface.csv"
         for row in csv.DictReader(open(path)):
             r.setdefault((float(row["d_rt"]), float(row["theta_rt"])), {})[out] = float(row[out])
     return r
@@ -20,7 +23,7 @@ def slopes(r, d, ts, lo, hi):
     s = [abs(b - a) / (tb - ta) for a, b, ta, tb in zip(w, w[1:], pts, pts[1:])]
     return max(s), sum(s) / len(s)
 
-for name in sys.argv[1:] or ["type1", "it2", "fou2"]:
+for name in ["type1", "it2", "fou2"]:
     r = load(name)
     ds = sorted({k[0] for k in r})
     ts = sorted({k[1] for k in r})
