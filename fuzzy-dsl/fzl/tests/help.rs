@@ -17,7 +17,7 @@ fn top_level_help() {
 
 #[test]
 fn subcommand_help() {
-    for cmd in ["check", "eval", "plot", "export", "table", "fmt", "import"] {
+    for cmd in ["check", "eval", "plot", "export", "table", "fmt", "import", "fou"] {
         insta::assert_snapshot!(format!("fzl_{cmd}"), help(&[cmd, "--help"]));
     }
 }

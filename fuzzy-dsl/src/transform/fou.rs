@@ -108,7 +108,10 @@ fn scale_variable(v: &mut Variable, scale: f64) -> Result<(), FouError> {
 /// };
 /// let u = Universe { lo: 0.0, hi: 6.0 };
 /// let half = scale_set(&m, 0.5, u).unwrap();
-/// assert_eq!(half.lower, Mf::Tri { a: 0.15, b: 0.6, c: 1.4, h: 0.9 });
+/// let Mf::Tri { a, b, c, h } = half.lower else { unreachable!() };
+/// // Halfway between the feet 0.1 → 0.2 and 1.5 → 1.3, the heights 1 → 0.8.
+/// assert!((a - 0.15).abs() < 1e-15 && b == 0.6 && (c - 1.4).abs() < 1e-15);
+/// assert!((h - 0.9).abs() < 1e-15);
 /// assert!(scale_set(&m, 0.0, u).unwrap().is_type1());
 /// ```
 pub fn scale_set(set: &It2Set, scale: f64, universe: Universe) -> Option<It2Set> {
