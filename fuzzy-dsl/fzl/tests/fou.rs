@@ -25,7 +25,12 @@ fn scale_zero_writes_the_type1_twin_and_half_moves_the_lower_feet() {
     // (0.15, 0.6, 1.4) height 0.9 (0.1 + 0.5·0.1 prints as 0.15000000000000002).
     let o = fzl(&["fou", RT, "--scale", "0.5"]);
     let text = String::from_utf8(o.stdout).unwrap();
-    assert!(text.contains("M = tri(0.1, 0.6, 1.5) lower tri(0.15000000000000002, 0.6, 1.4) height 0.9;"), "{text}");
+    assert!(
+        text.contains(
+            "M = tri(0.1, 0.6, 1.5) lower tri(0.15000000000000002, 0.6, 1.4) height 0.9;"
+        ),
+        "{text}"
+    );
     assert!(text.contains("NB = trap(-pi, -pi, -1.6, -0.8) lower"), "upper spelling kept");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -34,7 +39,9 @@ fn scale_zero_writes_the_type1_twin_and_half_moves_the_lower_feet() {
 fn bad_scales_and_shapes_are_errors() {
     let o = fzl(&["fou", RT, "--scale", "-1"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("FOU scale must be finite and ≥ 0, got -1"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("FOU scale must be finite and ≥ 0, got -1")
+    );
     let dir = std::env::temp_dir().join(format!("fzl-fou-bell-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let bell = dir.join("bell.fzl");
