@@ -45,6 +45,9 @@ fn trapezoid_clamps_where_the_lower_foot_meets_the_plateau() {
     let Mf::Trap { c, d, h, .. } = scale_set(&m, 10.0, U).unwrap().lower else { panic!() };
     assert!((d - 0.05).abs() < 1e-9 && c <= d, "d = {d}");
     assert!((h - 0.5).abs() < 1e-9, "h = {h} (1 − 2.5·0.2)");
+    // A huge scale clamps at the same point.
+    let Mf::Trap { d, .. } = scale_set(&m, 1e300, U).unwrap().lower else { panic!() };
+    assert!((d - 0.05).abs() < 1e-9, "d = {d}");
 }
 
 #[test]
@@ -200,5 +203,42 @@ fn the_paper_specs_scale_at_every_study_scale() {
                 }
             }
         }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Any scale (negative, huge, NaN, infinite) on the paper specs is a
+    /// typed error or a spec whose lower MFs stay under the upper ones; the
+    /// text form reads back. Never a panic.
+    #[test]
+    fn any_scale_is_an_error_or_a_valid_spec(
+        s in proptest::prop_oneof![
+            proptest::num::f64::ANY,
+            0.0..10.0f64,
+        ]
+    ) {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../specs/flc_ro.fzl");
+        let source = std::fs::read_to_string(path).unwrap();
+        match scale_source("flc_ro.fzl", &source, s) {
+            Ok(text) => {
+                let spec = Spec::from_source("scaled.fzl", &text).unwrap();
+                for t in spec.model().inputs.iter().chain(&spec.model().outputs).flat_map(|v| &v.terms) {
+                    for k in 0..=100 {
+                        let x = -4.0 + 0.08 * f64::from(k);
+                        let mu = t.set.eval(x);
+                        proptest::prop_assert!(mu.lo <= mu.hi + 1e-12);
+                    }
+                }
+            }
+            Err(e) => proptest::prop_assert!(!(s.is_finite() && s >= 0.0), "scale {s}: {e}"),
+        }
+    }
+
+    /// Arbitrary text is an `Invalid` error, never a panic.
+    #[test]
+    fn arbitrary_text_does_not_panic(text in "\\PC{0,200}", s in 0.0..3.0f64) {
+        let _ = scale_source("x.fzl", &text, s);
     }
 }

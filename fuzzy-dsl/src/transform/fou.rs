@@ -32,7 +32,7 @@
 //! (tri/trap/Gaussian) until it would vanish (height or σ reaching 0, or
 //! its feet crossing its peak or plateau) or cross the UMF; the scale is
 //! clamped per term just short of that point (bisection between 1 and `s`
-//! to 2⁻⁶⁰ of the interval). For `gauss_uncertain_mean` the spread is
+//! to a relative 10⁻¹², whatever the size of `s`). For `gauss_uncertain_mean` the spread is
 //! clamped so that both means stay in the universe.
 
 use crate::core::{It2Set, Mf, Universe};
@@ -174,8 +174,13 @@ fn clamp(scale: f64, valid: impl Fn(f64) -> bool) -> f64 {
     if scale <= 1.0 || valid(scale) {
         return scale;
     }
-    let (mut ok, mut bad) = (1.0, scale);
-    for _ in 0..60 {
+    // Halving from any finite `scale` reaches the limit to 2⁻⁴⁰ (relative)
+    // in at most ~1100 steps (1e308 is 2¹⁰²⁴).
+    let (mut ok, mut bad) = (1.0f64, scale);
+    for _ in 0..1100 {
+        if bad - ok <= 1e-12 * ok {
+            break;
+        }
         let mid = 0.5 * (ok + bad);
         if valid(mid) { ok = mid } else { bad = mid }
     }
