@@ -37,7 +37,8 @@ pub struct Grid {
 impl Grid {
     /// The episode indices this run (shard) holds.
     pub fn indices(&self) -> impl Iterator<Item = u64> + '_ {
-        let (k, n) = self.shard;
+        // `(0, _)` and `(_, 0)` (not what `--shard` accepts) mean the whole run.
+        let (k, n) = if self.shard.0 == 0 || self.shard.1 == 0 { (1, 1) } else { self.shard };
         (0..self.episodes).filter(move |i| i % n == k - 1)
     }
 }
