@@ -37,6 +37,12 @@ pub enum Command {
     BenchMerge(crate::bench::command::MergeArgs),
     /// Write generated scenario files of a procedural family.
     Gen(GenArgs),
+    /// Does type-2 help? FOU scale × uncertainty level × family, paired
+    /// episodes on test seeds, IT2 at each scale against type-1.
+    Study(crate::study::command::StudyArgs),
+    /// The fair tuning protocol: the same random-search budget on dev
+    /// episodes for the IT2 specs and their type-1 twins.
+    Tune(crate::study::command::TuneArgs),
 }
 
 /// Options of `gen`.
@@ -189,6 +195,8 @@ pub fn main_with(cli: Cli) -> i32 {
             0
         }
         Command::Gen(args) => gen_scenes(args),
+        Command::Study(args) => crate::study::command::study(args),
+        Command::Tune(args) => crate::study::command::tune_command(args),
     }
 }
 

@@ -14,6 +14,7 @@ use fuzzy_dsl::{LoadError, Spec};
 mod cli;
 mod commands;
 mod fmt;
+mod fou;
 mod lsp;
 mod plot;
 mod surface;
@@ -48,6 +49,7 @@ fn main() -> ExitCode {
         Command::Fmt(a) => fmt::run(&a),
         Command::Import(a) => commands::import(&a),
         Command::Lsp => lsp::run().map_err(|e| bad(format!("fzl lsp: {e}"))),
+        Command::Fou(a) => fou::run(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -37,6 +37,21 @@ impl Loaded {
     pub fn load_named(path: &Path, outputs: [&str; 2]) -> Result<Loaded, ControllerError> {
         let spec = Spec::from_file(path)
             .map_err(|e| ControllerError::Load { path: path.to_path_buf(), source: Box::new(e) })?;
+        Loaded::from_spec_named(spec, path, outputs)
+    }
+
+    /// Checks an already loaded wheel-speed spec (e.g. one with its FOU
+    /// scaled in memory) as [`Loaded::load`] does; `path` names it in errors.
+    pub fn from_spec(spec: Spec, path: &Path) -> Result<Loaded, ControllerError> {
+        Loaded::from_spec_named(spec, path, ["v_r", "v_l"])
+    }
+
+    /// [`Loaded::from_spec`] with the two outputs named `outputs`.
+    pub fn from_spec_named(
+        spec: Spec,
+        path: &Path,
+        outputs: [&str; 2],
+    ) -> Result<Loaded, ControllerError> {
         let m = spec.model();
         let shape = |message: String| ControllerError::Shape { path: path.to_path_buf(), message };
         if m.inputs.len() != 2 {
