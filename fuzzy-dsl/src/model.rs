@@ -2,7 +2,7 @@
 //! indices. The front end ([`crate::syntax`], [`crate::validate`]) produces
 //! it; the interpreter's [`crate::plan`] and the code generator consume it.
 
-use crate::core::{It2Set, TNorm, TrAlgorithm, Universe};
+use crate::core::{Hedge, It2Set, SNorm, TNorm, TrAlgorithm, Universe};
 
 /// A position in a `.fzl` source: 1-based line and column.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -37,6 +37,64 @@ impl TypeReduction {
     }
 }
 
+/// What an input gap (a point where no term's upper MF is positive) is
+/// (`coverage = error | warn | allow`, default `warn`). Where nothing fires,
+/// the outputs take their defaults.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Coverage {
+    /// A gap is an error.
+    Error,
+    /// A gap is a warning.
+    Warn,
+    /// Gaps are not reported.
+    Allow,
+}
+
+impl Coverage {
+    /// Every level, in documentation order.
+    pub const ALL: [Coverage; 3] = [Coverage::Error, Coverage::Warn, Coverage::Allow];
+
+    /// The spelling used in `.fzl` files.
+    pub const fn keyword(self) -> &'static str {
+        match self {
+            Coverage::Error => "error",
+            Coverage::Warn => "warn",
+            Coverage::Allow => "allow",
+        }
+    }
+}
+
+/// Where the output universe is sampled (`sampling = endpoints | midpoint`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Sampling {
+    /// `linspace(lo, hi, N)`: both ends included (PyIT2FLS, numpy).
+    Endpoints,
+    /// The midpoints of `N` equal intervals, `lo + (k + ½)(hi − lo)/N`
+    /// (FuzzyLite's integral defuzzifiers).
+    Midpoint,
+}
+
+impl Sampling {
+    /// Both, in documentation order.
+    pub const ALL: [Sampling; 2] = [Sampling::Endpoints, Sampling::Midpoint];
+
+    /// The spelling used in `.fzl` files.
+    pub const fn keyword(self) -> &'static str {
+        match self {
+            Sampling::Endpoints => "endpoints",
+            Sampling::Midpoint => "midpoint",
+        }
+    }
+
+    /// Sample `k` of `n` on `u`.
+    pub fn sample(self, u: Universe, k: usize, n: usize) -> f64 {
+        match self {
+            Sampling::Endpoints => u.sample(k, n),
+            Sampling::Midpoint => u.sample_midpoint(k, n),
+        }
+    }
+}
+
 /// Inference settings of a controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -47,10 +105,19 @@ pub struct Settings {
     /// `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`
     /// (default `km`; [`TrAlgorithm::ALL`] lists them).
     pub algorithm: TrAlgorithm,
-    /// `resolution = N`: sample points of each output universe, both ends
-    /// included (default 101). Used for the centroid of the aggregated set
-    /// and for the term centroids of centre-of-sets.
+    /// `resolution = N`: sample points of each output universe (default
+    /// 101). Used for the centroid of the aggregated set and for the term
+    /// centroids of centre-of-sets.
     pub resolution: usize,
+    /// `or = max | probabilistic | bounded` (default `max`).
+    pub s_norm: SNorm,
+    /// `coverage = error | warn | allow` (default `warn`).
+    pub coverage: Coverage,
+    /// `sampling = endpoints | midpoint` (default `endpoints`).
+    pub sampling: Sampling,
+    /// `defuzzifier = centroid | bisector | mean_of_maximum |
+    /// smallest_of_maximum | largest_of_maximum` (default `centroid`).
+    pub defuzzifier: crate::core::Defuzzifier,
 }
 
 impl Default for Settings {
@@ -60,6 +127,10 @@ impl Default for Settings {
             type_reduction: TypeReduction::CentreOfSets,
             algorithm: TrAlgorithm::Km,
             resolution: 101,
+            s_norm: SNorm::Max,
+            coverage: Coverage::Warn,
+            sampling: Sampling::Endpoints,
+            defuzzifier: crate::core::Defuzzifier::Centroid,
         }
     }
 }
@@ -95,12 +166,122 @@ pub struct Variable {
     pub location: Location,
 }
 
-/// One rule: `if <antecedents> then <consequents> [weight w]`.
+/// A rule's condition: clauses joined by `and` (the t-norm) and `or` (the
+/// s-norm). Inputs not named are "don't care".
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum Antecedent {
+    /// `input is [hedges] term`: the hedges as written, so the one next to
+    /// the term applies first (`not very T` is `not (very T)`).
+    Is {
+        /// Input index.
+        input: usize,
+        /// Term index.
+        term: usize,
+        /// Hedges (and `not`), outermost first.
+        hedges: Vec<Hedge>,
+    },
+    /// `a and b`: `[T(a̲, b̲), T(ā, b̄)]`.
+    And(Box<Antecedent>, Box<Antecedent>),
+    /// `a or b`: `[S(a̲, b̲), S(ā, b̄)]`.
+    Or(Box<Antecedent>, Box<Antecedent>),
+}
+
+impl Antecedent {
+    /// `input is term`, without hedges.
+    pub fn is(input: usize, term: usize) -> Antecedent {
+        Antecedent::Is { input, term, hedges: Vec::new() }
+    }
+
+    /// The conjunction of `(input, term)` clauses, folded left to right
+    /// (a rule table's row and column); `None` for no clause.
+    pub fn all(clauses: &[(usize, usize)]) -> Option<Antecedent> {
+        let mut it = clauses.iter().map(|&(i, t)| Antecedent::is(i, t));
+        let first = it.next()?;
+        Some(it.fold(first, |a, b| Antecedent::And(Box::new(a), Box::new(b))))
+    }
+
+    /// The `(input, term)` pairs of its clauses, left to right.
+    pub fn atoms(&self) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        self.visit(&mut |a| {
+            if let Antecedent::Is { input, term, .. } = a {
+                out.push((*input, *term));
+            }
+        });
+        out
+    }
+
+    /// Whether the condition is a conjunction of clauses without hedges (a
+    /// rule-table condition; order does not matter).
+    pub fn is_plain_conjunction(&self) -> bool {
+        match self {
+            Antecedent::Is { hedges, .. } => hedges.is_empty(),
+            Antecedent::And(a, b) => a.is_plain_conjunction() && b.is_plain_conjunction(),
+            Antecedent::Or(..) => false,
+        }
+    }
+
+    /// Whether `or` occurs.
+    pub fn uses_or(&self) -> bool {
+        match self {
+            Antecedent::Is { .. } => false,
+            Antecedent::And(a, b) => a.uses_or() || b.uses_or(),
+            Antecedent::Or(..) => true,
+        }
+    }
+
+    /// Whether `and` occurs.
+    pub fn uses_and(&self) -> bool {
+        match self {
+            Antecedent::Is { .. } => false,
+            Antecedent::Or(a, b) => a.uses_and() || b.uses_and(),
+            Antecedent::And(..) => true,
+        }
+    }
+
+    /// Calls `f` on every node, parents before children, left to right.
+    pub fn visit(&self, f: &mut impl FnMut(&Antecedent)) {
+        f(self);
+        match self {
+            Antecedent::Is { .. } => {}
+            Antecedent::And(a, b) | Antecedent::Or(a, b) => {
+                a.visit(f);
+                b.visit(f);
+            }
+        }
+    }
+
+    /// The condition as `.fzl` text (`a is X and (b is very Y or c is not Z)`),
+    /// with the names of `inputs`; parentheses only where `or` is inside `and`.
+    pub fn text(&self, inputs: &[Variable]) -> String {
+        match self {
+            Antecedent::Is { input, term, hedges } => {
+                let var = &inputs[*input];
+                let mut s = format!("{} is ", var.name);
+                for h in hedges {
+                    s.push_str(h.keyword());
+                    s.push(' ');
+                }
+                s.push_str(&var.terms[*term].name);
+                s
+            }
+            Antecedent::And(a, b) => {
+                let part = |x: &Antecedent| match x {
+                    Antecedent::Or(..) => format!("({})", x.text(inputs)),
+                    Antecedent::Is { .. } | Antecedent::And(..) => x.text(inputs),
+                };
+                format!("{} and {}", part(a), part(b))
+            }
+            Antecedent::Or(a, b) => format!("{} or {}", a.text(inputs), b.text(inputs)),
+        }
+    }
+}
+
+/// One rule: `if <antecedent> then <consequents> [weight w]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rule {
-    /// `(input index, term index)` pairs, joined by the t-norm, in the order
-    /// written. Inputs not named are "don't care".
-    pub antecedents: Vec<(usize, usize)>,
+    /// The condition.
+    pub antecedent: Antecedent,
     /// `(output index, term index)` pairs: what the rule concludes.
     pub consequents: Vec<(usize, usize)>,
     /// The rule weight in `(0, 1]` (default 1): scales the firing interval.

@@ -5,11 +5,38 @@
 //! - centre of sets: each output term's centroid interval `[c_l, c_r]` (by
 //!   the spec's type-reduction algorithm on the sampled universe, as
 //!   PyIT2FLS does), and the term orders that sort `c_l` and `c_r`;
-//! - centroid: the output samples `linspace(lo, hi, N)` and every term's
-//!   LMF/UMF on them.
+//! - centroid: the output samples (`linspace(lo, hi, N)` or the midpoints
+//!   of `N` intervals, by `sampling`) and every term's LMF/UMF on them;
+//! - each rule's condition as a flat postfix program ([`Op`]).
 
-use crate::core::{Interval, TNorm, TrAlgorithm, Universe};
-use crate::model::{Model, TypeReduction};
+use crate::core::{Defuzzifier, Hedge, Interval, SNorm, TNorm, TrAlgorithm, Universe};
+use crate::model::{Antecedent, Model, TypeReduction};
+
+/// One instruction of a rule condition's postfix program, run on a stack
+/// of membership intervals.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Op {
+    /// Push the membership at this index of the flat table (all terms of
+    /// input 0, then input 1, …).
+    Load(usize),
+    /// Replace the top by the hedge (or `not`) of it.
+    Hedge(Hedge),
+    /// Pop `b`, pop `a`, push `firing(t, a, b)`.
+    And,
+    /// Pop `b`, pop `a`, push `disjunction(s, a, b)`.
+    Or,
+}
+
+/// A rule's program: `ops[start..end]` of [`Plan::ops`], and its weight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RulePlan {
+    /// First instruction.
+    pub start: usize,
+    /// One past the last.
+    pub end: usize,
+    /// The rule weight (1: not applied).
+    pub weight: f64,
+}
 
 /// The precomputed data of one output variable.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,8 +74,18 @@ pub struct Plan {
     pub type_reduction: TypeReduction,
     /// Type-reduction algorithm.
     pub algorithm: TrAlgorithm,
+    /// OR.
+    pub s_norm: SNorm,
+    /// The type-1 defuzzifier (centroid: type reduction).
+    pub defuzzifier: Defuzzifier,
     /// Per output, in declaration order.
     pub outputs: Vec<OutputPlan>,
+    /// The postfix programs of all rule conditions, back to back.
+    pub ops: Vec<Op>,
+    /// Per rule, in order: its program.
+    pub rules: Vec<RulePlan>,
+    /// The deepest stack any program needs.
+    pub stack_depth: usize,
 }
 
 impl Plan {
@@ -76,7 +113,7 @@ impl Plan {
             .iter()
             .map(|out| {
                 let u = out.universe;
-                let samples: Vec<f64> = (0..n).map(|k| u.sample(k, n)).collect();
+                let samples: Vec<f64> = (0..n).map(|k| s.sampling.sample(u, k, n)).collect();
                 let mut lower = Vec::with_capacity(n * out.terms.len());
                 let mut upper = Vec::with_capacity(n * out.terms.len());
                 let mut centroids = Vec::with_capacity(out.terms.len());
@@ -107,7 +144,54 @@ impl Plan {
                 }
             })
             .collect();
-        Plan { t_norm: s.t_norm, type_reduction: s.type_reduction, algorithm: s.algorithm, outputs }
+        let mut offsets = Vec::with_capacity(model.inputs.len());
+        let mut off = 0;
+        for v in &model.inputs {
+            offsets.push(off);
+            off += v.terms.len();
+        }
+        let mut ops = Vec::new();
+        let mut rules = Vec::with_capacity(model.rules.len());
+        let mut stack_depth = 0;
+        for r in &model.rules {
+            let start = ops.len();
+            let depth = postfix(&r.antecedent, &offsets, &mut ops);
+            stack_depth = stack_depth.max(depth);
+            rules.push(RulePlan { start, end: ops.len(), weight: r.weight });
+        }
+        Plan {
+            t_norm: s.t_norm,
+            type_reduction: s.type_reduction,
+            algorithm: s.algorithm,
+            s_norm: s.s_norm,
+            defuzzifier: s.defuzzifier,
+            outputs,
+            ops,
+            rules,
+            stack_depth,
+        }
+    }
+}
+
+/// Appends the postfix program of `a` to `ops` (children left to right,
+/// then the connective; a clause's hedges innermost first) and returns the
+/// stack depth it needs.
+fn postfix(a: &Antecedent, offsets: &[usize], ops: &mut Vec<Op>) -> usize {
+    match a {
+        Antecedent::Is { input, term, hedges } => {
+            ops.push(Op::Load(offsets.get(*input).copied().unwrap_or(0) + term));
+            ops.extend(hedges.iter().rev().map(|&h| Op::Hedge(h)));
+            1
+        }
+        Antecedent::And(x, y) | Antecedent::Or(x, y) => {
+            let dx = postfix(x, offsets, ops);
+            let dy = postfix(y, offsets, ops);
+            ops.push(match a {
+                Antecedent::And(..) => Op::And,
+                Antecedent::Or(..) | Antecedent::Is { .. } => Op::Or,
+            });
+            dx.max(dy + 1)
+        }
     }
 }
 

@@ -3,11 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use crate::core::{
-    Interval, accumulate_max, accumulate_sum, aggregate, finish, firing, reduce_interval,
+    Defuzzifier, Interval, accumulate_max, accumulate_sum, aggregate, defuzzify, disjunction,
+    finish, firing, reduce_interval,
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
-use crate::plan::Plan;
+use crate::plan::{Op, Plan};
 
 /// Why a spec could not be loaded.
 #[derive(Debug, thiserror::Error)]
@@ -83,9 +84,6 @@ pub struct Spec {
     /// Per input, per term: the MF slopes' reciprocals (computed once here,
     /// folded as constants in generated code; the same bits either way).
     slopes: Vec<Vec<[[f64; 2]; 2]>>,
-    /// Per rule: its antecedents as indices into the flat membership table
-    /// (all terms of input 0, then input 1, …).
-    antecedents: Vec<Vec<usize>>,
     /// Per output: `(rule, term)` for every rule that concludes it, in rule
     /// order.
     conclusions: Vec<Vec<(usize, usize)>>,
@@ -95,6 +93,7 @@ pub struct Spec {
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
     memberships: Vec<Interval>,
+    stack: Vec<Interval>,
     rule_firing: Vec<Interval>,
     term_firing: Vec<Interval>,
     lo_l: Vec<f64>,
@@ -121,17 +120,6 @@ impl Spec {
     /// Build the interpreter for an already validated model.
     pub fn from_model(model: Model, warnings: Diagnostics) -> Spec {
         let plan = Plan::new(&model);
-        let mut offsets = Vec::with_capacity(model.inputs.len());
-        let mut off = 0;
-        for v in &model.inputs {
-            offsets.push(off);
-            off += v.terms.len();
-        }
-        let antecedents = model
-            .rules
-            .iter()
-            .map(|r| r.antecedents.iter().map(|&(i, t)| offsets[i] + t).collect())
-            .collect();
         let conclusions = (0..model.outputs.len())
             .map(|o| {
                 let concluding = model.rules.iter().enumerate().filter_map(|(r, rule)| {
@@ -142,7 +130,7 @@ impl Spec {
             .collect();
         let slopes =
             model.inputs.iter().map(|v| v.terms.iter().map(|t| t.set.slopes()).collect()).collect();
-        Spec { model, plan, warnings, slopes, antecedents, conclusions }
+        Spec { model, plan, warnings, slopes, conclusions }
     }
 
     /// The same controller with other inference settings (t-norm, type
@@ -221,8 +209,16 @@ impl Spec {
                 got: out.len(),
             });
         }
-        let Scratch { memberships: mu, rule_firing, term_firing: acc, lo_l, up_l, lo_r, up_r } =
-            scratch;
+        let Scratch {
+            memberships: mu,
+            stack,
+            rule_firing,
+            term_firing: acc,
+            lo_l,
+            up_l,
+            lo_r,
+            up_r,
+        } = scratch;
         // 1. Memberships of every input term (NaN: [0, 0]).
         mu.clear();
         for ((v, slopes), &x) in m.inputs.iter().zip(&self.slopes).zip(inputs) {
@@ -233,17 +229,34 @@ impl Spec {
                 None => mu.extend(v.terms.iter().map(|_| Interval::ZERO)),
             }
         }
-        // 2. Each rule's firing interval: the t-norm folded left to right
-        //    over its antecedents, times its weight.
+        // 2. Each rule's firing interval: its condition's postfix program
+        //    (hedges, `and` by the t-norm, `or` by the s-norm), times its
+        //    weight (not applied when 1, as in generated code).
         rule_firing.clear();
-        for (ants, rule) in self.antecedents.iter().zip(&m.rules) {
-            let f = match ants.split_first() {
-                Some((&first, rest)) => {
-                    rest.iter().fold(mu[first], |acc, &a| firing(self.plan.t_norm, acc, mu[a]))
+        stack.reserve(self.plan.stack_depth);
+        for r in &self.plan.rules {
+            stack.clear();
+            for op in self.plan.ops.get(r.start..r.end).unwrap_or(&[]) {
+                match *op {
+                    Op::Load(k) => stack.push(mu.get(k).copied().unwrap_or(Interval::ZERO)),
+                    Op::Hedge(h) => {
+                        if let Some(top) = stack.last_mut() {
+                            *top = h.apply_interval(*top);
+                        }
+                    }
+                    Op::And | Op::Or => {
+                        let (Some(b), Some(a)) = (stack.pop(), stack.pop()) else { break };
+                        stack.push(match op {
+                            Op::And => firing(self.plan.t_norm, a, b),
+                            Op::Or | Op::Load(_) | Op::Hedge(_) => {
+                                disjunction(self.plan.s_norm, a, b)
+                            }
+                        });
+                    }
                 }
-                None => Interval::ZERO,
-            };
-            rule_firing.push(f.scale(rule.weight));
+            }
+            let f = stack.pop().unwrap_or(Interval::ZERO);
+            rule_firing.push(if r.weight == 1.0 { f } else { f.scale(r.weight) });
         }
         for ((op, y), concl) in self.plan.outputs.iter().zip(out.iter_mut()).zip(&self.conclusions)
         {
@@ -271,7 +284,13 @@ impl Spec {
                     up_l.clear();
                     up_l.resize(n, 0.0);
                     aggregate(self.plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
-                    crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
+                    match self.plan.defuzzifier {
+                        Defuzzifier::Centroid => {
+                            crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
+                        }
+                        // Type-1 only (validated): lower = upper.
+                        d => defuzzify(d, alg, &op.samples, up_l),
+                    }
                 }
             };
             // 5. Default when nothing fired.

@@ -6,8 +6,11 @@ use quote::{format_ident, quote};
 
 use super::CodegenError;
 use super::items::Names;
-use super::literals::{algorithm, float, float_array, index, it2_set, t_norm, universe};
-use crate::model::{Model, TypeReduction};
+use super::literals::{
+    algorithm, defuzzifier, float, float_array, hedge, index, it2_set, s_norm, t_norm, universe,
+};
+use crate::core::Defuzzifier;
+use crate::model::{Antecedent, Model, TypeReduction};
 use crate::plan::{OutputPlan, Plan};
 
 fn mu_ident(input: usize) -> Ident {
@@ -48,11 +51,18 @@ pub(super) fn infer_body(
     let krate = &names.krate;
     // The t-norm constant, if anything uses it.
     let t_used = plan.type_reduction == TypeReduction::Centroid
-        || model.rules.iter().any(|r| r.antecedents.len() > 1);
+        || model.rules.iter().any(|r| r.antecedent.uses_and());
     let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
+    let s = s_norm(plan.s_norm);
+    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
+        quote!(const __S: fz::SNorm = #s;)
+    } else {
+        TokenStream::new()
+    };
     Ok(quote! {
         use #krate::core as fz;
         #t
+        #s
         #memberships
         #rules
         #(#outputs)*
@@ -65,7 +75,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
     let mut out = TokenStream::new();
     for (i, var) in model.inputs.iter().enumerate() {
         let x = &names.inputs[i];
-        let used = model.rules.iter().any(|r| r.antecedents.iter().any(|a| a.0 == i));
+        let used = model.rules.iter().any(|r| r.antecedent.atoms().iter().any(|a| a.0 == i));
         if !used {
             let doc = format!(" Input `{}` is used by no rule.", var.name);
             out.extend(quote! { #[doc = #doc] let _ = #x; });
@@ -112,18 +122,7 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
     let mut out = TokenStream::new();
     for (r, rule) in model.rules.iter().enumerate() {
         let f = firing_ident(r);
-        let mut ante = rule.antecedents.iter().map(|&(i, t)| {
-            let mu = mu_ident(i);
-            let t = index(t);
-            quote!(#mu[#t])
-        });
-        let mut expr = match ante.next() {
-            Some(first) => first,
-            None => quote!(fz::Interval::ZERO),
-        };
-        for next in ante {
-            expr = quote!(fz::firing(__T, #expr, #next));
-        }
+        let mut expr = condition(&rule.antecedent);
         if rule.weight != 1.0 {
             let w = float(rule.weight);
             expr = quote!(#expr.scale(#w));
@@ -142,6 +141,32 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
         });
     }
     out
+}
+
+/// A rule condition as one expression, evaluated in the order of the
+/// interpreter's postfix program (`plan::Op`): left operand, right
+/// operand, connective; a clause's hedges innermost first.
+fn condition(a: &Antecedent) -> TokenStream {
+    match a {
+        Antecedent::Is { input, term, hedges } => {
+            let mu = mu_ident(*input);
+            let t = index(*term);
+            let mut e = quote!(#mu[#t]);
+            for &h in hedges.iter().rev() {
+                let h = hedge(h);
+                e = quote!(#h.apply_interval(#e));
+            }
+            e
+        }
+        Antecedent::And(x, y) => {
+            let (x, y) = (condition(x), condition(y));
+            quote!(fz::firing(__T, #x, #y))
+        }
+        Antecedent::Or(x, y) => {
+            let (x, y) = (condition(x), condition(y));
+            quote!(fz::disjunction(__S, #x, #y))
+        }
+    }
 }
 
 /// Steps 3–5 for output `o`.
@@ -206,12 +231,32 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
             let samples = float_array(&op.samples);
             let lower = float_array(&op.lower);
             let upper = float_array(&op.upper);
-            let doc = format!(
-                " `linspace({:?}, {:?}, {})`.",
-                op.universe.lo,
-                op.universe.hi,
-                op.samples.len()
-            );
+            let doc = match model.settings.sampling {
+                crate::model::Sampling::Endpoints => format!(
+                    " `linspace({:?}, {:?}, {})`.",
+                    op.universe.lo,
+                    op.universe.hi,
+                    op.samples.len()
+                ),
+                crate::model::Sampling::Midpoint => format!(
+                    " The midpoints of {} equal intervals of `[{:?}, {:?}]`.",
+                    op.samples.len(),
+                    op.universe.lo,
+                    op.universe.hi
+                ),
+            };
+            let reduced = match plan.defuzzifier {
+                Defuzzifier::Centroid => {
+                    quote!(fz::finish(fz::tr::reduce_both(#alg, &__Y, &lo, &up), #default))
+                }
+                d => {
+                    let d = defuzzifier(d);
+                    quote! {
+                        // A type-1 controller: the aggregated set is `up` (= `lo`).
+                        fz::finish(fz::defuzzify(#d, #alg, &__Y, &up), #default)
+                    }
+                }
+            };
             quote! {
                 #[doc = #doc]
                 static __Y: [f64; #n] = #samples;
@@ -222,7 +267,7 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
                 let mut lo = [0.0f64; #n];
                 let mut up = [0.0f64; #n];
                 fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &mut lo, &mut up);
-                fz::finish(fz::tr::reduce_both(#alg, &__Y, &lo, &up), #default)
+                #reduced
             }
         }
     };

@@ -8,7 +8,7 @@
 use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
-use crate::core::{It2Set, Mf, TNorm, TrAlgorithm, Universe};
+use crate::core::{Defuzzifier, Hedge, It2Set, Mf, SNorm, TNorm, TrAlgorithm, Universe};
 
 /// The text of a finite, non-negative `f64` literal that parses back to
 /// `v` exactly: Rust's shortest round-trip representation plus `f64`.
@@ -171,6 +171,37 @@ pub fn t_norm(t: TNorm) -> TokenStream {
     match t {
         TNorm::Min => quote!(fz::TNorm::Min),
         TNorm::Product => quote!(fz::TNorm::Product),
+    }
+}
+
+/// `fz::SNorm::…`.
+pub fn s_norm(s: SNorm) -> TokenStream {
+    match s {
+        SNorm::Max => quote!(fz::SNorm::Max),
+        SNorm::Probabilistic => quote!(fz::SNorm::Probabilistic),
+        SNorm::Bounded => quote!(fz::SNorm::Bounded),
+    }
+}
+
+/// `fz::Hedge::…`.
+pub fn hedge(h: Hedge) -> TokenStream {
+    match h {
+        Hedge::Not => quote!(fz::Hedge::Not),
+        Hedge::Very => quote!(fz::Hedge::Very),
+        Hedge::Somewhat => quote!(fz::Hedge::Somewhat),
+        Hedge::Extremely => quote!(fz::Hedge::Extremely),
+        Hedge::Seldom => quote!(fz::Hedge::Seldom),
+    }
+}
+
+/// `fz::Defuzzifier::…`.
+pub fn defuzzifier(d: Defuzzifier) -> TokenStream {
+    match d {
+        Defuzzifier::Centroid => quote!(fz::Defuzzifier::Centroid),
+        Defuzzifier::Bisector => quote!(fz::Defuzzifier::Bisector),
+        Defuzzifier::MeanOfMaximum => quote!(fz::Defuzzifier::MeanOfMaximum),
+        Defuzzifier::SmallestOfMaximum => quote!(fz::Defuzzifier::SmallestOfMaximum),
+        Defuzzifier::LargestOfMaximum => quote!(fz::Defuzzifier::LargestOfMaximum),
     }
 }
 

@@ -15,16 +15,21 @@
 //!
 //! 1. [`Universe::clamp`](crate::core::Universe::clamp) each input, then
 //!    [`It2Set::eval`](crate::core::It2Set::eval) of each of its terms (NaN: all `[0, 0]`);
-//! 2. per rule, [`firing`](crate::core::firing) folded left to right over
-//!    its antecedents, then `scale(weight)` (omitted for weight 1, which is
-//!    exact);
+//! 2. per rule, its condition as one expression in the order of the
+//!    interpreter's postfix program: hedges by
+//!    [`Hedge::apply_interval`](crate::core::Hedge::apply_interval),
+//!    `and` by [`firing`](crate::core::firing), `or` by
+//!    [`disjunction`](crate::core::disjunction); then `scale(weight)`
+//!    (omitted for weight 1, as in the interpreter);
 //! 3. per output, [`accumulate_sum`](crate::core::accumulate_sum) (centre of
 //!    sets) or [`accumulate_max`](crate::core::accumulate_max) (centroid) of
 //!    the rules concluding each term, in rule order;
 //! 4. centre of sets: the merged firings gathered into the precomputed
 //!    centroid orders and [`reduce_interval`](crate::core::reduce_interval)
 //!    over the sorted centroids; centroid: [`aggregate`](crate::core::aggregate)
-//!    on the sampled universe then `reduce_interval` over the samples;
+//!    on the sampled universe then type reduction over the samples (or, for
+//!    a type-1 controller with another defuzzifier,
+//!    [`defuzzify`](crate::core::defuzzify));
 //! 5. [`finish`](crate::core::finish) with the output's default.
 //!
 //! Only the rule firings are shared between outputs (the interpreter
@@ -186,9 +191,10 @@ fn check_model(m: &Model) -> Result<(), CodegenError> {
     }
     for (i, r) in m.rules.iter().enumerate() {
         let ok_in = r
-            .antecedents
-            .iter()
-            .all(|&(v, t)| m.inputs.get(v).is_some_and(|var| t < var.terms.len()));
+            .antecedent
+            .atoms()
+            .into_iter()
+            .all(|(v, t)| m.inputs.get(v).is_some_and(|var| t < var.terms.len()));
         let ok_out = r
             .consequents
             .iter()

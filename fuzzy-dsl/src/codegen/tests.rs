@@ -6,7 +6,7 @@
 use super::*;
 use crate::core::{It2Set, Mf, Universe};
 use crate::core::{TNorm, TrAlgorithm};
-use crate::model::{Location, Rule, Settings, Term, Variable};
+use crate::model::{Antecedent, Location, Rule, Settings, Term, Variable};
 use crate::validate::settings::apply_text as apply_setting;
 
 fn tri(a: f64, b: f64, c: f64) -> It2Set {
@@ -40,7 +40,7 @@ pub(crate) fn model() -> Model {
     let e = var("type", -1.0, 1.0, &[("N", tri(-2.0, -1.0, 1.0)), ("P", tri(-1.0, 1.0, 2.0))]);
     let y = var("y", 0.0, 1.0, &[("L", tri(-0.5, 0.0, 0.5)), ("H", tri(0.5, 1.0, 1.5))]);
     let rule = |a: Vec<(usize, usize)>, t: usize, w: f64| Rule {
-        antecedents: a,
+        antecedent: Antecedent::all(&a).unwrap(),
         consequents: vec![(0, t)],
         weight: w,
         text: "if … then …".into(),
@@ -93,7 +93,7 @@ fn rejects_reserved_and_bad_names() {
     let e = generate(&model(), &Options::new("3D")).unwrap_err();
     assert!(matches!(&e, CodegenError::BadName { name, .. } if name == "3D"), "{e}");
     let mut m = model();
-    m.rules[0].antecedents[0] = (5, 0);
+    m.rules[0].antecedent = Antecedent::is(5, 0);
     let e = generate(&m, &Options::new("Demo")).unwrap_err();
     assert!(matches!(e, CodegenError::BadReference { rule: 1 }), "{e}");
 }

@@ -61,4 +61,16 @@ impl Universe {
         let step = (self.hi - self.lo) / (n - 1) as f64;
         self.lo + k as f64 * step
     }
+
+    /// The midpoint of interval `k` of `n` equal intervals of the universe:
+    /// `lo + (k + ½) · (hi − lo) / n` (FuzzyLite's sampling); `n = 0` gives
+    /// the universe's midpoint.
+    #[inline]
+    pub fn sample_midpoint(self, k: usize, n: usize) -> f64 {
+        if n == 0 {
+            return self.midpoint();
+        }
+        let dx = (self.hi - self.lo) / n as f64;
+        self.lo + (k as f64 + 0.5) * dx
+    }
 }

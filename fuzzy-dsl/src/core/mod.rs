@@ -25,16 +25,22 @@
 // construction) are private behind guards; see `tr`.
 #![deny(clippy::indexing_slicing)]
 
+pub mod defuzz;
+mod hedge;
 mod infer;
 mod input;
 mod interval;
 mod mf;
+mod snorm;
 mod tnorm;
 pub mod tr;
 
+pub use defuzz::{Defuzzifier, defuzzify};
+pub use hedge::Hedge;
 pub use infer::{accumulate_max, accumulate_sum, aggregate, finish, firing, reduce_interval};
 pub use input::Universe;
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};
+pub use snorm::{SNorm, disjunction};
 pub use tnorm::TNorm;
 pub use tr::{Side, TrAlgorithm};

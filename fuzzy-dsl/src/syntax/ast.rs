@@ -138,20 +138,53 @@ pub struct RuleList {
     pub rules: Vec<ListRule>,
 }
 
-/// `var is term`
+/// `var is [hedges] term`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clause {
     /// The variable.
     pub var: Ident,
+    /// The hedges (and `not`) between `is` and the term, as written (not
+    /// checked; empty in consequents).
+    pub hedges: Vec<Ident>,
     /// The term.
     pub term: Ident,
+}
+
+/// The condition of a list rule: clauses joined by `and` / `or`, grouped
+/// by parentheses (`and` binds tighter).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Condition {
+    /// `var is [hedges] term`
+    Is(Clause),
+    /// `a and b`
+    And(Box<Condition>, Box<Condition>),
+    /// `a or b`
+    Or(Box<Condition>, Box<Condition>),
+}
+
+impl Condition {
+    /// The clauses, left to right.
+    pub fn clauses(&self) -> Vec<&Clause> {
+        let mut out = Vec::new();
+        let mut stack = vec![self];
+        while let Some(c) = stack.pop() {
+            match c {
+                Condition::Is(clause) => out.push(clause),
+                Condition::And(a, b) | Condition::Or(a, b) => {
+                    stack.push(b);
+                    stack.push(a);
+                }
+            }
+        }
+        out
+    }
 }
 
 /// `if … then … [weight w];`
 #[derive(Debug, Clone, PartialEq)]
 pub struct ListRule {
-    /// The antecedent clauses, in order.
-    pub antecedents: Vec<Clause>,
+    /// The condition between `if` and `then`.
+    pub condition: Condition,
     /// The consequent clauses, in order.
     pub consequents: Vec<Clause>,
     /// `weight w`.

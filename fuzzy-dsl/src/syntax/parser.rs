@@ -218,7 +218,7 @@ impl<'s> Walker<'s> {
 
     fn rule(&self, p: Pair<'s, Rule>) -> ListRule {
         let mut r = ListRule {
-            antecedents: Vec::new(),
+            condition: Condition::Is(empty_clause()),
             consequents: Vec::new(),
             weight: None,
             span: span(&p),
@@ -226,7 +226,7 @@ impl<'s> Walker<'s> {
         for c in p.into_inner() {
             match c.as_rule() {
                 Rule::kw_if => r.span = span(&c),
-                Rule::antecedent => r.antecedents.push(clause(c)),
+                Rule::condition => r.condition = condition(c),
                 Rule::consequent => r.consequents.push(clause(c)),
                 Rule::weight => r.weight = self.keyword_number(c).map(|(_, n)| n),
                 _ => {}
@@ -285,12 +285,45 @@ impl<'s> Walker<'s> {
     }
 }
 
-fn clause(p: Pair<'_, Rule>) -> Clause {
-    let names: Vec<Ident> =
-        p.into_inner().filter(|c| c.as_rule() == Rule::ident).map(|c| ident(&c)).collect();
+fn empty_clause() -> Clause {
     let empty = Ident { name: String::new(), span: Span::default() };
-    Clause {
-        var: names.first().cloned().unwrap_or_else(|| empty.clone()),
-        term: names.get(1).cloned().unwrap_or(empty),
+    Clause { var: empty.clone(), hedges: Vec::new(), term: empty }
+}
+
+/// A `condition` (terms joined by `or`), a `conjunction` (joined by `and`)
+/// or an `antecedent`; both connectives associate to the left.
+fn condition(p: Pair<'_, Rule>) -> Condition {
+    let kind = p.as_rule();
+    if kind == Rule::antecedent {
+        return Condition::Is(clause(p));
     }
+    let parts = p
+        .into_inner()
+        .filter(|c| matches!(c.as_rule(), Rule::condition | Rule::conjunction | Rule::antecedent))
+        .map(condition);
+    let join = |a, b| match kind {
+        Rule::conjunction => Condition::And(Box::new(a), Box::new(b)),
+        _ => Condition::Or(Box::new(a), Box::new(b)),
+    };
+    parts.reduce(join).unwrap_or_else(|| Condition::Is(empty_clause()))
+}
+
+fn clause(p: Pair<'_, Rule>) -> Clause {
+    let mut c = empty_clause();
+    let mut names = Vec::new();
+    for x in p.into_inner() {
+        match x.as_rule() {
+            Rule::ident => names.push(ident(&x)),
+            Rule::hedge => c.hedges.extend(x.into_inner().map(|h| ident(&h))),
+            _ => {}
+        }
+    }
+    let mut names = names.into_iter();
+    if let Some(var) = names.next() {
+        c.var = var;
+    }
+    if let Some(term) = names.next() {
+        c.term = term;
+    }
+    c
 }

@@ -1,9 +1,11 @@
-//! Input coverage: every point of an input's universe must have a term whose
-//! upper MF is positive there, or no rule could ever fire for it.
+//! Input coverage: a point of an input's universe where no term's upper MF
+//! is positive is a gap: no rule on that input's terms (without `not`) can
+//! fire there, and the outputs take their defaults. `coverage = error |
+//! warn | allow` (default `warn`) says what a gap is.
 
 use super::{Ctx, num};
 use crate::core::{Mf, Universe};
-use crate::model::Variable;
+use crate::model::{Coverage, Variable};
 use crate::syntax::ast::VariableDecl;
 
 /// An interval with open or closed ends.
@@ -117,8 +119,12 @@ pub fn gaps(u: Universe, pieces: &[Option<Piece>]) -> Vec<Piece> {
     out
 }
 
-/// Reports the coverage gaps of an input (whose terms are all valid).
-pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable) {
+/// Reports the coverage gaps of an input (whose terms are all valid) at
+/// `level`.
+pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable, level: Coverage) {
+    if level == Coverage::Allow {
+        return;
+    }
     let pieces: Vec<Option<Piece>> = var.terms.iter().map(|t| positive_set(&t.set.upper)).collect();
     for gap in gaps(var.universe, &pieces).iter().take(5) {
         let place = if gap.lo == gap.hi {
@@ -126,14 +132,16 @@ pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable) {
         } else {
             format!("on {}", gap.describe())
         };
-        ctx.error_help(
-            format!(
-                "input `{}` is not covered {place}: no term's upper MF is positive there",
-                var.name
-            ),
-            decl.name.span,
-            "add a term there or widen a neighbouring one",
+        let message = format!(
+            "input `{}` is not covered {place}: no term's upper MF is positive there",
+            var.name
         );
+        let help = "add a term there or widen a neighbouring one; where no rule fires the \
+                    outputs take their defaults (`coverage = allow;` silences this)";
+        match level {
+            Coverage::Error => ctx.error_help(message, decl.name.span, help),
+            Coverage::Warn | Coverage::Allow => ctx.warning_help(message, decl.name.span, help),
+        }
     }
 }
 

@@ -24,7 +24,7 @@ use std::collections::HashMap;
 
 use crate::core::{It2Set, Mf, Universe};
 use crate::diagnostic::{Diagnostic, Diagnostics};
-use crate::model::{Model, Term, Variable};
+use crate::model::{Model, Term, TypeReduction, Variable};
 use crate::syntax::ast::{self, Item, Span, VarKind};
 use crate::syntax::{LineIndex, parse};
 
@@ -83,6 +83,17 @@ impl Ctx<'_> {
         self.diags.push(d);
     }
 
+    /// Reports a warning with a help line.
+    pub fn warning_help(
+        &mut self,
+        message: impl Into<String>,
+        span: Span,
+        help: impl Into<String>,
+    ) {
+        let d = self.index.warning(message, span).with_help(help);
+        self.diags.push(d);
+    }
+
     /// Reports a warning at `span`.
     pub fn warning(&mut self, message: impl Into<String>, span: Span) {
         let d = self.index.warning(message, span);
@@ -126,7 +137,7 @@ fn build(ctx: &mut Ctx<'_>, c: &ast::Controller) -> Model {
         match v.kind {
             VarKind::Input => {
                 if valid {
-                    coverage::check(ctx, v, &var);
+                    coverage::check(ctx, v, &var, settings.coverage);
                 }
                 inputs.push(var);
             }
@@ -136,7 +147,52 @@ fn build(ctx: &mut Ctx<'_>, c: &ast::Controller) -> Model {
     let mut model =
         Model { name: c.name.name.clone(), settings, inputs, outputs, rules: Vec::new() };
     model.rules = rules::resolve(ctx, c, &model);
+    defuzzifier(ctx, c, &model);
     model
+}
+
+/// A defuzzifier other than `centroid` needs a type-1 controller (every
+/// term without a `lower` MF) and `type_reduction = centroid`: it works on
+/// the aggregated output set, which only then is a type-1 set. (For an IT2
+/// set, bisector and maxima have no standard interval meaning; centroid
+/// type reduction is the IT2 centroid.)
+fn defuzzifier(ctx: &mut Ctx<'_>, c: &ast::Controller, model: &Model) {
+    let d = model.settings.defuzzifier;
+    if d == crate::core::Defuzzifier::Centroid {
+        return;
+    }
+    let span = c
+        .items
+        .iter()
+        .find_map(|i| match i {
+            Item::Setting(s) if s.name.name == "defuzzifier" => Some(s.name.span),
+            _ => None,
+        })
+        .unwrap_or(c.name.span);
+    let it2 = model
+        .inputs
+        .iter()
+        .chain(&model.outputs)
+        .flat_map(|v| v.terms.iter().map(move |t| (v, t)))
+        .find(|(_, t)| !t.set.is_type1());
+    if let Some((v, t)) = it2 {
+        ctx.error_help(
+            format!(
+                "defuzzifier `{}` needs a type-1 controller, but term `{}` of `{}` has a `lower` MF",
+                d.keyword(),
+                t.name,
+                v.name
+            ),
+            span,
+            "IT2 controllers are defuzzified by type reduction: use `defuzzifier = centroid;`",
+        );
+    } else if model.settings.type_reduction != TypeReduction::Centroid {
+        ctx.error_help(
+            format!("defuzzifier `{}` needs `type_reduction = centroid;`", d.keyword()),
+            span,
+            "it works on the aggregated output set, which centre of sets does not build",
+        );
+    }
 }
 
 /// Resolves one variable declaration: universe, default, terms. The flag

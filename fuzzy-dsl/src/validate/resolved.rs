@@ -5,7 +5,7 @@
 use std::collections::HashSet;
 
 use super::{Ctx, names};
-use crate::model::{Model, Rule, Variable};
+use crate::model::{Antecedent, Model, Rule, Variable};
 use crate::syntax::ast::{Ident, Span};
 
 /// A resolved rule and where it is written.
@@ -69,20 +69,14 @@ pub(crate) fn term(ctx: &mut Ctx<'_>, var: &Variable, kind: &str, id: &Ident) ->
     None
 }
 
-/// `if a is X and b is Y then u is Z, v is W[ weight w]`.
-pub(crate) fn text(
-    model: &Model,
-    ante: &[(usize, usize)],
-    cons: &[(usize, usize)],
-    w: f64,
-) -> String {
+/// `if a is X and (b is very Y or c is not Z) then u is Z, v is W[ weight w]`.
+pub(crate) fn text(model: &Model, ante: &Antecedent, cons: &[(usize, usize)], w: f64) -> String {
     let part = |vars: &[Variable], &(v, t): &(usize, usize)| {
         let var = &vars[v];
         format!("{} is {}", var.name, var.terms[t].name)
     };
-    let a: Vec<String> = ante.iter().map(|p| part(&model.inputs, p)).collect();
     let c: Vec<String> = cons.iter().map(|p| part(&model.outputs, p)).collect();
-    let mut s = format!("if {} then {}", a.join(" and "), c.join(", "));
+    let mut s = format!("if {} then {}", ante.text(&model.inputs), c.join(", "));
     if w != 1.0 {
         s.push_str(&format!(" weight {w}"));
     }

@@ -5,10 +5,11 @@
 use std::collections::{HashMap, HashSet};
 
 use super::resolved::{Acc, Built, input, output, term, text};
-use super::{Ctx, num, tables};
+use super::{Ctx, names, num, tables};
+use crate::core::Hedge;
 use crate::diagnostic::Severity;
-use crate::model::{Model, Rule};
-use crate::syntax::ast::{Controller, Item, ListRule, Span};
+use crate::model::{Antecedent, Model, Rule};
+use crate::syntax::ast::{Condition, Controller, Item, ListRule, Span};
 
 /// Resolves the rules of a controller and runs the rule-level checks.
 pub(crate) fn resolve(ctx: &mut Ctx<'_>, c: &Controller, model: &Model) -> Vec<Rule> {
@@ -62,36 +63,33 @@ fn find_decl(c: &Controller, name: &str) -> Span {
 
 fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
     let mut ok = true;
-    let mut ante = Vec::new();
     let mut cons = Vec::new();
     let mut seen: HashMap<&str, Span> = HashMap::new();
-    for (clauses, is_input) in [(&r.antecedents, true), (&r.consequents, false)] {
-        for c in clauses {
-            if let Some(first) = seen.get(c.var.name.as_str()) {
-                let at = ctx.at(*first);
-                ctx.error(
-                    format!("`{}` appears twice in this rule (first at {at})", c.var.name),
-                    c.var.span,
-                );
-                ok = false;
-                continue;
-            }
-            seen.insert(&c.var.name, c.var.span);
-            let (v, kind) = if is_input {
-                (input(ctx, model, &c.var), "input")
-            } else {
-                (output(ctx, model, &c.var), "output")
-            };
-            let Some(v) = v else {
-                ok = false;
-                continue;
-            };
-            let var = if is_input { &model.inputs[v] } else { &model.outputs[v] };
-            match term(ctx, var, kind, &c.term) {
-                Some(t) if is_input => ante.push((v, t)),
-                Some(t) => cons.push((v, t)),
-                None => ok = false,
-            }
+    // A variable twice is a mistake in a plain conjunction (`x is A and x is
+    // B`), but meaningful with `or` or hedges (`x is A or x is B`).
+    let plain = plain_conjunction(&r.condition);
+    let clauses = r.condition.clauses();
+    let antecedent = condition(ctx, model, &r.condition, &mut ok);
+    for c in clauses.iter().copied().filter(|_| plain).chain(r.consequents.iter()) {
+        if let Some(first) = seen.get(c.var.name.as_str()) {
+            let at = ctx.at(*first);
+            ctx.error(
+                format!("`{}` appears twice in this rule (first at {at})", c.var.name),
+                c.var.span,
+            );
+            ok = false;
+            continue;
+        }
+        seen.insert(&c.var.name, c.var.span);
+    }
+    for c in &r.consequents {
+        let Some(v) = output(ctx, model, &c.var) else {
+            ok = false;
+            continue;
+        };
+        match term(ctx, &model.outputs[v], "output", &c.term) {
+            Some(t) => cons.push((v, t)),
+            None => ok = false,
         }
     }
     let weight = match r.weight {
@@ -102,24 +100,71 @@ fn list_rule(ctx: &mut Ctx<'_>, model: &Model, r: &ListRule) -> Option<Built> {
             return None;
         }
     };
+    let antecedent = antecedent?;
     if !ok {
         return None;
     }
-    let text = text(model, &ante, &cons, weight);
+    let text = text(model, &antecedent, &cons, weight);
     let location = ctx.index.location(r.span.start);
     Some(Built {
-        rule: Rule { antecedents: ante, consequents: cons, weight, text, location },
+        rule: Rule { antecedent, consequents: cons, weight, text, location },
         span: r.span,
     })
+}
+
+fn plain_conjunction(c: &Condition) -> bool {
+    match c {
+        Condition::Is(clause) => clause.hedges.is_empty(),
+        Condition::And(a, b) => plain_conjunction(a) && plain_conjunction(b),
+        Condition::Or(..) => false,
+    }
+}
+
+/// Resolves a condition: names of inputs, terms and hedges (all reported;
+/// `ok` is cleared on any error).
+fn condition(ctx: &mut Ctx<'_>, model: &Model, c: &Condition, ok: &mut bool) -> Option<Antecedent> {
+    match c {
+        Condition::Is(clause) => {
+            let mut hedges = Vec::with_capacity(clause.hedges.len());
+            for h in &clause.hedges {
+                match Hedge::ALL.into_iter().find(|k| k.keyword() == h.name) {
+                    Some(k) => hedges.push(k),
+                    None => {
+                        let candidates = Hedge::ALL.map(Hedge::keyword);
+                        let help = names::help(&h.name, &candidates, "hedges");
+                        ctx.error_help(format!("unknown hedge `{}`", h.name), h.span, help);
+                        *ok = false;
+                    }
+                }
+            }
+            let v = input(ctx, model, &clause.var);
+            let t = v.and_then(|v| term(ctx, &model.inputs[v], "input", &clause.term));
+            match (v, t) {
+                (Some(input), Some(term)) => Some(Antecedent::Is { input, term, hedges }),
+                _ => {
+                    *ok = false;
+                    None
+                }
+            }
+        }
+        Condition::And(a, b) | Condition::Or(a, b) => {
+            let a = condition(ctx, model, a, ok);
+            let b = condition(ctx, model, b, ok);
+            let (a, b) = (Box::new(a?), Box::new(b?));
+            Some(match c {
+                Condition::And(..) => Antecedent::And(a, b),
+                Condition::Or(..) | Condition::Is(_) => Antecedent::Or(a, b),
+            })
+        }
+    }
 }
 
 /// Same conditions and same conclusions: duplicate; same conditions and a
 /// different term for some output: contradiction.
 fn duplicates(ctx: &mut Ctx<'_>, built: &[Built]) {
-    let mut by_key: HashMap<Vec<(usize, usize)>, Vec<usize>> = HashMap::new();
+    let mut by_key: HashMap<Key, Vec<usize>> = HashMap::new();
     for (j, b) in built.iter().enumerate() {
-        let mut key = b.rule.antecedents.clone();
-        key.sort_unstable();
+        let key = Key::of(&b.rule.antecedent);
         let earlier = by_key.entry(key).or_default();
         let mut cons = b.rule.consequents.clone();
         cons.sort_unstable();
@@ -154,6 +199,26 @@ fn duplicates(ctx: &mut Ctx<'_>, built: &[Built]) {
     }
 }
 
+/// When two conditions are the same: plain conjunctions in any order,
+/// others as written.
+#[derive(PartialEq, Eq, Hash)]
+enum Key {
+    Conjunction(Vec<(usize, usize)>),
+    Written(Antecedent),
+}
+
+impl Key {
+    fn of(a: &Antecedent) -> Key {
+        if a.is_plain_conjunction() {
+            let mut atoms = a.atoms();
+            atoms.sort_unstable();
+            Key::Conjunction(atoms)
+        } else {
+            Key::Written(a.clone())
+        }
+    }
+}
+
 /// The `out is T` part of a rule's text for output `o`.
 fn concl(rule: &Rule, o: usize) -> String {
     let pos = rule.consequents.iter().position(|&(k, _)| k == o).unwrap_or(0);
@@ -165,7 +230,7 @@ fn concl(rule: &Rule, o: usize) -> String {
 /// Warns about terms that no rule uses.
 fn unused(ctx: &mut Ctx<'_>, c: &Controller, model: &Model, built: &[Built]) {
     let used_in: HashSet<(usize, usize)> =
-        built.iter().flat_map(|b| b.rule.antecedents.iter().copied()).collect();
+        built.iter().flat_map(|b| b.rule.antecedent.atoms()).collect();
     let used_out: HashSet<(usize, usize)> =
         built.iter().flat_map(|b| b.rule.consequents.iter().copied()).collect();
     for (vars, used, kind) in

@@ -7,8 +7,8 @@
 use std::collections::HashMap;
 
 use super::{Ctx, names, num};
-use crate::core::{TNorm, TrAlgorithm};
-use crate::model::{Settings, TypeReduction};
+use crate::core::{Defuzzifier, SNorm, TNorm, TrAlgorithm};
+use crate::model::{Coverage, Sampling, Settings, TypeReduction};
 use crate::syntax::ast::{Item, SettingValue, Span};
 
 /// Largest accepted `resolution`.
@@ -25,12 +25,28 @@ pub enum SettingKey {
     Algorithm,
     /// `resolution = N`.
     Resolution,
+    /// `or = max | probabilistic | bounded`.
+    Or,
+    /// `coverage = error | warn | allow`.
+    Coverage,
+    /// `sampling = endpoints | midpoint`.
+    Sampling,
+    /// `defuzzifier = centroid | bisector | mean_of_maximum | …`.
+    Defuzzifier,
 }
 
 impl SettingKey {
     /// Every setting, in documentation order.
-    pub const ALL: [SettingKey; 4] =
-        [SettingKey::And, SettingKey::TypeReduction, SettingKey::Algorithm, SettingKey::Resolution];
+    pub const ALL: [SettingKey; 8] = [
+        SettingKey::And,
+        SettingKey::Or,
+        SettingKey::TypeReduction,
+        SettingKey::Algorithm,
+        SettingKey::Resolution,
+        SettingKey::Sampling,
+        SettingKey::Defuzzifier,
+        SettingKey::Coverage,
+    ];
 
     /// The name written in `.fzl` files.
     pub const fn keyword(self) -> &'static str {
@@ -39,6 +55,10 @@ impl SettingKey {
             SettingKey::TypeReduction => "type_reduction",
             SettingKey::Algorithm => "algorithm",
             SettingKey::Resolution => "resolution",
+            SettingKey::Or => "or",
+            SettingKey::Coverage => "coverage",
+            SettingKey::Sampling => "sampling",
+            SettingKey::Defuzzifier => "defuzzifier",
         }
     }
 
@@ -65,6 +85,19 @@ impl SettingKey {
                 settings.algorithm = keyword(self, value, &table)?;
             }
             SettingKey::Resolution => settings.resolution = resolution(value)?,
+            SettingKey::Or => {
+                settings.s_norm = keyword(self, value, &SNorm::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Coverage => {
+                settings.coverage = keyword(self, value, &Coverage::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Sampling => {
+                settings.sampling = keyword(self, value, &Sampling::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Defuzzifier => {
+                let table = Defuzzifier::ALL.map(|v| (v.keyword(), v));
+                settings.defuzzifier = keyword(self, value, &table)?;
+            }
         }
         Ok(())
     }
@@ -76,6 +109,10 @@ impl SettingKey {
             SettingKey::TypeReduction => TypeReduction::ALL.map(TypeReduction::keyword).to_vec(),
             SettingKey::Algorithm => TrAlgorithm::ALL.map(TrAlgorithm::keyword).to_vec(),
             SettingKey::Resolution => Vec::new(),
+            SettingKey::Or => SNorm::ALL.map(SNorm::keyword).to_vec(),
+            SettingKey::Coverage => Coverage::ALL.map(Coverage::keyword).to_vec(),
+            SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
+            SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
         }
     }
 
@@ -86,6 +123,10 @@ impl SettingKey {
             SettingKey::TypeReduction => "type reduction",
             SettingKey::Algorithm => "type-reduction algorithm",
             SettingKey::Resolution => "resolution",
+            SettingKey::Or => "s-norm",
+            SettingKey::Coverage => "coverage level",
+            SettingKey::Sampling => "sampling",
+            SettingKey::Defuzzifier => "defuzzifier",
         }
     }
 }

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use super::Ctx;
 use super::resolved::{Acc, Built, input, output, term, text};
-use crate::model::{Model, Rule};
+use crate::model::{Antecedent, Model, Rule};
 use crate::syntax::ast::{Ident, Span, Table};
 
 /// Resolves a rule table into rules (row-major), reporting shape problems.
@@ -140,10 +140,12 @@ pub(crate) fn resolve(ctx: &mut Ctx<'_>, model: &Model, t: &Table, acc: &mut Acc
             if cons.is_empty() {
                 continue;
             }
-            let ante = vec![(ri, rt), (ci, ct)];
-            let text = text(model, &ante, &cons, 1.0);
+            // A table cell means `row and column`.
+            let antecedent =
+                Antecedent::And(Box::new(Antecedent::is(ri, rt)), Box::new(Antecedent::is(ci, ct)));
+            let text = text(model, &antecedent, &cons, 1.0);
             let location = ctx.index.location(cell.span.start);
-            let rule = Rule { antecedents: ante, consequents: cons, weight: 1.0, text, location };
+            let rule = Rule { antecedent, consequents: cons, weight: 1.0, text, location };
             acc.built.push(Built { rule, span: cell.span });
         }
     }

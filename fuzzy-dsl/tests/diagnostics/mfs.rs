@@ -124,12 +124,29 @@ fn coverage_gap() {
         ("S = tri(0, 0, 2)", "S = tri(0, 0, 0.5)"),
         ("B = tri(0, 2, 2)", "B = tri(1, 2, 2)"),
     ]);
-    let expected = r#"t.fzl:2:11: error: input `d` is not covered on [0.5, 1]: no term's upper MF is positive there
+    let expected = r#"t.fzl:2:11: warning: input `d` is not covered on [0.5, 1]: no term's upper MF is positive there
   |
 2 |     input d [0, 2] m { S = tri(0, 0, 0.5); B = tri(1, 2, 2); }
   |           ^
-  = help: add a term there or widen a neighbouring one"#;
+  = help: add a term there or widen a neighbouring one; where no rule fires the outputs take their defaults (`coverage = allow;` silences this)"#;
     assert_eq!(render(&src), expected);
+}
+
+#[test]
+fn coverage_gap_as_error_or_allowed() {
+    let gap = [
+        ("S = tri(0, 0, 2)", "S = tri(0, 0, 0.5)"),
+        ("B = tri(0, 2, 2)", "B = tri(1, 2, 2)"),
+        ("controller t {\n", "controller t {\n    coverage = error;\n"),
+    ];
+    let expected = r#"t.fzl:3:11: error: input `d` is not covered on [0.5, 1]: no term's upper MF is positive there
+  |
+3 |     input d [0, 2] m { S = tri(0, 0, 0.5); B = tri(1, 2, 2); }
+  |           ^
+  = help: add a term there or widen a neighbouring one; where no rule fires the outputs take their defaults (`coverage = allow;` silences this)"#;
+    assert_eq!(render(&spec(&gap)), expected);
+    let allowed = [gap[0], gap[1], ("controller t {\n", "controller t {\n    coverage = allow;\n")];
+    assert_eq!(render(&spec(&allowed)), "");
 }
 
 #[test]
@@ -138,11 +155,11 @@ fn coverage_gap_point() {
         ("N = tri(-1, -1, 1)", "N = tri(-1, -1, 0)"),
         ("P = tri(-1, 1, 1)", "P = tri(0, 1, 1)"),
     ]);
-    let expected = r#"t.fzl:3:11: error: input `a` is not covered at 0: no term's upper MF is positive there
+    let expected = r#"t.fzl:3:11: warning: input `a` is not covered at 0: no term's upper MF is positive there
   |
 3 |     input a [-1, 1] { N = tri(-1, -1, 0); P = tri(0, 1, 1); }
   |           ^
-  = help: add a term there or widen a neighbouring one"#;
+  = help: add a term there or widen a neighbouring one; where no rule fires the outputs take their defaults (`coverage = allow;` silences this)"#;
     assert_eq!(render(&src), expected);
 }
 
