@@ -118,6 +118,10 @@ pub struct Settings {
     /// `defuzzifier = centroid | bisector | mean_of_maximum |
     /// smallest_of_maximum | largest_of_maximum` (default `centroid`).
     pub defuzzifier: crate::core::Defuzzifier,
+    /// `activation_threshold = t` (default 0): a rule whose weighted upper
+    /// firing is below `t` does not fire ([`crate::core::activate`]).
+    /// FuzzyLite's `General` activation is `t = 1e-6` (its `macheps`).
+    pub activation_threshold: f64,
 }
 
 impl Default for Settings {
@@ -131,6 +135,7 @@ impl Default for Settings {
             coverage: Coverage::Warn,
             sampling: Sampling::Endpoints,
             defuzzifier: crate::core::Defuzzifier::Centroid,
+            activation_threshold: 0.0,
         }
     }
 }

@@ -86,6 +86,8 @@ pub struct Plan {
     pub rules: Vec<RulePlan>,
     /// The deepest stack any program needs.
     pub stack_depth: usize,
+    /// Firings whose upper end is below it are dropped (0: none).
+    pub activation_threshold: f64,
 }
 
 impl Plan {
@@ -169,6 +171,7 @@ impl Plan {
             ops,
             rules,
             stack_depth,
+            activation_threshold: s.activation_threshold,
         }
     }
 }

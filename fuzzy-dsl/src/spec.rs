@@ -3,8 +3,8 @@
 use std::path::{Path, PathBuf};
 
 use crate::core::{
-    Defuzzifier, Interval, accumulate_max, accumulate_sum, aggregate, defuzzify, disjunction,
-    finish, firing, reduce_interval,
+    Defuzzifier, Interval, accumulate_max, accumulate_sum, activate, aggregate, defuzzify,
+    disjunction, finish, firing, reduce_interval,
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
@@ -256,7 +256,9 @@ impl Spec {
                 }
             }
             let f = stack.pop().unwrap_or(Interval::ZERO);
-            rule_firing.push(if r.weight == 1.0 { f } else { f.scale(r.weight) });
+            let f = if r.weight == 1.0 { f } else { f.scale(r.weight) };
+            let t = self.plan.activation_threshold;
+            rule_firing.push(if t > 0.0 { activate(f, t) } else { f });
         }
         for ((op, y), concl) in self.plan.outputs.iter().zip(out.iter_mut()).zip(&self.conclusions)
         {

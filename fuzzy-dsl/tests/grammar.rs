@@ -62,6 +62,7 @@ fn keywords_end_at_a_word_boundary() {
         (Rule::kw_if, "if"),
         (Rule::kw_is, "is"),
         (Rule::kw_and, "and"),
+        (Rule::kw_or, "or"),
         (Rule::kw_then, "then"),
         (Rule::kw_weight, "weight"),
         (Rule::kw_pi, "pi"),
@@ -212,15 +213,49 @@ fn rule_lists() {
     rejects(Rule::rules_list, "rules { if a is B then c is D }");
     rejects(Rule::rules_list, "rules if a is B then c is D;");
     accepts(Rule::rule, "if a is B then c is D;");
-    rejects(Rule::rule, "if a is B or e is F then c is D;");
+    accepts(Rule::rule, "if a is B or e is F then c is D;");
+    accepts(Rule::rule, "if (a is B or e is F) and g is not very H then c is D;");
+    rejects(Rule::rule, "if (a is B or e is F then c is D;");
+    rejects(Rule::rule, "if a is B or then c is D;");
+    rejects(Rule::rule, "if a is B and () then c is D;");
     rejects(Rule::rule, "if a is B then;");
     rejects(Rule::rule, "if then c is D;");
     rejects(Rule::rule, "a is B then c is D;");
     accepts(Rule::antecedent, "d_rt is NB");
+    accepts(Rule::antecedent, "d_rt is very NB");
+    accepts(Rule::antecedent, "d_rt is not somewhat NB");
     rejects(Rule::antecedent, "d_rt NB");
     rejects(Rule::antecedent, "d_rt is");
     accepts(Rule::consequent, "v is F");
     rejects(Rule::consequent, "v = F");
+}
+
+#[test]
+fn conditions_and_binds_tighter_than_or() {
+    use Rule::{conjunction, kw_or};
+    // `a or b and c` is `a or (b and c)`: two conjunctions joined by `or`.
+    let top = children(Rule::condition, "a is A or b is B and c is C");
+    assert_eq!(top, [conjunction, kw_or, conjunction]);
+    let second = pair(Rule::condition, "a is A or b is B and c is C").into_inner().nth(2).unwrap();
+    let inner: Vec<Rule> = second.into_inner().map(|p| p.as_rule()).collect();
+    assert_eq!(inner, [Rule::antecedent, Rule::kw_and, Rule::antecedent]);
+    // Parentheses make a nested condition.
+    let grouped = pair(Rule::conjunction, "(a is A or b is B) and c is C");
+    let inner: Vec<Rule> = grouped.into_inner().map(|p| p.as_rule()).collect();
+    assert_eq!(inner, [Rule::condition, Rule::kw_and, Rule::antecedent]);
+}
+
+#[test]
+fn hedges_are_the_words_before_the_term() {
+    use Rule::{hedge, ident, kw_is};
+    assert_eq!(children(Rule::antecedent, "x is not very T"), [ident, kw_is, hedge, hedge, ident]);
+    // A lone word after `is` is the term, even if it is a hedge's name.
+    assert_eq!(children(Rule::antecedent, "x is very"), [ident, kw_is, ident]);
+    // Connectives and `is` end the clause.
+    accepts(Rule::antecedent, "x is T");
+    rejects(Rule::antecedent, "x is T and");
+    let c = pair(Rule::condition, "x is T and y is U");
+    assert_eq!(c.into_inner().next().unwrap().into_inner().count(), 3);
 }
 
 #[test]

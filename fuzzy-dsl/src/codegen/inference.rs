@@ -127,6 +127,11 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
             let w = float(rule.weight);
             expr = quote!(#expr.scale(#w));
         }
+        let t = model.settings.activation_threshold;
+        if t > 0.0 {
+            let t = float(t);
+            expr = quote!(fz::activate(#expr, #t));
+        }
         let doc = format!(
             " Rule {} ({}:{}:{}): {}",
             r + 1,

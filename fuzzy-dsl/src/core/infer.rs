@@ -15,6 +15,20 @@ pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
     Interval { lo: t.apply(a.lo, b.lo), hi: t.apply(a.hi, b.hi) }
 }
 
+/// A rule's (weighted) firing interval after the activation threshold `t`:
+/// `[0, 0]` when its upper firing `f̄ < t` (the rule does not fire), else
+/// unchanged. With `t = 0` every firing passes unchanged.
+///
+/// ```
+/// use fuzzy_dsl::core::{activate, Interval};
+/// assert_eq!(activate(Interval::new(0.0, 1e-7), 1e-6), Interval::ZERO);
+/// assert_eq!(activate(Interval::new(0.0, 1e-6), 1e-6), Interval::new(0.0, 1e-6));
+/// ```
+#[inline(always)]
+pub fn activate(f: Interval, t: f64) -> Interval {
+    if f.hi < t { Interval::ZERO } else { f }
+}
+
 /// Centre-of-sets merging: rules with the same consequent term have the same
 /// centroid, so their firing intervals add (exact: `Σ x w` over equal `x` is
 /// `x Σ w`).

@@ -37,7 +37,9 @@ pub mod tr;
 
 pub use defuzz::{Defuzzifier, defuzzify};
 pub use hedge::Hedge;
-pub use infer::{accumulate_max, accumulate_sum, aggregate, finish, firing, reduce_interval};
+pub use infer::{
+    accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
+};
 pub use input::Universe;
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};

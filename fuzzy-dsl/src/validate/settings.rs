@@ -33,11 +33,13 @@ pub enum SettingKey {
     Sampling,
     /// `defuzzifier = centroid | bisector | mean_of_maximum | …`.
     Defuzzifier,
+    /// `activation_threshold = t` with `0 ≤ t ≤ 1`.
+    ActivationThreshold,
 }
 
 impl SettingKey {
     /// Every setting, in documentation order.
-    pub const ALL: [SettingKey; 8] = [
+    pub const ALL: [SettingKey; 9] = [
         SettingKey::And,
         SettingKey::Or,
         SettingKey::TypeReduction,
@@ -46,6 +48,7 @@ impl SettingKey {
         SettingKey::Sampling,
         SettingKey::Defuzzifier,
         SettingKey::Coverage,
+        SettingKey::ActivationThreshold,
     ];
 
     /// The name written in `.fzl` files.
@@ -59,6 +62,7 @@ impl SettingKey {
             SettingKey::Coverage => "coverage",
             SettingKey::Sampling => "sampling",
             SettingKey::Defuzzifier => "defuzzifier",
+            SettingKey::ActivationThreshold => "activation_threshold",
         }
     }
 
@@ -98,6 +102,7 @@ impl SettingKey {
                 let table = Defuzzifier::ALL.map(|v| (v.keyword(), v));
                 settings.defuzzifier = keyword(self, value, &table)?;
             }
+            SettingKey::ActivationThreshold => settings.activation_threshold = threshold(value)?,
         }
         Ok(())
     }
@@ -113,6 +118,7 @@ impl SettingKey {
             SettingKey::Coverage => Coverage::ALL.map(Coverage::keyword).to_vec(),
             SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
             SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
+            SettingKey::ActivationThreshold => Vec::new(),
         }
     }
 
@@ -127,6 +133,7 @@ impl SettingKey {
             SettingKey::Coverage => "coverage level",
             SettingKey::Sampling => "sampling",
             SettingKey::Defuzzifier => "defuzzifier",
+            SettingKey::ActivationThreshold => "activation threshold",
         }
     }
 }
@@ -163,6 +170,12 @@ pub enum SettingError {
         /// The setting.
         key: SettingKey,
     },
+    /// `activation_threshold` is not a number in `[0, 1]`.
+    #[error("activation_threshold must be a number from 0 to 1, found {shown}")]
+    Threshold {
+        /// The value as written (a number, or a name in backquotes).
+        shown: String,
+    },
     /// `resolution` is not an integer in `[2, MAX_RESOLUTION]`.
     #[error("resolution must be an integer from 2 to {}, found {shown}", num(MAX_RESOLUTION))]
     Resolution {
@@ -179,6 +192,7 @@ impl SettingError {
             SettingError::UnknownSetting { .. } => true,
             SettingError::UnknownValue { .. }
             | SettingError::ExpectedName { .. }
+            | SettingError::Threshold { .. }
             | SettingError::Resolution { .. } => false,
         }
     }
@@ -193,6 +207,11 @@ impl SettingError {
                 names::help(value, &key.values(), "one of")
             }
             SettingError::ExpectedName { key } => format!("one of: {}", key.values().join(", ")),
+            SettingError::Threshold { .. } => {
+                "rules whose upper firing is below it do not fire, e.g. \
+                 `activation_threshold = 1e-6;` (FuzzyLite's `General` activation)"
+                    .to_string()
+            }
             SettingError::Resolution { .. } => {
                 "the number of sample points of each output universe, e.g. `resolution = 101;`"
                     .to_string()
@@ -281,5 +300,13 @@ fn resolution(value: Value<'_>) -> Result<usize, SettingError> {
         }
         Value::Number(x) => Err(SettingError::Resolution { shown: num(x) }),
         Value::Name(v) => Err(SettingError::Resolution { shown: format!("`{v}`") }),
+    }
+}
+
+fn threshold(value: Value<'_>) -> Result<f64, SettingError> {
+    match value {
+        Value::Number(x) if (0.0..=1.0).contains(&x) => Ok(x),
+        Value::Number(x) => Err(SettingError::Threshold { shown: num(x) }),
+        Value::Name(v) => Err(SettingError::Threshold { shown: format!("`{v}`") }),
     }
 }
