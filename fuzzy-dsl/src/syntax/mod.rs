@@ -144,7 +144,37 @@ pub(crate) fn parse_error(e: &Error<Rule>, index: &LineIndex<'_>) -> Diagnostic 
         None if expected.is_empty() => format!("unexpected {found}"),
         None => format!("expected {}, found {found}", or_list(&expected)),
     };
-    Diagnostic::error(message, index.location(pos), width)
+    let d = Diagnostic::error(message, index.location(pos), width);
+    match connective_help(source, pos, &expected) {
+        Some(help) => d.with_help(help),
+        None => d,
+    }
+}
+
+/// In a rule condition, a misspelled connective (`adn`, `OR`, `than`) reads
+/// as a hedge or a term and the parse fails a little later: the help names
+/// the nearest connective. Looks at the words of the rule up to the error
+/// (back to its `if`) and the word at the error.
+fn connective_help(source: &str, pos: usize, expected: &[String]) -> Option<String> {
+    const CONNECTIVES: [&str; 3] = ["and", "or", "then"];
+    let in_condition = ["`and`", "`or`", "`then`"].iter().any(|k| expected.iter().any(|e| e == k));
+    if !in_condition {
+        return None;
+    }
+    let is_word = |c: char| c.is_alphanumeric() || c == '_';
+    let before = source.get(..pos)?;
+    let here: String = source.get(pos..)?.chars().take_while(|&c| is_word(c)).collect();
+    let mut words: Vec<&str> = before.split(|c: char| !is_word(c)).filter(|w| !w.is_empty()).collect();
+    let start = words.iter().rposition(|&w| w == "if").map_or(0, |i| i + 1);
+    words.drain(..start);
+    words.push(&here);
+    words.iter().find_map(|&w| {
+        if CONNECTIVES.contains(&w) || (w.chars().count() < 3 && w.to_lowercase() == w) {
+            return None;
+        }
+        let k = crate::validate::names::closest(w, &CONNECTIVES)?;
+        Some(format!("`{w}` is not a connective: did you mean `{k}`?"))
+    })
 }
 
 /// `a`, `a or b`, `a, b or c`.

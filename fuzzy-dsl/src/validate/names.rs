@@ -1,16 +1,26 @@
 //! Name suggestions ("did you mean …?") by edit distance.
 
-/// The Levenshtein distance between two strings, in characters.
+/// The edit distance between two strings, in characters: insertions,
+/// deletions, substitutions and transpositions of adjacent characters
+/// (`adn` → `and`) each count 1 (optimal string alignment distance).
 pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
+    // Three rows: i − 2, i − 1, i.
+    let mut before: Vec<usize> = vec![0; b.len() + 1];
     let mut prev: Vec<usize> = (0..=b.len()).collect();
     let mut cur = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
+    for (i, &ca) in a.iter().enumerate() {
         cur[0] = i + 1;
         for (j, &cb) in b.iter().enumerate() {
             let sub = prev[j] + usize::from(ca != cb);
-            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+            let mut d = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+            if i > 0 && j > 0 && ca == b[j - 1] && a[i - 1] == cb {
+                d = d.min(before[j - 1] + 1);
+            }
+            cur[j + 1] = d;
         }
+        std::mem::swap(&mut before, &mut prev);
         std::mem::swap(&mut prev, &mut cur);
     }
     prev[b.len()]
@@ -61,6 +71,9 @@ mod tests {
         assert_eq!(edit_distance("tri", "trap"), 2);
         assert_eq!(edit_distance("gaus", "gauss"), 1);
         assert_eq!(edit_distance("é", "e"), 1);
+        assert_eq!(edit_distance("adn", "and"), 1);
+        assert_eq!(edit_distance("vrey", "very"), 1);
+        assert_eq!(edit_distance("ca", "abc"), 3);
     }
 
     #[test]
