@@ -3,6 +3,8 @@
 //! differs from [`BASE`] by a few textual replacements. The expected strings
 //! were checked by hand, line by line (columns, carets, numbers in messages).
 
+#[path = "diagnostics/connectives.rs"]
+mod connectives;
 #[path = "diagnostics/mfs.rs"]
 mod mfs;
 #[path = "diagnostics/names.rs"]
