@@ -164,7 +164,8 @@ fn connective_help(source: &str, pos: usize, expected: &[String]) -> Option<Stri
     let is_word = |c: char| c.is_alphanumeric() || c == '_';
     let before = source.get(..pos)?;
     let here: String = source.get(pos..)?.chars().take_while(|&c| is_word(c)).collect();
-    let mut words: Vec<&str> = before.split(|c: char| !is_word(c)).filter(|w| !w.is_empty()).collect();
+    let mut words: Vec<&str> =
+        before.split(|c: char| !is_word(c)).filter(|w| !w.is_empty()).collect();
     let start = words.iter().rposition(|&w| w == "if").map_or(0, |i| i + 1);
     words.drain(..start);
     words.push(&here);

@@ -99,7 +99,8 @@ fn defuzzifier_needs_a_type1_centroid_controller() {
   |     ^^^^^^^^^^^
   = help: IT2 controllers are defuzzified by type reduction: use `defuzzifier = centroid;`"#;
     assert_eq!(render(&it2), expected);
-    let coset = spec(&[("controller t {\n", "controller t {\n    defuzzifier = mean_of_maximum;\n")]);
+    let coset =
+        spec(&[("controller t {\n", "controller t {\n    defuzzifier = mean_of_maximum;\n")]);
     let expected = r#"t.fzl:2:5: error: defuzzifier `mean_of_maximum` needs `type_reduction = centroid;`
   |
 2 |     defuzzifier = mean_of_maximum;
