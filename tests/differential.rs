@@ -4,6 +4,13 @@
 //! paper spec mixing in-range values, out-of-range values, ±0, ±∞, NaN,
 //! `f64::MAX` and subnormals. Also checks that `infer`, `infer_array` and
 //! `infer_batch` agree with `infer_interval`.
+//!
+//! The rule-condition constructs (`or`, parentheses, `not`, hedges) and the
+//! settings that came with them (`or`, `sampling`, `activation_threshold`,
+//! the type-1 defuzzifiers) are covered by `specs/examples/*.fzl` (every
+//! construct, and the tipper under each defuzzifier) and by twelve random
+//! specs (`specs/random/`, made by `random_specs.rs`; `language.rs` checks
+//! that they are the generator's output).
 #![allow(clippy::unwrap_used)]
 
 use fuzzy_dsl::Spec;
@@ -21,6 +28,66 @@ fuzzy_macros::controller!(
     and = product,
     algorithm = eiasc,
     resolution = 51
+);
+
+// Every rule-condition construct (IT2, centroid, midpoint sampling), also
+// under centre of sets with the other s-norm and t-norm.
+fuzzy_macros::controller!(Connectives = "../specs/examples/connectives_it2.fzl");
+fuzzy_macros::controller!(
+    ConnectivesCoset = "../specs/examples/connectives_it2.fzl",
+    type_reduction = centre_of_sets,
+    or = bounded,
+    and = min,
+    sampling = endpoints
+);
+// The type-1 tipper under each defuzzifier.
+fuzzy_macros::controller!(Tipper = "../specs/examples/tipper_t1.fzl");
+fuzzy_macros::controller!(
+    TipperBisector = "../specs/examples/tipper_t1.fzl",
+    defuzzifier = bisector
+);
+fuzzy_macros::controller!(
+    TipperMom = "../specs/examples/tipper_t1.fzl",
+    defuzzifier = mean_of_maximum,
+    or = probabilistic
+);
+fuzzy_macros::controller!(
+    TipperSom = "../specs/examples/tipper_t1.fzl",
+    defuzzifier = smallest_of_maximum,
+    sampling = endpoints
+);
+fuzzy_macros::controller!(
+    TipperLom = "../specs/examples/tipper_t1.fzl",
+    defuzzifier = largest_of_maximum,
+    activation_threshold = 0
+);
+
+/// The random specs: each compiled by `controller!` and compared with the
+/// interpreter (`random` points each, besides the grid and the edges).
+macro_rules! random_specs {
+    ($($name:ident = $path:literal),* $(,)?) => {
+        $(fuzzy_macros::controller!($name = $path);)*
+
+        #[test]
+        fn random_specs_match_the_interpreter_bit_for_bit() {
+            $(compare(&interpreter(concat!("tests/", $path)), $name::infer_array, 2_000);)*
+        }
+    };
+}
+
+random_specs!(
+    R00 = "specs/random/r00.fzl",
+    R01 = "specs/random/r01.fzl",
+    R02 = "specs/random/r02.fzl",
+    R03 = "specs/random/r03.fzl",
+    R04 = "specs/random/r04.fzl",
+    R05 = "specs/random/r05.fzl",
+    R06 = "specs/random/r06.fzl",
+    R07 = "specs/random/r07.fzl",
+    R08 = "specs/random/r08.fzl",
+    R09 = "specs/random/r09.fzl",
+    R10 = "specs/random/r10.fzl",
+    R11 = "specs/random/r11.fzl",
 );
 
 /// A small deterministic generator (xorshift64*).
@@ -204,6 +271,35 @@ fn every_algorithm_matches_the_interpreter_bit_for_bit() {
         ],
     );
     compare(&ro, RoCentroidProduct::infer_array, 20_000);
+}
+
+#[test]
+fn connectives_match_the_interpreter_bit_for_bit() {
+    let spec = interpreter("specs/examples/connectives_it2.fzl");
+    compare(&spec, Connectives::infer_array, 50_000);
+    let coset = interpreter_with(
+        "specs/examples/connectives_it2.fzl",
+        &[
+            ("type_reduction", "centre_of_sets"),
+            ("or", "bounded"),
+            ("and", "min"),
+            ("sampling", "endpoints"),
+        ],
+    );
+    compare(&coset, ConnectivesCoset::infer_array, 50_000);
+}
+
+#[test]
+fn tipper_defuzzifiers_match_the_interpreter_bit_for_bit() {
+    let tipper = |o: &[(&str, &str)]| interpreter_with("specs/examples/tipper_t1.fzl", o);
+    compare(&tipper(&[]), Tipper::infer_array, 20_000);
+    compare(&tipper(&[("defuzzifier", "bisector")]), TipperBisector::infer_array, 20_000);
+    let mom = tipper(&[("defuzzifier", "mean_of_maximum"), ("or", "probabilistic")]);
+    compare(&mom, TipperMom::infer_array, 20_000);
+    let som = tipper(&[("defuzzifier", "smallest_of_maximum"), ("sampling", "endpoints")]);
+    compare(&som, TipperSom::infer_array, 20_000);
+    let lom = tipper(&[("defuzzifier", "largest_of_maximum"), ("activation_threshold", "0")]);
+    compare(&lom, TipperLom::infer_array, 20_000);
 }
 
 #[test]
