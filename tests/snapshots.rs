@@ -31,3 +31,24 @@ fn flc_rt_centroid_generated_code_is_the_centroid_pipeline() {
     let code = generate_pretty(spec.model(), &Options::new("FlcRtCentroid")).unwrap();
     insta::assert_snapshot!("flc_rt_centroid11", code);
 }
+
+#[test]
+fn connectives_generated_code() {
+    // Every rule-condition construct: `or`, parentheses, `not`, the four
+    // hedges, weights, the activation threshold, midpoint sampling.
+    insta::assert_snapshot!(
+        "connectives_it2",
+        generated("specs/examples/connectives_it2.fzl", "Connectives")
+    );
+}
+
+#[test]
+fn tipper_bisector_generated_code() {
+    // A type-1 controller defuzzified by `bisector`.
+    let spec = integration_tests::interpreter_with(
+        "specs/examples/tipper_t1.fzl",
+        &[("defuzzifier", "bisector"), ("resolution", "20")],
+    );
+    let options = Options::new("Tipper").spec_path("specs/examples/tipper_t1.fzl");
+    insta::assert_snapshot!("tipper_bisector20", generate_pretty(spec.model(), &options).unwrap());
+}
