@@ -54,7 +54,7 @@ fn unknown_term_after_a_hedge() {
 fn or_rules_resolve_with_their_text() {
     let src = with_rules("if (d is S or a is N) and d is not very B then v is Z weight 0.5;");
     let checked = check("t.fzl", &src).unwrap_or_else(|e| panic!("{e}"));
-    let rule = checked.model.rules.last().unwrap();
+    let rule = checked.model.rules.last().expect("the list rule");
     assert_eq!(rule.text, "if (d is S or a is N) and d is not very B then v is Z weight 0.5");
     // A variable twice is fine with `or` or hedges, an error in a plain
     // conjunction.
