@@ -15,6 +15,14 @@ use integration_tests::{
     FlcRo, FlcRoOutput, FlcRt, FlcRtCentroid, FlcRtCentroidOutput, FlcRtOutput,
 };
 
+// The rule-condition constructs (`or`, `not`, hedges, activation threshold,
+// midpoint sampling) and a type-1 defuzzifier.
+fuzzy_macros::controller!(Connectives = "../specs/examples/connectives_it2.fzl");
+fuzzy_macros::controller!(
+    TipperBisector = "../specs/examples/tipper_t1.fzl",
+    defuzzifier = bisector
+);
+
 struct Counting;
 
 thread_local! {
@@ -74,6 +82,7 @@ fn generated_inference_never_allocates() {
                 sink += FlcRt::infer_array([a, b])[0].lo;
                 sink += FlcRo::infer(a, b).v_l + FlcRo::infer_interval(a, b).v_r.lo;
                 sink += FlcRtCentroid::infer(a, b).v_r;
+                sink += Connectives::infer(a, b).u + TipperBisector::infer(a, b).tip;
             }
         }
     });
@@ -102,6 +111,25 @@ fn interpreter_eval_with_allocates_only_on_its_first_call() {
         let spec = integration_tests::interpreter_with(path, overrides);
         let mut scratch = fuzzy_dsl::Scratch::default();
         let mut out = [fuzzy_dsl::core::Interval::ZERO; 2];
+        assert!(allocations(|| spec.eval_with(&mut scratch, &[1.0, 0.2], &mut out).unwrap()) > 0);
+        let n = allocations(|| {
+            for &a in &XS {
+                for &b in &XS {
+                    spec.eval_with(&mut scratch, &[a, b], &mut out).unwrap();
+                }
+            }
+        });
+        assert_eq!(n, 0, "{path} {overrides:?}: allocations after the first call");
+    }
+    // One output: the rule-condition programs and the type-1 defuzzifiers.
+    for (path, overrides) in [
+        ("specs/examples/connectives_it2.fzl", &[][..]),
+        ("specs/examples/tipper_t1.fzl", &[("defuzzifier", "bisector")][..]),
+        ("specs/examples/tipper_t1.fzl", &[("defuzzifier", "mean_of_maximum")][..]),
+    ] {
+        let spec = integration_tests::interpreter_with(path, overrides);
+        let mut scratch = fuzzy_dsl::Scratch::default();
+        let mut out = [fuzzy_dsl::core::Interval::ZERO; 1];
         assert!(allocations(|| spec.eval_with(&mut scratch, &[1.0, 0.2], &mut out).unwrap()) > 0);
         let n = allocations(|| {
             for &a in &XS {
