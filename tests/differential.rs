@@ -59,7 +59,7 @@ fuzzy_macros::controller!(
 fuzzy_macros::controller!(
     TipperLom = "../specs/examples/tipper_t1.fzl",
     defuzzifier = largest_of_maximum,
-    activation_threshold = 0
+    activation_threshold = 0.0
 );
 
 /// The random specs: each compiled by `controller!` and compared with the

@@ -95,7 +95,7 @@ pub fn controller(input: TokenStream) -> TokenStream {
     expand(&input).into()
 }
 
-/// The value of a `KEY = VALUE` override: a name or an integer.
+/// The value of a `KEY = VALUE` override: a name or a number.
 enum Override {
     Name(String),
     Number(f64),
@@ -111,10 +111,13 @@ struct Input {
 
 impl Parse for Input {
     fn parse(input: ParseStream<'_>) -> syn::Result<Self> {
+        const FORM: &str = "expected `[pub] Name = \"path.fzl\"` (a type name, then the spec's \
+                            path relative to the crate's Cargo.toml), e.g. \
+                            `controller!(pub Tipper = \"specs/tipper.fzl\");`";
         let vis: Visibility = input.parse()?;
-        let name: Ident = input.parse()?;
-        input.parse::<Token![=]>()?;
-        let path: LitStr = input.parse()?;
+        let name: Ident = input.parse().map_err(|e| syn::Error::new(e.span(), FORM))?;
+        input.parse::<Token![=]>().map_err(|e| syn::Error::new(e.span(), FORM))?;
+        let path: LitStr = input.parse().map_err(|e| syn::Error::new(e.span(), FORM))?;
         let mut overrides = Vec::new();
         while input.peek(Token![,]) {
             input.parse::<Token![,]>()?;
@@ -125,6 +128,9 @@ impl Parse for Input {
             input.parse::<Token![=]>()?;
             let (value, span) = if input.peek(syn::LitInt) {
                 let v: syn::LitInt = input.parse()?;
+                (Override::Number(v.base10_parse::<f64>()?), v.span())
+            } else if input.peek(syn::LitFloat) {
+                let v: syn::LitFloat = input.parse()?;
                 (Override::Number(v.base10_parse::<f64>()?), v.span())
             } else {
                 let v = Ident::parse_any(input)?;
