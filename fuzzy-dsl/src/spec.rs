@@ -61,8 +61,8 @@ pub enum EvalError {
 /// controller evaluated at run time.
 ///
 /// Inputs outside their universe (±∞ included) are clamped to it. A NaN input
-/// has no membership in any term (`[0, 0]`), so the rules that use it do not
-/// fire; an output none of whose rules fires takes its default (`default x`
+/// has no membership in any term (`[0, 0]`; `x is not T` is then `[1, 1]`),
+/// so the rules that use it without `not` do not fire; an output none of whose rules fires takes its default (`default x`
 /// in the spec, else the midpoint of its universe). The result is never NaN.
 ///
 /// ```

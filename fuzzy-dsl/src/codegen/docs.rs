@@ -88,9 +88,9 @@ pub(super) fn controller(model: &Model, spec_path: &str) -> Vec<String> {
 /// documented behaviour).
 pub(super) const INPUT_HANDLING: [&str; 4] = [
     "Inputs outside their universe (±∞ included) are clamped to it. A NaN input has no",
-    "membership in any term (`[0, 0]`), so the rules that use it do not fire; an output",
-    "none of whose rules fires takes its default (the spec's `default`, else the midpoint",
-    "of its universe). No output is ever NaN.",
+    "membership in any term (`[0, 0]`; `x is not T` is then `[1, 1]`), so the rules that",
+    "use it without `not` do not fire; an output none of whose rules fires takes its",
+    "default (the spec's `default`, else the midpoint of its universe). No output is ever NaN.",
 ];
 
 /// `d_rt` (`[0, 5] m`), … as an argument list for prose.
