@@ -44,8 +44,10 @@ proptest! {
         let y = spec.eval_interval(&inputs).unwrap();
         for (out, v) in y.iter().zip(&spec.model().outputs) {
             let u = v.universe;
+            // A weighted mean of the samples can leave the universe by rounding only.
+            let tol = 1e-12 * (u.hi - u.lo);
             prop_assert!(out.lo <= out.hi, "{text}\n{inputs:?}: {out:?}");
-            prop_assert!(out.lo >= u.lo && out.hi <= u.hi, "{text}\n{inputs:?}: {out:?}");
+            prop_assert!(out.lo >= u.lo - tol && out.hi <= u.hi + tol, "{text}\n{inputs:?}: {out:?}");
         }
     }
 }
