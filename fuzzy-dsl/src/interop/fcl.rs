@@ -1,7 +1,8 @@
 //! Export to the Fuzzy Control Language of IEC 61131-7: one
 //! `FUNCTION_BLOCK` with a `FUZZIFY` block per input, a `DEFUZZIFY` block per
-//! output (`COG`, the spec's default and range) and one `RULEBLOCK` (`AND`
-//! and `ACT` the spec's t-norm, `ACCU : MAX`). Terms are the standard's
+//! output (the defuzzifier, the spec's default and range) and one `RULEBLOCK`
+//! (`AND` and `ACT` the spec's t-norm, `OR` its s-norm, `ACCU : MAX`; rules
+//! with `AND`, `OR`, parentheses and `IS NOT`; other hedges are an error). Terms are the standard's
 //! point lists, so only piecewise-linear shapes export. See the module
 //! [`crate::interop`] for what maps.
 
@@ -10,8 +11,8 @@ use std::fmt::Write;
 use super::{
     ExportError, ExportOptions, Exported, Format, MfChoice, num, prepare, term_mfs, tnorm_name,
 };
-use crate::core::Mf;
-use crate::model::{Model, Variable};
+use crate::core::{Defuzzifier, Hedge, Mf, SNorm};
+use crate::model::{Antecedent, Location, Model, Variable};
 
 const FORMAT: &str = "FCL";
 
@@ -30,6 +31,7 @@ const FORMAT: &str = "FCL";
 /// ```
 pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportError> {
     let (choice, warnings) = prepare(model, options, FORMAT)?;
+    let method = defuzzifier_fcl(model.settings.defuzzifier);
     let mut s = String::new();
     // `write!` to a String cannot fail.
     let _ = writeln!(s, "FUNCTION_BLOCK {}\n", model.name);
@@ -49,7 +51,7 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     for v in &model.outputs {
         let _ = writeln!(s, "DEFUZZIFY {}", v.name);
         terms(&mut s, v, choice)?;
-        let _ = writeln!(s, "    METHOD : COG;");
+        let _ = writeln!(s, "    METHOD : {method};");
         let default = v.default.unwrap_or(v.universe.midpoint());
         let _ = writeln!(s, "    DEFAULT := {};", num(default));
         let _ = writeln!(s, "    RANGE := ({} .. {});", num(v.universe.lo), num(v.universe.hi));
@@ -58,16 +60,16 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     let t = tnorm_name(model.settings.t_norm, Format::Fcl);
     let _ = writeln!(s, "RULEBLOCK rules");
     let _ = writeln!(s, "    AND : {t};");
+    let _ = writeln!(s, "    OR : {};", snorm_fcl(model.settings.s_norm));
     let _ = writeln!(s, "    ACT : {t};");
     let _ = writeln!(s, "    ACCU : MAX;");
     for (k, r) in model.rules.iter().enumerate() {
         let clause = |vars: &[Variable], &(v, t): &(usize, usize)| {
             format!("{} IS {}", vars[v].name, vars[v].terms[t].name)
         };
-        let ants: Vec<String> = r.antecedents.iter().map(|a| clause(&model.inputs, a)).collect();
+        let ants = condition(&model.inputs, &r.antecedent, r.location)?;
         let cons: Vec<String> = r.consequents.iter().map(|c| clause(&model.outputs, c)).collect();
-        let _ =
-            write!(s, "    RULE {} : IF {} THEN {}", k + 1, ants.join(" AND "), cons.join(", "));
+        let _ = write!(s, "    RULE {} : IF {ants} THEN {}", k + 1, cons.join(", "));
         if r.weight != 1.0 {
             let _ = write!(s, " WITH {}", num(r.weight));
         }
@@ -76,6 +78,54 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     let _ = writeln!(s, "END_RULEBLOCK\n");
     let _ = writeln!(s, "END_FUNCTION_BLOCK");
     Ok(Exported { text: s, warnings })
+}
+
+/// FCL's name of an s-norm (IEC 61131-7 `MAX`, `ASUM`, `BSUM`).
+const fn snorm_fcl(s: SNorm) -> &'static str {
+    match s {
+        SNorm::Max => "MAX",
+        SNorm::Probabilistic => "ASUM",
+        SNorm::Bounded => "BSUM",
+    }
+}
+
+/// FCL's defuzzification method: IEC 61131-7 `COG`, `COA` (the bisector),
+/// `LM` and `RM` (left and right most maximum); the mean of maximum is
+/// jFuzzyLogic's `MM`.
+const fn defuzzifier_fcl(d: Defuzzifier) -> &'static str {
+    match d {
+        Defuzzifier::Centroid => "COG",
+        Defuzzifier::Bisector => "COA",
+        Defuzzifier::MeanOfMaximum => "MM",
+        Defuzzifier::SmallestOfMaximum => "LM",
+        Defuzzifier::LargestOfMaximum => "RM",
+    }
+}
+
+/// A rule's condition in FCL: `AND`, `OR`, parentheses where `or` is
+/// inside `and`, and `x IS NOT T` for `not` (an odd number of them). FCL has
+/// no other hedge: one is an error located at the rule.
+fn condition(inputs: &[Variable], a: &Antecedent, at: Location) -> Result<String, ExportError> {
+    Ok(match a {
+        Antecedent::Is { input, term, hedges } => {
+            if let Some(h) = hedges.iter().find(|h| **h != Hedge::Not) {
+                return Err(ExportError::Hedge { hedge: h.keyword(), format: FORMAT, location: at });
+            }
+            let var = &inputs[*input];
+            let not = if hedges.len() % 2 == 1 { "NOT " } else { "" };
+            format!("{} IS {not}{}", var.name, var.terms[*term].name)
+        }
+        Antecedent::And(x, y) => {
+            let part = |p: &Antecedent| -> Result<String, ExportError> {
+                let text = condition(inputs, p, at)?;
+                Ok(if matches!(p, Antecedent::Or(..)) { format!("({text})") } else { text })
+            };
+            format!("{} AND {}", part(x)?, part(y)?)
+        }
+        Antecedent::Or(x, y) => {
+            format!("{} OR {}", condition(inputs, x, at)?, condition(inputs, y, at)?)
+        }
+    })
 }
 
 /// The points of a piecewise-linear MF, repeated x values dropped (a

@@ -8,20 +8,24 @@
 //!
 //! - inputs get `lock-range: true`: FuzzyLite then clamps an input to its
 //!   range, as [`crate::Spec`] clamps to the universe;
-//! - an output's range is its universe `[lo, hi]` widened by half a sample
-//!   step `h = (hi − lo) / (N − 1)` on each side. FuzzyLite's centroid is the
-//!   midpoint rule over `N` intervals of its range, and the midpoints of
-//!   `N` intervals of `[lo − h/2, hi + h/2]` are exactly our samples
-//!   `linspace(lo, hi, N)`. Exported with the plain universe, the two
-//!   centroids differ by O(h): our sum gives the universe's end points a
-//!   full weight where the midpoint rule has none (3e-5 at N = 20,000 on the
-//!   type-1 FLC-RT, see `fzl/tests/export_fuzzylite.rs`).
+//! - FuzzyLite's integral defuzzifiers sample the midpoints of `N` intervals
+//!   of the output's range: `sampling = midpoint` exports the universe as the
+//!   range. With `sampling = endpoints` the range is the universe `[lo, hi]`
+//!   widened by half a sample step `h = (hi − lo) / (N − 1)` on each side:
+//!   the midpoints of `N` intervals of `[lo − h/2, hi + h/2]` are exactly
+//!   the samples `linspace(lo, hi, N)` (see `fzl/tests/export_fuzzylite.rs`);
+//! - `or` is the rule block's `disjunction` (`Maximum`, `AlgebraicSum`,
+//!   `BoundedSum`), hedges keep their names (`very`, `somewhat`,
+//!   `extremely`, `seldom`, `not`), the defuzzifier its FuzzyLite name;
+//!   `activation_threshold = t` is `activation: Threshold >= t`, and
+//!   `General` when `t` is at most FuzzyLite's macheps (1e-6).
 
 use std::fmt::Write;
 
 use super::{ExportError, ExportOptions, Exported, Format, num, prepare, term_mfs, tnorm_name};
-use crate::core::Mf;
-use crate::model::{Model, Variable};
+use crate::core::defuzz::MACHEPS;
+use crate::core::{Defuzzifier, Mf, SNorm};
+use crate::model::{Model, Sampling, Variable};
 
 const FORMAT: &str = "FLL";
 
@@ -52,15 +56,21 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
         terms(&mut s, v, choice)?;
     }
     let resolution = model.settings.resolution;
+    let defuzzifier = defuzzifier_name(model.settings.defuzzifier);
     for v in &model.outputs {
         let _ = writeln!(s, "OutputVariable: {}", v.name);
         let (lo, hi) = (v.universe.lo, v.universe.hi);
-        let half_step = (hi - lo) / (resolution.max(2) - 1) as f64 / 2.0;
+        // Midpoint sampling is FuzzyLite's; endpoint sampling becomes it on
+        // the universe widened by half a step (see the module doc).
+        let half_step = match model.settings.sampling {
+            Sampling::Midpoint => 0.0,
+            Sampling::Endpoints => (hi - lo) / (resolution.max(2) - 1) as f64 / 2.0,
+        };
         let _ = writeln!(s, "  enabled: true");
         let _ = writeln!(s, "  range: {} {}", num(lo - half_step), num(hi + half_step));
         let _ = writeln!(s, "  lock-range: false");
         let _ = writeln!(s, "  aggregation: Maximum");
-        let _ = writeln!(s, "  defuzzifier: Centroid {resolution}");
+        let _ = writeln!(s, "  defuzzifier: {defuzzifier} {resolution}");
         let default = v.default.unwrap_or(v.universe.midpoint());
         let _ = writeln!(s, "  default: {}", num(default));
         let _ = writeln!(s, "  lock-previous: false");
@@ -70,22 +80,51 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     let _ = writeln!(s, "RuleBlock: rules");
     let _ = writeln!(s, "  enabled: true");
     let _ = writeln!(s, "  conjunction: {t}");
-    let _ = writeln!(s, "  disjunction: none");
+    let _ = writeln!(s, "  disjunction: {}", snorm_name(model.settings.s_norm));
     let _ = writeln!(s, "  implication: {t}");
-    let _ = writeln!(s, "  activation: General");
+    // `General` fires a rule whose activation exceeds FuzzyLite's macheps;
+    // a larger threshold is its `Threshold` activation.
+    let threshold = model.settings.activation_threshold;
+    if threshold <= MACHEPS {
+        let _ = writeln!(s, "  activation: General");
+    } else {
+        let _ = writeln!(s, "  activation: Threshold >= {}", num(threshold));
+    }
     for r in &model.rules {
         let clause = |vars: &[Variable], &(v, t): &(usize, usize)| {
             format!("{} is {}", vars[v].name, vars[v].terms[t].name)
         };
-        let ants: Vec<String> = r.antecedents.iter().map(|a| clause(&model.inputs, a)).collect();
+        // FLL spells conditions as `.fzl` does: `and`, `or`, parentheses and
+        // the hedges `not`, `very`, `somewhat`, `extremely`, `seldom`.
+        let ants = r.antecedent.text(&model.inputs);
         let cons: Vec<String> = r.consequents.iter().map(|c| clause(&model.outputs, c)).collect();
-        let _ = write!(s, "  rule: if {} then {}", ants.join(" and "), cons.join(" and "));
+        let _ = write!(s, "  rule: if {ants} then {}", cons.join(" and "));
         if r.weight != 1.0 {
             let _ = write!(s, " with {}", num(r.weight));
         }
         s.push('\n');
     }
     Ok(Exported { text: s, warnings })
+}
+
+/// FuzzyLite's name of an s-norm.
+pub(crate) const fn snorm_name(s: SNorm) -> &'static str {
+    match s {
+        SNorm::Max => "Maximum",
+        SNorm::Probabilistic => "AlgebraicSum",
+        SNorm::Bounded => "BoundedSum",
+    }
+}
+
+/// FuzzyLite's name of a defuzzifier (all integral: `name resolution`).
+pub(crate) const fn defuzzifier_name(d: Defuzzifier) -> &'static str {
+    match d {
+        Defuzzifier::Centroid => "Centroid",
+        Defuzzifier::Bisector => "Bisector",
+        Defuzzifier::MeanOfMaximum => "MeanOfMaximum",
+        Defuzzifier::SmallestOfMaximum => "SmallestOfMaximum",
+        Defuzzifier::LargestOfMaximum => "LargestOfMaximum",
+    }
 }
 
 fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), ExportError> {

@@ -7,13 +7,16 @@
 //! - a type-1 spec (every lower MF equal to its upper MF) maps term by term;
 //!   an IT2 spec exports its upper or its lower MFs ([`MfChoice`]), with a
 //!   warning: the exported controller is a type-1 controller, not the IT2 one;
-//! - `type_reduction = centroid` maps to a centroid defuzzifier over
-//!   `resolution` points. Our centroid samples `linspace(lo, hi, N)`, both
-//!   ends included; FuzzyLite's integrates by the midpoint rule over `N`
-//!   intervals of the output's range. FLL export widens each output's range
-//!   by half a sample step on each side, which makes FuzzyLite's midpoints
-//!   our samples exactly (see [`fll`]); FCL has no resolution, and keeps the
-//!   universe;
+//! - `type_reduction = centroid` maps to the spec's defuzzifier over
+//!   `resolution` points. FuzzyLite integrates by the midpoint rule over `N`
+//!   intervals of the output's range, which is `sampling = midpoint`; for
+//!   `sampling = endpoints` (`linspace(lo, hi, N)`) FLL export widens each
+//!   output's range by half a sample step on each side, which makes
+//!   FuzzyLite's midpoints the spec's samples exactly (see [`fll`]); FCL has
+//!   no resolution, and keeps the universe;
+//! - rules: `and`, `or` (the s-norm), parentheses and `not` map to both
+//!   formats; the hedges `very`, `somewhat`, `extremely`, `seldom` to FLL
+//!   only (FCL refuses them with the rule's location);
 //! - `type_reduction = centre_of_sets` has no equivalent for Mamdani terms in
 //!   either format (FuzzyLite's weighted average needs Takagi–Sugeno
 //!   terms): refused unless [`ExportOptions::tr_as_centroid`] is set, which
@@ -120,6 +123,19 @@ pub enum ExportError {
     CentreOfSets {
         /// The format's name.
         format: &'static str,
+    },
+    /// A hedge the format cannot express (FCL has only `NOT`).
+    #[error(
+        "{line}:{col}: the hedge `{hedge}` has no {format} equivalent",
+        line = location.line, col = location.col
+    )]
+    Hedge {
+        /// The hedge's keyword.
+        hedge: &'static str,
+        /// The format's name.
+        format: &'static str,
+        /// Where the rule is written.
+        location: Location,
     },
     /// A shape the format cannot express.
     #[error(

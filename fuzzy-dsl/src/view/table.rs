@@ -2,7 +2,8 @@
 //! first input's terms down, the second's across, each cell the consequents
 //! `v_r/v_l`. Rules are grouped by the inputs they test: a group over exactly
 //! two inputs is printed as a table whether it was written as a table or as a
-//! list; any other group is printed as a list.
+//! list; any other group, and a group with `or` or hedges, is printed as a
+//! list.
 
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -38,7 +39,7 @@ pub enum Style {
 pub fn render(model: &Model, style: Style) -> String {
     let mut groups: Vec<(Vec<usize>, Vec<&Rule>)> = Vec::new();
     for r in &model.rules {
-        let mut key: Vec<usize> = r.antecedents.iter().map(|&(i, _)| i).collect();
+        let mut key: Vec<usize> = r.antecedent.atoms().iter().map(|&(i, _)| i).collect();
         key.sort_unstable();
         key.dedup();
         match groups.iter_mut().find(|(k, _)| *k == key) {
@@ -51,10 +52,14 @@ pub fn render(model: &Model, style: Style) -> String {
         if k > 0 {
             out.push('\n');
         }
-        let duplicate_tests = rules.iter().any(|r| r.antecedents.len() != inputs.len());
-        if inputs.len() == 2 && !duplicate_tests {
+        // A grid cell is a conjunction of one clause per input: rules with
+        // `or`, hedges or an input tested twice are printed as a list.
+        let grid_cells = rules.iter().all(|r| {
+            r.antecedent.is_plain_conjunction() && r.antecedent.atoms().len() == inputs.len()
+        });
+        if inputs.len() == 2 && grid_cells {
             // The first rule's order decides rows and columns.
-            let first = rules[0].antecedents[0].0;
+            let first = rules[0].antecedent.atoms()[0].0;
             let (row, col) =
                 if first == inputs[0] { (inputs[0], inputs[1]) } else { (inputs[1], inputs[0]) };
             two_input_table(&mut out, model, row, col, rules, style);
@@ -81,7 +86,8 @@ fn two_input_table(
     // (row term, column term) → the cells' texts, in rule order.
     let mut cells: BTreeMap<(usize, usize), Vec<String>> = BTreeMap::new();
     for r in rules {
-        let term_of = |v: usize| r.antecedents.iter().find(|a| a.0 == v).map(|a| a.1);
+        let atoms = r.antecedent.atoms();
+        let term_of = |v: usize| atoms.iter().find(|a| a.0 == v).map(|a| a.1);
         let (Some(rt), Some(ct)) = (term_of(row), term_of(col)) else { continue };
         let mut text = outputs
             .iter()
