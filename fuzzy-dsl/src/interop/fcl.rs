@@ -109,7 +109,11 @@ fn condition(inputs: &[Variable], a: &Antecedent, at: Location) -> Result<String
     Ok(match a {
         Antecedent::Is { input, term, hedges } => {
             if let Some(h) = hedges.iter().find(|h| **h != Hedge::Not) {
-                return Err(ExportError::Hedge { hedge: h.keyword(), format: FORMAT, location: at });
+                return Err(ExportError::Hedge {
+                    hedge: h.keyword(),
+                    format: FORMAT,
+                    location: at,
+                });
             }
             let var = &inputs[*input];
             let not = if hedges.len() % 2 == 1 { "NOT " } else { "" };

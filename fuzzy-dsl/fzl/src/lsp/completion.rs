@@ -57,7 +57,12 @@ pub fn complete(doc: &Document, offset: usize) -> Vec<CompletionItem> {
         }
         Slot::Term { var } => {
             let mut items = names.map_or_else(Vec::new, |ix| terms(ix, &var));
-            items.extend(HEDGES.iter().map(|h| keyword(h)));
+            // Hedges modify conditions only: not after an output's `is`.
+            let output =
+                names.is_some_and(|ix| ix.of_kind(VarKind::Output).any(|v| v.name.name == var));
+            if !output {
+                items.extend(HEDGES.iter().map(|h| keyword(h)));
+            }
             items
         }
         Slot::AfterAntecedent => ANTECEDENT_CONNECTIVES.iter().map(|c| keyword(c)).collect(),

@@ -25,7 +25,7 @@ pub enum Slot {
         /// The variable.
         var: String,
     },
-    /// After a complete antecedent clause: `and`, `then`.
+    /// After a complete antecedent clause: `and`, `or`, `then`.
     AfterAntecedent,
     /// After a complete consequent clause: `weight`.
     AfterConsequent,
@@ -196,7 +196,16 @@ pub fn slot(text: &str, offset: usize) -> Slot {
                 }
                 Some(Tok::Punct("(")) if !then => Slot::Variable { output: false },
                 Some(Tok::Word("then")) | Some(Tok::Punct(",")) => Slot::Variable { output: true },
-                Some(Tok::Word(_)) if is.is_some_and(|k| k + 2 == stmt.len()) => {
+                // `var is [hedges] term`, or a closing parenthesis.
+                Some(Tok::Punct(")")) if !then => Slot::AfterAntecedent,
+                Some(Tok::Word(_))
+                    if is.is_some_and(|k| {
+                        k + 2 <= stmt.len()
+                            && stmt[k + 1..stmt.len() - 1]
+                                .iter()
+                                .all(|t| matches!(t, Tok::Word(w) if HEDGES.contains(w)))
+                    }) =>
+                {
                     if then {
                         Slot::AfterConsequent
                     } else {
@@ -302,6 +311,10 @@ mod tests {
             Slot::Term { var: "y".into() }
         );
         assert_eq!(at("controller c { rules { if x is A |"), Slot::AfterAntecedent);
+        assert_eq!(at("controller c { rules { if x is not very A |"), Slot::AfterAntecedent);
+        assert_eq!(at("controller c { rules { if (x is A or x is B) |"), Slot::AfterAntecedent);
+        assert_eq!(at("controller c { rules { if x is A or |"), Slot::Variable { output: false });
+        assert_eq!(at("controller c { rules { if x is very |"), Slot::Term { var: "x".into() });
         assert_eq!(at("controller c { rules { if x is A then y is B |"), Slot::AfterConsequent);
         assert_eq!(at("controller c { input x [0, 1] { A = tri(0, 0, 1) |"), Slot::AfterShape);
         assert_eq!(at("controller c { rules { if x is A then y is B; |"), Slot::RuleStart);

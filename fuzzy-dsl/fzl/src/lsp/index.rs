@@ -99,7 +99,7 @@ impl Index {
                 Item::List(list) => {
                     for r in &list.rules {
                         let text = list_rule(r);
-                        for c in r.antecedents.iter().chain(&r.consequents) {
+                        for c in r.condition.clauses().into_iter().chain(&r.consequents) {
                             names.push(use_(c.var.span, Target::Var(c.var.name.clone()), &text));
                             let target = term(&c.var.name, &c.term.name);
                             names.push(use_(c.term.span, target, &text));
@@ -193,16 +193,38 @@ fn use_(span: Span, target: Target, rule: &str) -> Occurrence {
     Occurrence { span, target, is_def: false, rule: Some(rule.to_string()) }
 }
 
-/// `if a is X and b is Y then u is Z[ weight w]`, as written.
+/// `if a is X and (b is very Y or c is not W) then u is Z[ weight w]`: the
+/// rule's words, with parentheses only where `or` is inside `and`.
 fn list_rule(r: &ast::ListRule) -> String {
-    let clause = |c: &ast::Clause| format!("{} is {}", c.var.name, c.term.name);
-    let a: Vec<String> = r.antecedents.iter().map(clause).collect();
+    let clause = |c: &ast::Clause| {
+        let mut s = format!("{} is ", c.var.name);
+        for h in &c.hedges {
+            s.push_str(&h.name);
+            s.push(' ');
+        }
+        s.push_str(&c.term.name);
+        s
+    };
     let c: Vec<String> = r.consequents.iter().map(clause).collect();
-    let mut s = format!("if {} then {}", a.join(" and "), c.join(", "));
+    let mut s = format!("if {} then {}", condition(&r.condition, &clause), c.join(", "));
     if let Some(w) = r.weight {
         s.push_str(&format!(" weight {}", w.value));
     }
     s
+}
+
+fn condition(c: &ast::Condition, clause: &impl Fn(&ast::Clause) -> String) -> String {
+    match c {
+        ast::Condition::Is(x) => clause(x),
+        ast::Condition::And(a, b) => {
+            let part = |x: &ast::Condition| match x {
+                ast::Condition::Or(..) => format!("({})", condition(x, clause)),
+                ast::Condition::Is(_) | ast::Condition::And(..) => condition(x, clause),
+            };
+            format!("{} and {}", part(a), part(b))
+        }
+        ast::Condition::Or(a, b) => format!("{} or {}", condition(a, clause), condition(b, clause)),
+    }
 }
 
 /// The `/`-separated parts of a cell with their spans.

@@ -1,10 +1,11 @@
 //! What the editor features know about the language beyond the syntax tree:
 //! keywords, connectives and hedges offered in completion, what each setting
 //! means, and each shape in words. The lists of connectives and hedges are
-//! the one place to extend when the grammar grows (`or`, `not`, `very`, …).
+//! the one place to extend when the grammar grows; the hedges come from the
+//! core's [`Hedge::ALL`].
 
-use fuzzy_dsl::core::{TNorm, TrAlgorithm};
-use fuzzy_dsl::model::TypeReduction;
+use fuzzy_dsl::core::{Defuzzifier, Hedge, SNorm, TNorm, TrAlgorithm};
+use fuzzy_dsl::model::{Coverage, Sampling, TypeReduction};
 use fuzzy_dsl::validate::settings::{MAX_RESOLUTION, SettingKey};
 use fuzzy_dsl::validate::shapes::{Form, ShapeKind};
 
@@ -13,7 +14,7 @@ pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
 
 /// Words that may follow a complete antecedent clause `var is term` (before
 /// the next clause or the consequents).
-pub const ANTECEDENT_CONNECTIVES: &[&str] = &["and", "then"];
+pub const ANTECEDENT_CONNECTIVES: &[&str] = &["and", "or", "then"];
 
 /// Words that may follow a complete consequent clause.
 pub const CONSEQUENT_FOLLOWERS: &[&str] = &["weight"];
@@ -22,11 +23,19 @@ pub const CONSEQUENT_FOLLOWERS: &[&str] = &["weight"];
 pub const SHAPE_FOLLOWERS: &[&str] = &["lower", "height"];
 
 /// Words after which a rule condition expects a variable (`if x is A and |`).
-pub const CONDITION_STARTS: &[&str] = &["if", "and"];
+pub const CONDITION_STARTS: &[&str] = &["if", "and", "or"];
 
-/// Words that may precede a term after `is` (hedges such as `very`). The
-/// grammar has none yet.
-pub const HEDGES: &[&str] = &[];
+/// Words that may precede a term after `is`: `not` and the hedges `very`,
+/// `somewhat`, `extremely`, `seldom`.
+pub const HEDGES: &[&str] = &{
+    let mut out = [""; Hedge::ALL.len()];
+    let mut k = 0;
+    while k < out.len() {
+        out[k] = Hedge::ALL[k].keyword();
+        k += 1;
+    }
+    out
+};
 
 /// What a setting means, for hovers and completion details.
 pub fn setting_meaning(key: SettingKey) -> &'static str {
@@ -45,8 +54,28 @@ pub fn setting_meaning(key: SettingKey) -> &'static str {
              its variants, or the closed-form approximations (default `km`)."
         }
         SettingKey::Resolution => {
-            "The number of sample points of each output universe, both ends included, used \
-             for centroids (default 101)."
+            "The number of sample points of each output universe, used for centroids and \
+             defuzzifiers (default 101)."
+        }
+        SettingKey::Or => {
+            "The s-norm joining antecedent clauses with `or`: maximum, algebraic sum or \
+             bounded sum (default `max`)."
+        }
+        SettingKey::Coverage => {
+            "Whether an input gap (a point where no term's upper MF is positive) is an error, \
+             a warning or allowed (default `warn`)."
+        }
+        SettingKey::Sampling => {
+            "Where each output universe is sampled: `linspace(lo, hi, N)` with both ends, or \
+             the midpoints of `N` equal intervals as FuzzyLite does (default `endpoints`)."
+        }
+        SettingKey::Defuzzifier => {
+            "The defuzzifier of a type-1 controller: centroid, bisector, or the mean, smallest \
+             or largest point of maximum membership (default `centroid`)."
+        }
+        SettingKey::ActivationThreshold => {
+            "A rule whose weighted upper firing is below this threshold does not fire \
+             (default 0; FuzzyLite's `General` activation is 1e-6)."
         }
     }
 }
@@ -57,14 +86,20 @@ pub fn setting_values(key: SettingKey) -> Vec<&'static str> {
         SettingKey::And => TNorm::ALL.map(TNorm::keyword).to_vec(),
         SettingKey::TypeReduction => TypeReduction::ALL.map(TypeReduction::keyword).to_vec(),
         SettingKey::Algorithm => TrAlgorithm::ALL.map(TrAlgorithm::keyword).to_vec(),
-        SettingKey::Resolution => Vec::new(),
+        SettingKey::Or => SNorm::ALL.map(SNorm::keyword).to_vec(),
+        SettingKey::Coverage => Coverage::ALL.map(Coverage::keyword).to_vec(),
+        SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
+        SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
+        SettingKey::Resolution | SettingKey::ActivationThreshold => Vec::new(),
     }
 }
 
 /// The allowed values in words.
 pub fn setting_allowed(key: SettingKey) -> String {
     let values = setting_values(key);
-    if values.is_empty() {
+    if key == SettingKey::ActivationThreshold {
+        "a number from 0 to 1".to_string()
+    } else if values.is_empty() {
         format!("an integer from 2 to {MAX_RESOLUTION}")
     } else {
         values.iter().map(|v| format!("`{v}`")).collect::<Vec<_>>().join(", ")
@@ -74,7 +109,9 @@ pub fn setting_allowed(key: SettingKey) -> String {
 /// A setting's completion snippet: `and = ${1|min,product|};`.
 pub fn setting_snippet(key: SettingKey) -> String {
     let values = setting_values(key);
-    if values.is_empty() {
+    if key == SettingKey::ActivationThreshold {
+        format!("{} = ${{1:1e-6}};", key.keyword())
+    } else if values.is_empty() {
         format!("{} = ${{1:101}};", key.keyword())
     } else {
         format!("{} = ${{1|{}|}};", key.keyword(), values.join(","))
@@ -137,5 +174,11 @@ mod tests {
         assert_eq!(shape_snippet(ShapeKind::Tri), "tri(${1:a}, ${2:b}, ${3:c})");
         assert_eq!(setting_snippet(SettingKey::And), "and = ${1|min,product|};");
         assert_eq!(setting_snippet(SettingKey::Resolution), "resolution = ${1:101};");
+        assert_eq!(setting_snippet(SettingKey::Or), "or = ${1|max,probabilistic,bounded|};");
+        assert_eq!(
+            setting_snippet(SettingKey::ActivationThreshold),
+            "activation_threshold = ${1:1e-6};"
+        );
+        assert_eq!(HEDGES, ["not", "very", "somewhat", "extremely", "seldom"]);
     }
 }
