@@ -211,7 +211,8 @@ pub fn spec(seed: u64, name: &str) -> String {
     for _ in 0..1000 {
         let s = attempt(&mut rng, name);
         match fuzzy_dsl::validate::check("random.fzl", &s) {
-            Ok(_) => return s,
+            // In `fzl fmt`'s canonical layout, which CI checks.
+            Ok(_) => return fuzzy_dsl::format::format(&s).unwrap_or(s),
             Err(e) => last = format!("{s}\n{e}"),
         }
     }

@@ -13,13 +13,14 @@ use proptest::prelude::*;
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
 
-/// Every `.fzl` in the repo's `specs/` and `examples/specs/`, and the test
-/// data here.
+/// Every `.fzl` in the repo's `specs/` (with `specs/examples/`),
+/// `examples/specs/` and `docs/shapes/`, and the test data here.
 fn repo_specs() -> Vec<(PathBuf, String)> {
     let mut out = Vec::new();
     let mut dirs = vec![
         PathBuf::from(ROOT).join("specs"),
         PathBuf::from(ROOT).join("examples/specs"),
+        PathBuf::from(ROOT).join("docs/shapes"),
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data"),
     ];
     while let Some(d) = dirs.pop() {
@@ -152,6 +153,35 @@ proptest! {
         let b = Spec::from_source(&what, &once).unwrap();
         assert_same_eval(&a, &b, &what);
     }
+}
+
+#[test]
+fn conditions_keep_or_not_hedges_and_hug_parentheses() {
+    let src = "controller c { or = probabilistic; and = product;
+        input x [0, 1] { A = tri(0, 0, 1); B = tri(0, 1, 1); }
+        output y [0, 1] { L = tri(0, 0, 1); }
+        rules { if ( x is not very A  or x is\tsomewhat B ) and x is seldom extremely A then y is L; } }";
+    let once = format(src).unwrap();
+    assert_eq!(
+        once,
+        "controller c {
+    and = product;
+    or = probabilistic;
+
+    input x [0, 1] {
+        A = tri(0, 0, 1);
+        B = tri(0, 1, 1);
+    }
+    output y [0, 1] {
+        L = tri(0, 0, 1);
+    }
+    rules {
+        if (x is not very A or x is somewhat B) and x is seldom extremely A then y is L;
+    }
+}
+"
+    );
+    assert_eq!(format(&once).unwrap(), once);
 }
 
 #[test]

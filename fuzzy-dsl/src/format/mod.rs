@@ -435,7 +435,16 @@ impl<'s> Formatter<'s> {
                     _ => words.push(t.text.to_string()),
                 }
             }
-            self.push(&format!("{};", words.join(" ")));
+            // Words one space apart; parentheses hug what they group:
+            // `if (a is X or b is Y) and …`.
+            let mut line = String::new();
+            for w in &words {
+                if !line.is_empty() && !line.ends_with('(') && !w.starts_with(')') {
+                    line.push(' ');
+                }
+                line.push_str(w);
+            }
+            self.push(&format!("{line};"));
             self.end_line();
         }
         self.depth -= 1;
