@@ -85,10 +85,38 @@ fn the_supported_subset_maps_term_by_term() {
         "controller e {",
         "and = product;",
         "type_reduction = centroid;",
-        "resolution = 101;",
+        "resolution = 100;",
+        "sampling = midpoint;",
+        "activation_threshold = 0.000001;",
         "output y [0, 1] default 0.5 {",
         "H = tri(0, 1, 1) height 0.5;",
         "if x is B then y is H weight 0.5;",
+    ] {
+        assert!(fzl.contains(needle), "`{needle}` not in\n{fzl}");
+    }
+}
+
+#[test]
+fn or_not_hedges_parentheses_settings_and_shapes_map() {
+    let fll = BASE
+        .replace("  implication: AlgebraicProduct\n", "  disjunction: AlgebraicSum\n  implication: AlgebraicProduct\n")
+        .replace("activation: General", "activation: Threshold >= 0.25")
+        .replace("Centroid 100", "Bisector 50")
+        .replace("term: L Triangle 0 0 1", "term: L Bell 0 0.2 2 0.9\n  term: M SigmoidDifference 0.2 10 10 0.8")
+        .replace(
+            "rule: if x is A then y is L\n",
+            "rule: if (x is very A or x is not somewhat B) and x is extremely seldom A then y is M\n",
+        );
+    let fzl = import(&fll).unwrap().fzl;
+    for needle in [
+        "or = probabilistic;",
+        "resolution = 50;",
+        "sampling = midpoint;",
+        "defuzzifier = bisector;",
+        "activation_threshold = 0.25;",
+        "L = bell(0, 0.2, 2) height 0.9;",
+        "M = sigmoid_difference(0.2, 10, 10, 0.8);",
+        "if (x is very A or x is not somewhat B) and x is extremely seldom A then y is M;",
     ] {
         assert!(fzl.contains(needle), "`{needle}` not in\n{fzl}");
     }
@@ -99,24 +127,21 @@ fn unsupported_constructs_are_located_errors() {
     let cases = [
         (
             "term: L Triangle 0 0 1",
-            "term: L Bell 0 0.2 2",
-            "14:11: FLL term kind `Bell` is not supported",
+            "term: L Discrete 0 0 1 1",
+            "14:11: FLL term kind `Discrete` is not supported",
         ),
         (
             "term: L Triangle 0 0 1",
             "term: L Constant 0.3",
             "14:11: FLL term kind `Constant` is not supported",
         ),
-        ("then y is L\n", "or x is B then y is L\n", "20:19: `or` is not supported"),
-        (
-            "if x is A then",
-            "if x is very A then",
-            "20:17: `very` (hedges and `not`) is not supported",
-        ),
+        ("if x is A then", "if x is any A then", "20:17: the hedge `any` is not supported"),
+        ("then y is L\n", "then y is very L\n", "20:29: `very` in a consequent is not supported"),
+        ("if x is A then", "if (x is A then", "20:20: expected `)`, found `then`"),
         (
             "Centroid 100",
-            "Bisector 100",
-            "11:16: defuzzifier `Bisector` (only Centroid) is not supported",
+            "WeightedAverage",
+            "11:16: defuzzifier `WeightedAverage` (Centroid, Bisector",
         ),
         (
             "lock-previous: false",
@@ -131,7 +156,7 @@ fn unsupported_constructs_are_located_errors() {
         (
             "activation: General",
             "activation: Highest 2",
-            "19:15: activation `Highest` (only General) is not supported",
+            "19:15: activation `Highest` (only General and Threshold >=) is not supported",
         ),
         (
             "aggregation: Maximum",
@@ -153,14 +178,14 @@ fn unsupported_constructs_are_located_errors() {
     let dir = std::env::temp_dir().join(format!("fzl-import-err-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("bell.fll");
-    std::fs::write(&file, BASE.replace("term: L Triangle 0 0 1", "term: L Bell 0 0.2 2")).unwrap();
+    std::fs::write(&file, BASE.replace("term: L Triangle 0 0 1", "term: L Constant 0.2")).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_fzl"))
         .args(["import", file.to_str().unwrap()])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("bell.fll:14:11: FLL term kind `Bell` is not supported"), "{err}");
+    assert!(err.contains("bell.fll:14:11: FLL term kind `Constant` is not supported"), "{err}");
 }
 
 #[test]
@@ -168,8 +193,19 @@ fn a_gap_in_the_terms_is_reported_on_the_converted_spec() {
     let gap = BASE
         .replace("term: B Trapezoid 0 0.8 1 1", "term: B Trapezoid 0.5 0.8 1 1")
         .replace("term: A Trapezoid 0 0 0.2 1", "term: A Trapezoid 0 0 0.2 0.4");
-    let err = import(&gap).unwrap_err().to_string();
-    assert!(err.contains("the converted spec is invalid") && err.contains("not covered"), "{err}");
+    // A warning (FuzzyLite takes the default there; so does the spec).
+    let warnings = import(&gap).unwrap().warnings;
+    assert!(
+        warnings.iter().any(|w| w.starts_with("imported.fzl:") && w.contains("not covered")),
+        "{warnings:?}"
+    );
+    // An error the validator finds is an error of the import.
+    let twice = BASE.replace("then y is L\n", "then y is L and y is H\n");
+    let err = import(&twice).unwrap_err().to_string();
+    assert!(
+        err.contains("the converted spec is invalid") && err.contains("appears twice"),
+        "{err}"
+    );
 }
 
 proptest! {

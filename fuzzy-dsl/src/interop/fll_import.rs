@@ -1,32 +1,41 @@
 //! Import of a FuzzyLite (FLL) engine as a type-1 `.fzl` spec, for the part
-//! of FLL the language expresses today:
+//! of FLL the language expresses:
 //!
-//! - `InputVariable` / `OutputVariable` with `range`, and terms
-//!   `Triangle a b c`, `Trapezoid a b c d`, `Gaussian mean sigma`, each with
-//!   FuzzyLite's optional trailing height;
-//! - one `RuleBlock` whose rules join antecedents with `and` and
-//!   consequents with `and`, with an optional `with w` weight;
-//!   `conjunction` and `implication` `Minimum` or `AlgebraicProduct` (the
-//!   same one: `.fzl` has one t-norm for both; `conjunction: none` takes the
-//!   implication's), `activation: General`, `aggregation: Maximum`;
-//! - `defuzzifier: Centroid N`, imported as `type_reduction = centroid` with
-//!   `resolution = N + 1`: the same step over the same range, sampled at the
-//!   `N + 1` interval ends where FuzzyLite takes the `N` midpoints. The two
-//!   differ by O(1/N) where an output's aggregated set is non-zero at an end
-//!   of its range (the import warns), until the language has
-//!   `sampling = midpoint`;
+//! - `InputVariable` / `OutputVariable` with `range`, and the terms
+//!   `Triangle`, `Trapezoid`, `Gaussian`, `Bell`, `Ramp`, `Rectangle`,
+//!   `Sigmoid`, `Spike`, `Cosine`, `SShape`, `ZShape`, `Concave`, `PiShape`,
+//!   `GaussianProduct`, `SigmoidProduct`, `SigmoidDifference`, with
+//!   FuzzyLite's parameter order (the `.fzl` shapes take the same) and its
+//!   optional trailing height;
+//! - one `RuleBlock` whose rules join antecedents with `and` / `or`, group
+//!   them with parentheses and modify them with `not`, `very`, `somewhat`,
+//!   `extremely`, `seldom`; consequents joined with `and`, an optional
+//!   `with w` weight; `conjunction` and `implication` `Minimum` or
+//!   `AlgebraicProduct` (the same one: `.fzl` has one t-norm for both;
+//!   `conjunction: none` takes the implication's), `disjunction` `Maximum`,
+//!   `AlgebraicSum` or `BoundedSum` (`or =`), `aggregation: Maximum`;
+//!   `activation: General` as `activation_threshold = 1e-6` (FuzzyLite fires
+//!   a rule whose activation exceeds its macheps), `activation: Threshold
+//!   >= t` as `activation_threshold = t`;
+//! - the integral defuzzifiers `Centroid`, `Bisector`, `MeanOfMaximum`,
+//!   `SmallestOfMaximum`, `LargestOfMaximum` with `N`, imported as
+//!   `type_reduction = centroid`, `defuzzifier = …`, `resolution = N` and
+//!   `sampling = midpoint`: FuzzyLite's midpoints of `N` intervals, so the
+//!   spec computes what FuzzyLite computes, to rounding;
 //! - `default: x` as the output's default; `default: nan` becomes the
 //!   midpoint of the range, with a warning (a `.fzl` output is always a
 //!   number).
 //!
-//! Everything else is an error located at its FLL line and column: `or`,
-//! `not` and hedges in rules, other term kinds (`Bell`, `Sigmoid`, …,
-//! Takagi–Sugeno `Constant` / `Linear` / `Function`), other defuzzifiers,
+//! Everything else is an error located at its FLL line and column: the
+//! hedge `any`, hedges in consequents, Takagi–Sugeno terms (`Constant`,
+//! `Linear`, `Function`), `Discrete` terms, weighted defuzzifiers, other
 //! activation methods and aggregations, `lock-previous: true`, disabled
-//! variables or rule blocks, several rule blocks. The converted text is
-//! formatted ([`crate::format`]) and validated; a spec the validator rejects
-//! (for example an input range its terms leave partly uncovered) is an
-//! [`ImportError::Invalid`] with the diagnostics on the converted text.
+//! variables or rule blocks, several rule blocks, outputs with different
+//! defuzzifiers. The converted text is formatted ([`crate::format`]) and
+//! validated; a spec the validator rejects is an [`ImportError::Invalid`]
+//! with the diagnostics on the converted text, and its warnings (for
+//! example an input range its terms leave partly uncovered) are the
+//! import's warnings.
 
 use std::fmt::Write;
 
@@ -81,6 +90,8 @@ struct Var {
     terms: Vec<String>,
     default: Option<String>,
     resolution: Option<usize>,
+    /// The `.fzl` defuzzifier keyword and where the FLL names it.
+    defuzzifier: Option<(&'static str, usize, usize)>,
 }
 
 /// A word of an FLL line with its 1-based column.
@@ -100,7 +111,7 @@ fn words(line: &str) -> Vec<(usize, &str)> {
 }
 
 fn is_name(s: &str) -> bool {
-    const KEYWORDS: [&str; 13] = [
+    const KEYWORDS: [&str; 14] = [
         "controller",
         "input",
         "output",
@@ -111,6 +122,7 @@ fn is_name(s: &str) -> bool {
         "if",
         "is",
         "and",
+        "or",
         "then",
         "weight",
         "pi",
@@ -144,11 +156,11 @@ fn is_name(s: &str) -> bool {
 ///   rule: if x is B then y is H
 /// ";
 /// let spec = import(fll).unwrap();
-/// assert!(spec.fzl.contains("resolution = 101;"));
+/// assert!(spec.fzl.contains("resolution = 100;\n    sampling = midpoint;"));
 /// assert!(spec.fzl.contains("if x is B then y is H;"));
-/// let bell = fll.replace("Triangle 0 1 1", "Bell 1 0.2 2");
-/// let err = import(&bell).unwrap_err().to_string();
-/// assert_eq!(err, "12:11: FLL term kind `Bell` is not supported");
+/// let discrete = fll.replace("Triangle 0 1 1", "Discrete 0 0 1 1");
+/// let err = import(&discrete).unwrap_err().to_string();
+/// assert_eq!(err, "12:11: FLL term kind `Discrete` is not supported");
 /// ```
 pub fn import(fll: &str) -> Result<Imported, ImportError> {
     let mut engine = String::from("imported");
@@ -156,6 +168,8 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
     let mut rules: Vec<String> = Vec::new();
     let mut conjunction: Option<&str> = None;
     let mut implication: Option<&str> = None;
+    let mut s_norm: Option<&str> = None;
+    let mut threshold = String::from("0.000001");
     let mut blocks = 0;
     let mut in_block = false;
     let mut warnings = Vec::new();
@@ -199,6 +213,7 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     return Err(syntax(c, "a variable name usable in .fzl", n));
                 }
                 vars.push(Var {
+                    line,
                     name: n.into(),
                     output: key == "OutputVariable:",
                     ..Var::default()
@@ -240,24 +255,34 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                 let Some(v) = var.filter(|v| v.output && !in_block) else {
                     return Err(syntax(col, "`defuzzifier:` inside an output variable", key));
                 };
-                match arg(1) {
-                    Some((_, "Centroid")) => {
-                        let n = arg(2).map_or(Ok(100), |(c, s)| match s.parse::<usize>() {
-                            Ok(n) if n >= 1 => Ok(n),
-                            _ => Err(ImportError::Syntax {
-                                line,
-                                col: c,
-                                expected: "a resolution",
-                                found: s.into(),
-                            }),
-                        })?;
-                        v.resolution = Some(n);
+                let Some((c, d)) = arg(1) else { return Err(syntax(col, "a defuzzifier", "")) };
+                let keyword = match d {
+                    "Centroid" => "centroid",
+                    "Bisector" => "bisector",
+                    "MeanOfMaximum" => "mean_of_maximum",
+                    "SmallestOfMaximum" => "smallest_of_maximum",
+                    "LargestOfMaximum" => "largest_of_maximum",
+                    other => {
+                        return Err(unsupported(
+                            c,
+                            format!(
+                                "defuzzifier `{other}` (Centroid, Bisector, MeanOfMaximum, \
+                                 SmallestOfMaximum or LargestOfMaximum)"
+                            ),
+                        ));
                     }
-                    Some((c, d)) => {
-                        return Err(unsupported(c, format!("defuzzifier `{d}` (only Centroid)")));
-                    }
-                    None => return Err(syntax(col, "a defuzzifier", "")),
-                }
+                };
+                let n = arg(2).map_or(Ok(100), |(c, s)| match s.parse::<usize>() {
+                    Ok(n) if n >= 1 => Ok(n),
+                    _ => Err(ImportError::Syntax {
+                        line,
+                        col: c,
+                        expected: "a resolution",
+                        found: s.into(),
+                    }),
+                })?;
+                v.resolution = Some(n);
+                v.defuzzifier = Some((keyword, line, c));
             }
             "default:" => {
                 let Some(v) = var.filter(|v| v.output && !in_block) else {
@@ -282,10 +307,24 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     return Err(syntax(c, "a term name usable in .fzl", name));
                 }
                 let Some((kc, kind)) = arg(2) else { return Err(syntax(col, "a term kind", "")) };
+                // FuzzyLite's parameter order is the `.fzl` shape's.
                 let (func, n) = match kind {
                     "Triangle" => ("tri", 3),
                     "Trapezoid" => ("trap", 4),
                     "Gaussian" => ("gauss", 2),
+                    "Bell" => ("bell", 3),
+                    "Ramp" => ("ramp", 2),
+                    "Rectangle" => ("rectangle", 2),
+                    "Sigmoid" => ("sigmoid", 2),
+                    "Spike" => ("spike", 2),
+                    "Cosine" => ("cosine", 2),
+                    "SShape" => ("s_shape", 2),
+                    "ZShape" => ("z_shape", 2),
+                    "Concave" => ("concave", 2),
+                    "PiShape" => ("pi_shape", 4),
+                    "GaussianProduct" => ("gauss_product", 4),
+                    "SigmoidProduct" => ("sigmoid_product", 4),
+                    "SigmoidDifference" => ("sigmoid_difference", 4),
                     other => return Err(unsupported(kc, format!("FLL term kind `{other}`"))),
                 };
                 let params: Vec<String> = (3..3 + n).map(number).collect::<Result<_, _>>()?;
@@ -324,12 +363,30 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     ));
                 }
             }
-            "disjunction:" => {}
-            "activation:" => {
-                if let Some((c, a)) = arg(1).filter(|a| a.1 != "General") {
-                    return Err(unsupported(c, format!("activation `{a}` (only General)")));
-                }
+            "disjunction:" => {
+                s_norm = match arg(1) {
+                    Some((_, "Maximum" | "none")) => None,
+                    Some((_, "AlgebraicSum")) => Some("probabilistic"),
+                    Some((_, "BoundedSum")) => Some("bounded"),
+                    Some((c, other)) => {
+                        return Err(unsupported(
+                            c,
+                            format!("s-norm `{other}` (Maximum, AlgebraicSum or BoundedSum)"),
+                        ));
+                    }
+                    None => return Err(syntax(col, "an s-norm", "")),
+                };
             }
+            "activation:" => match (arg(1), arg(2)) {
+                (Some((_, "General")), _) | (None, _) => threshold = "0.000001".into(),
+                (Some((_, "Threshold")), Some((_, ">="))) => threshold = number(3)?,
+                (Some((c, a)), _) => {
+                    return Err(unsupported(
+                        c,
+                        format!("activation `{a}` (only General and Threshold >=)"),
+                    ));
+                }
+            },
             "rule:" => rules.push(rule(&w[1..], line)?),
             other => return Err(syntax(col, "an FLL key", other)),
         }
@@ -341,20 +398,32 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
             "outputs have different centroid resolutions: all use {resolution} (a .fzl spec has one)"
         ));
     }
-    warnings.push(format!(
-        "FuzzyLite's centroid takes the midpoints of {resolution} intervals, the spec samples their \
-         {} ends: outputs differ by O(1/{resolution}) where an output set is non-zero at an end of \
-         its range",
-        resolution + 1
-    ));
+    let mut defuzzifiers = vars.iter().filter_map(|v| v.defuzzifier);
+    let defuzzifier = defuzzifiers.next();
+    if let (Some((first, ..)), Some((_, line, col))) =
+        (defuzzifier, defuzzifiers.find(|d| Some(d.0) != defuzzifier.map(|d| d.0)))
+    {
+        return Err(ImportError::Unsupported {
+            line,
+            col,
+            what: format!(
+                "a defuzzifier other than the first output's `{first}` (a .fzl spec has one)"
+            ),
+        });
+    }
     let mut s = String::new();
     let _ = writeln!(s, "// Imported from FuzzyLite (FLL) by `fzl import`.");
     let _ = writeln!(s, "controller {engine} {{");
-    let _ = writeln!(
-        s,
-        "and = {t_norm};\ntype_reduction = centroid;\nresolution = {};",
-        resolution + 1
-    );
+    let _ = writeln!(s, "and = {t_norm};");
+    if let Some(or) = s_norm {
+        let _ = writeln!(s, "or = {or};");
+    }
+    let _ =
+        writeln!(s, "type_reduction = centroid;\nresolution = {resolution};\nsampling = midpoint;");
+    if let Some((d, ..)) = defuzzifier.filter(|d| d.0 != "centroid") {
+        let _ = writeln!(s, "defuzzifier = {d};");
+    }
+    let _ = writeln!(s, "activation_threshold = {threshold};");
     for v in &vars {
         let Some((lo, hi)) = &v.range else {
             return Err(ImportError::Syntax {
@@ -378,13 +447,44 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
     }
     let _ = writeln!(s, "}}\n}}");
     let fzl = crate::format::format(&s).unwrap_or(s);
-    crate::validate::check("imported.fzl", &fzl).map_err(ImportError::Invalid)?;
+    let checked = crate::validate::check("imported.fzl", &fzl).map_err(ImportError::Invalid)?;
+    // The validator's warnings on the converted text (an input gap, an
+    // unused term, …): FuzzyLite does not check them.
+    for d in checked.warnings.warnings() {
+        warnings
+            .push(format!("imported.fzl:{}:{}: {}", d.location.line, d.location.col, d.message));
+    }
     Ok(Imported { fzl, warnings })
 }
 
+/// The words of a rule with parentheses split off as words of their own,
+/// each with its 1-based column.
+fn rule_words<'a>(w: &[(usize, &'a str)]) -> Vec<(usize, &'a str)> {
+    let mut out = Vec::new();
+    for &(col, word) in w {
+        let mut at = 0;
+        for (i, c) in word.char_indices() {
+            if c == '(' || c == ')' {
+                if at < i {
+                    out.push((col + word[..at].chars().count(), &word[at..i]));
+                }
+                out.push((col + word[..i].chars().count(), &word[i..i + 1]));
+                at = i + 1;
+            }
+        }
+        if at < word.len() {
+            out.push((col + word[..at].chars().count(), &word[at..]));
+        }
+    }
+    out
+}
+
 /// One FLL rule (`if … then … [with w]`, the words after `rule:`) as a
-/// `.fzl` rule.
+/// `.fzl` rule: the condition's words as they are (FLL and `.fzl` spell
+/// `and`, `or`, parentheses and hedges alike), checked clause by clause.
 fn rule(w: &[(usize, &str)], line: usize) -> Result<String, ImportError> {
+    const HEDGES: [&str; 5] = ["not", "very", "somewhat", "extremely", "seldom"];
+    let w = rule_words(w);
     let unsupported = |col: usize, what: String| ImportError::Unsupported { line, col, what };
     let syntax = |col: usize, expected: &'static str, found: &str| ImportError::Syntax {
         line,
@@ -406,10 +506,14 @@ fn rule(w: &[(usize, &str)], line: usize) -> Result<String, ImportError> {
     }
     out.push_str("if");
     let mut then = false;
+    let mut depth = 0usize;
     loop {
-        let (c, var) = word(&mut k, "a variable")?;
-        if var == "(" || var.starts_with('(') {
-            return Err(unsupported(c, "a parenthesised antecedent".into()));
+        // Opening parentheses (conditions only).
+        let (mut c, mut var) = word(&mut k, "a variable")?;
+        while var == "(" && !then {
+            depth += 1;
+            out.push_str(" (");
+            (c, var) = word(&mut k, "a variable")?;
         }
         if !is_name(var) {
             return Err(syntax(c, "a variable", var));
@@ -418,27 +522,51 @@ fn rule(w: &[(usize, &str)], line: usize) -> Result<String, ImportError> {
         if is != "is" {
             return Err(syntax(c, "`is`", is));
         }
-        let (c, term) = word(&mut k, "a term")?;
-        if matches!(term, "not" | "very" | "somewhat" | "extremely" | "seldom" | "any") {
-            return Err(unsupported(c, format!("`{term}` (hedges and `not`)")));
+        let _ = write!(out, " {var} is");
+        let (mut c, mut term) = word(&mut k, "a term")?;
+        while HEDGES.contains(&term) || term == "any" {
+            if term == "any" {
+                return Err(unsupported(c, "the hedge `any`".into()));
+            }
+            if then {
+                return Err(unsupported(c, format!("`{term}` in a consequent")));
+            }
+            let _ = write!(out, " {term}");
+            (c, term) = word(&mut k, "a term")?;
         }
         if !is_name(term) {
             return Err(syntax(c, "a term", term));
         }
-        let _ = write!(out, " {var} is {term}");
+        let _ = write!(out, " {term}");
+        // Closing parentheses.
+        while let Some(&(c, ")")) = w.get(k) {
+            if then || depth == 0 {
+                return Err(syntax(c, "`and`, `or`, `then` or `with`", ")"));
+            }
+            depth -= 1;
+            k += 1;
+            out.push(')');
+        }
         match w.get(k).copied() {
-            None if then => return Ok(out),
-            None => return Err(syntax(c, "`and` or `then`", "")),
+            None if then => return Ok(out.replace("( ", "(")),
+            None => return Err(syntax(c, "`and`, `or` or `then`", "")),
             Some((_, "and")) => {
                 k += 1;
                 out.push_str(if then { "," } else { " and" });
             }
-            Some((_, "then")) if !then => {
+            Some((_, "or")) if !then => {
+                k += 1;
+                out.push_str(" or");
+            }
+            Some((c, "then")) if !then => {
+                if depth > 0 {
+                    return Err(syntax(c, "`)`", "then"));
+                }
                 k += 1;
                 then = true;
                 out.push_str(" then");
             }
-            Some((c, "with")) if then => {
+            Some((_, "with")) if then => {
                 k += 1;
                 let (wc, weight) = word(&mut k, "a weight")?;
                 if weight.parse::<f64>().is_err() {
@@ -447,12 +575,10 @@ fn rule(w: &[(usize, &str)], line: usize) -> Result<String, ImportError> {
                 if let Some(&(c, extra)) = w.get(k) {
                     return Err(syntax(c, "the end of the rule", extra));
                 }
-                let _ = c;
                 let _ = write!(out, " weight {weight}");
-                return Ok(out);
+                return Ok(out.replace("( ", "("));
             }
-            Some((c, "or")) => return Err(unsupported(c, "`or`".into())),
-            Some((c, other)) => return Err(syntax(c, "`and`, `then` or `with`", other)),
+            Some((c, other)) => return Err(syntax(c, "`and`, `or`, `then` or `with`", other)),
         }
     }
 }
