@@ -1,8 +1,10 @@
 //! `fzl export --to fll` checked by FuzzyLite itself: the type-1 twin of
-//! `specs/flc_rt.fzl` (centroid type reduction, 20,000 points) is exported,
-//! FuzzyLite's own `fuzzylite` binary (Debian package `fuzzylite`) evaluates
-//! it on 1,000 random inputs, and its outputs must equal `fzl eval --csv`'s
-//! to 1e-6.
+//! `specs/flc_rt.fzl` (centroid type reduction, 20,000 points, both
+//! samplings) and variants of the tipper `specs/examples/tipper_t1.fzl`
+//! (`or`, hedges, `not`, every s-norm and defuzzifier, a threshold) are
+//! exported, FuzzyLite's own `fuzzylite` binary (Debian package `fuzzylite`)
+//! evaluates them on random inputs, and its outputs must equal
+//! `fzl eval --csv`'s to 1e-6.
 //!
 //! The test skips, saying so on stderr, when the binary is absent (CI
 //! installs it: `apt-get install -y fuzzylite`).
@@ -105,6 +107,63 @@ fn fuzzylite(fll: &Path, xs: &[(f64, f64)]) -> Vec<(f64, f64)> {
     rows
 }
 
+/// FuzzyLite's outputs for `fll` on `rows` of inputs named `names`.
+fn fuzzylite_rows(fll: &Path, names: &[&str], rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let fld = fll.with_extension("fld");
+    let mut data = names.join(" ") + "\n";
+    for r in rows {
+        data.push_str(&r.iter().map(f64::to_string).collect::<Vec<_>>().join(" "));
+        data.push('\n');
+    }
+    std::fs::write(&fld, data).unwrap();
+    let out = run(
+        FUZZYLITE,
+        &[
+            "-i",
+            fll.to_str().unwrap(),
+            "-of",
+            "fld",
+            "-d",
+            fld.to_str().unwrap(),
+            "-decimals",
+            "12",
+        ],
+        "",
+    );
+    let rows: Vec<Vec<f64>> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split_whitespace().skip(names.len()).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    rows
+}
+
+/// `fzl eval --csv`'s outputs for `spec` on `rows` of inputs named `names`.
+fn fzl_rows(spec: &Path, names: &[&str], rows: &[Vec<f64>]) -> Vec<Vec<f64>> {
+    let mut csv = names.join(",") + "\n";
+    for r in rows {
+        csv.push_str(&r.iter().map(f64::to_string).collect::<Vec<_>>().join(","));
+        csv.push('\n');
+    }
+    run(env!("CARGO_BIN_EXE_fzl"), &["eval", spec.to_str().unwrap(), "--csv"], &csv)
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').skip(names.len()).map(|x| x.parse().unwrap()).collect())
+        .collect()
+}
+
+/// `spec` exported to FLL next to it (no warnings expected).
+fn export_fll(spec: &Path) -> PathBuf {
+    let fll = spec.with_extension("fll");
+    let out = Command::new(env!("CARGO_BIN_EXE_fzl"))
+        .args(["export", spec.to_str().unwrap(), "--to", "fll", "--out", fll.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8_lossy(&out.stderr), "", "{}", spec.display());
+    fll
+}
+
 fn max_difference(a: &[(f64, f64)], b: &[(f64, f64)]) -> f64 {
     a.iter().zip(b).map(|(p, q)| (p.0 - q.0).abs().max((p.1 - q.1).abs())).fold(0.0, f64::max)
 }
@@ -166,4 +225,103 @@ fn fuzzylite_evaluates_the_exported_type1_flc_rt_as_fzl_does() {
     let midpoint = max_difference(&ours, &fuzzylite(&plain_fll, &xs));
     eprintln!("max |fzl - fuzzylite| with the plain universe as range: {midpoint:e}");
     assert!(midpoint > 1e-6 && midpoint < 1e-4, "plain-range difference {midpoint}");
+
+    // With `sampling = midpoint` the spec samples as FuzzyLite does: the
+    // export keeps the universe as the range, and the two agree.
+    let text = std::fs::read_to_string(&spec).unwrap();
+    let mid = dir.join("flc_rt_type1_midpoint.fzl");
+    std::fs::write(
+        &mid,
+        text.replace(
+            "type_reduction = centroid;",
+            "type_reduction = centroid;\n    sampling = midpoint;",
+        ),
+    )
+    .unwrap();
+    let mid_fll = export_fll(&mid);
+    let mid_text = std::fs::read_to_string(&mid_fll).unwrap();
+    assert_eq!(mid_text.matches("  range: 0 0.5\n").count(), 2, "{mid_text}");
+    let names = ["d_rt", "theta_rt"];
+    let rows: Vec<Vec<f64>> = xs.iter().map(|&(d, t)| vec![d, t]).collect();
+    let (ours, theirs) = (fzl_rows(&mid, &names, &rows), fuzzylite_rows(&mid_fll, &names, &rows));
+    let diff = ours
+        .iter()
+        .flatten()
+        .zip(theirs.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!("max |fzl - fuzzylite| with sampling = midpoint: {diff:e}");
+    assert_eq!(ours.len(), theirs.len());
+    assert!(diff < 1e-6, "sampling = midpoint: fzl and FuzzyLite differ by {diff}");
+}
+
+#[test]
+fn fuzzylite_evaluates_exported_or_not_hedges_snorms_and_defuzzifiers_as_fzl_does() {
+    if !Path::new(FUZZYLITE).exists() {
+        eprintln!("SKIPPED: {FUZZYLITE} not found (`apt-get install -y fuzzylite`)");
+        return;
+    }
+    let dir = dir();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../specs/examples/tipper_t1.fzl");
+    let base = std::fs::read_to_string(path).unwrap();
+    let rule = "if service is good then tip is average;";
+    assert!(base.contains(rule) && base.contains("or = max;"), "the tipper changed");
+    let names = ["service", "food"];
+    let mut state = 5;
+    let rows: Vec<Vec<f64>> = (0..300)
+        .map(|_| vec![uniform(&mut state, 0.0, 10.0), uniform(&mut state, 0.0, 10.0)])
+        .collect();
+    let variants = [
+        (
+            "max",
+            "centroid",
+            "1e-6",
+            "if service is very good and food is not somewhat rancid then tip is average;",
+        ),
+        (
+            "probabilistic",
+            "bisector",
+            "0.2",
+            "if (service is extremely good or food is seldom delicious) and service is not poor then tip is average;",
+        ),
+        (
+            "bounded",
+            "mean_of_maximum",
+            "1e-6",
+            "if service is not very good or food is rancid then tip is average;",
+        ),
+        ("max", "smallest_of_maximum", "0.1", rule),
+        (
+            "probabilistic",
+            "largest_of_maximum",
+            "1e-6",
+            "if service is seldom good then tip is average;",
+        ),
+    ];
+    for (k, (or, defuzzifier, threshold, rule_text)) in variants.iter().enumerate() {
+        let text = base
+            .replace("or = max;", &format!("or = {or};"))
+            .replace("defuzzifier = centroid;", &format!("defuzzifier = {defuzzifier};"))
+            .replace(
+                "activation_threshold = 1e-6;",
+                &format!("activation_threshold = {threshold};"),
+            )
+            .replace(rule, rule_text);
+        let spec = dir.join(format!("tipper_{k}.fzl"));
+        std::fs::write(&spec, text).unwrap();
+        let fll = export_fll(&spec);
+        let (ours, theirs) = (fzl_rows(&spec, &names, &rows), fuzzylite_rows(&fll, &names, &rows));
+        assert_eq!(ours.len(), rows.len());
+        assert_eq!(theirs.len(), rows.len());
+        let diff = ours
+            .iter()
+            .flatten()
+            .zip(theirs.iter().flatten())
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        eprintln!(
+            "{or}, {defuzzifier}, threshold {threshold}, `{rule_text}`: max difference {diff:e}"
+        );
+        assert!(diff < 1e-6, "variant {k}: fzl and FuzzyLite differ by {diff}");
+    }
 }
