@@ -85,3 +85,46 @@ fn centre_of_sets_and_gaussian_valleys_are_refused_with_their_location() {
         "{err}"
     );
 }
+
+/// FCL: `or` is `OR` with the s-norm in the rule block, `not` is `IS NOT`,
+/// parentheses kept where `or` is inside `and`; any other hedge is refused
+/// at its rule. FLL keeps the hedges, the s-norm and the defuzzifier.
+#[test]
+fn conditions_export_to_fcl_and_fll_and_fcl_refuses_hedges_at_the_rule() {
+    use fuzzy_dsl::Spec;
+    use fuzzy_dsl::interop::{ExportOptions, fcl, fll};
+    let src = |rule: &str| {
+        format!(
+            "controller c {{
+    or = bounded;
+    type_reduction = centroid;
+    defuzzifier = bisector;
+    input a [0, 1] {{ L = tri(0, 0, 1); H = tri(0, 1, 1); }}
+    input b [0, 1] {{ L = tri(0, 0, 1); H = tri(0, 1, 1); }}
+    output y [0, 1] {{ L = tri(0, 0, 1); H = tri(0, 1, 1); }}
+    rules {{
+        if a is L then y is L;
+        {rule}
+    }}
+}}"
+        )
+    };
+    let plain =
+        Spec::from_source("c.fzl", &src("if (a is H or b is not H) and a is not L then y is H;"))
+            .unwrap();
+    let fcl = fcl::export(plain.model(), ExportOptions::default()).unwrap().text;
+    assert!(fcl.contains("    OR : BSUM;\n"), "{fcl}");
+    assert!(fcl.contains("    METHOD : COA;\n"), "{fcl}");
+    assert!(
+        fcl.contains("    RULE 2 : IF (a IS H OR b IS NOT H) AND a IS NOT L THEN y IS H;\n"),
+        "{fcl}"
+    );
+    let hedged = Spec::from_source("c.fzl", &src("if a is very H or b is H then y is H;")).unwrap();
+    let err = fcl::export(hedged.model(), ExportOptions::default()).unwrap_err().to_string();
+    assert_eq!(err, "10:9: the hedge `very` has no FCL equivalent");
+    let fll = fll::export(hedged.model(), ExportOptions::default()).unwrap().text;
+    assert!(fll.contains("  rule: if a is very H or b is H then y is H\n"), "{fll}");
+    assert!(fll.contains("  disjunction: BoundedSum\n"), "{fll}");
+    assert!(fll.contains("  defuzzifier: Bisector 101\n"), "{fll}");
+    assert!(fll.contains("  activation: General\n"), "{fll}");
+}

@@ -220,3 +220,56 @@ proptest! {
         let _ = import(&mangled);
     }
 }
+
+/// `import(export(spec))` evaluates as `spec` bit for bit when the spec
+/// samples as FuzzyLite does (`sampling = midpoint`): every construct of the
+/// tipper's variants (`or`, `not`, hedges, parentheses, s-norms,
+/// defuzzifiers, thresholds) maps both ways.
+#[test]
+fn import_of_export_is_exact_with_midpoint_sampling() {
+    use fuzzy_dsl::interop::{ExportOptions, fll};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../specs/examples/tipper_t1.fzl");
+    let base = std::fs::read_to_string(path).unwrap();
+    let rule = "if service is good then tip is average;";
+    assert!(base.contains(rule) && base.contains("or = max;"), "the tipper changed");
+    let variants = [
+        (
+            "bounded",
+            "bisector",
+            "0.2",
+            "if (service is extremely good or food is seldom delicious) and service is not very poor then tip is average;",
+        ),
+        (
+            "probabilistic",
+            "largest_of_maximum",
+            "1e-6",
+            "if service is somewhat good then tip is average weight 0.5;",
+        ),
+    ];
+    for (or, defuzzifier, threshold, rule_text) in variants {
+        let text = base
+            .replace("or = max;", &format!("or = {or};"))
+            .replace("defuzzifier = centroid;", &format!("defuzzifier = {defuzzifier};"))
+            .replace(
+                "activation_threshold = 1e-6;",
+                &format!("activation_threshold = {threshold};"),
+            )
+            .replace(rule, rule_text);
+        let spec = Spec::from_source("tipper.fzl", &text).unwrap();
+        let exported = fll::export(spec.model(), ExportOptions::default()).unwrap();
+        let imported = import(&exported.text).unwrap();
+        let back = Spec::from_source("imported.fzl", &imported.fzl).unwrap();
+        // Every setting but `coverage` (FLL has no such check) comes back.
+        let mut settings = spec.model().settings;
+        settings.coverage = back.model().settings.coverage;
+        assert_eq!(back.model().settings, settings, "{}", imported.fzl);
+        assert!(imported.fzl.contains(rule_text), "{}", imported.fzl);
+        for i in 0..=40 {
+            for j in 0..=40 {
+                let x = [i as f64 / 4.0, j as f64 / 4.0];
+                let (a, b) = (spec.eval(&x).unwrap(), back.eval(&x).unwrap());
+                assert_eq!(a[0].to_bits(), b[0].to_bits(), "{x:?}: {} vs {}", a[0], b[0]);
+            }
+        }
+    }
+}

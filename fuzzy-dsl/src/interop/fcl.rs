@@ -60,7 +60,10 @@ pub fn export(model: &Model, options: ExportOptions) -> Result<Exported, ExportE
     let t = tnorm_name(model.settings.t_norm, Format::Fcl);
     let _ = writeln!(s, "RULEBLOCK rules");
     let _ = writeln!(s, "    AND : {t};");
-    let _ = writeln!(s, "    OR : {};", snorm_fcl(model.settings.s_norm));
+    // `OR` only where a rule uses it (the standard's block stays minimal).
+    if model.rules.iter().any(|r| r.antecedent.uses_or()) {
+        let _ = writeln!(s, "    OR : {};", snorm_fcl(model.settings.s_norm));
+    }
     let _ = writeln!(s, "    ACT : {t};");
     let _ = writeln!(s, "    ACCU : MAX;");
     for (k, r) in model.rules.iter().enumerate() {
