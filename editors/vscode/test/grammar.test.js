@@ -112,6 +112,25 @@ function refuse(tokens, lineRe, text, scope) {
   ok2(expect, /rules \{ if/, 'weight', 'keyword.control.fzl');
   ok2(expect, /Lo\/-/, '-', 'keyword.operator.no-conclusion.fzl');
   ok2(expect, /Lo\/-/, '// none', 'comment.line.double-slash.fzl');
+
+  const conditions = [
+    'controller c {',
+    '    or = probabilistic;',
+    '    sampling = midpoint;',
+    '    rules { if (a is very L or b is not H) and a is seldom extremely H then y is somewhat_ok; }',
+    '}',
+  ].join('\n');
+  const v = tokenise(grammar, conditions);
+  const ok3 = (f, ...a) => { f(v, ...a); checks += 1; };
+  ok3(expect, /^\s+or = probabilistic;/, 'or', 'variable.other.setting.fzl');
+  ok3(refuse, /^\s+or = probabilistic;/, 'or', 'keyword.operator.word.fzl');
+  ok3(expect, /^\s+or = probabilistic;/, 'probabilistic', 'constant.language.setting-value.fzl');
+  ok3(expect, /^\s+sampling = midpoint;/, 'sampling', 'variable.other.setting.fzl');
+  for (const w of ['or', 'not', 'very', 'seldom', 'extremely']) {
+    ok3(expect, /rules \{ if \(/, w, 'keyword.operator.word.fzl');
+  }
+  // A term named like a hedge's prefix is no keyword.
+  ok3(refuse, /rules \{ if \(/, 'somewhat_ok', 'keyword.operator.word.fzl');
   console.log(`grammar: ${checks} scope checks passed`);
 })().catch((e) => {
   console.error(e.message || e);
