@@ -160,6 +160,19 @@ fn hover_definition_references() {
     let h = at(&mut s, "textDocument/hover", &text, cell + 4);
     let v = h["contents"]["value"].as_str().unwrap();
     assert!(v.starts_with("**rule** `if a is L and b is H then y is Lo, z is One`"), "{v}");
+    // A list rule with `or`, parentheses and hedges: its words as written.
+    let list = text.replace(
+        "    }\n}\n",
+        "    }\n    rules { if (a is very L or b is not H) and a is H then y is Lo; }\n}\n",
+    );
+    change(&mut s, &list);
+    let k = list.find("very L").unwrap() + 5;
+    let v = at(&mut s, "textDocument/hover", &list, k)["contents"]["value"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    assert!(v.contains("`if (a is very L or b is not H) and a is H then y is Lo`"), "{v}");
+    change(&mut s, &text);
     // A term with a lower MF: both MFs and the FOU. Term H of `a` has
     // upper tri(0, 1, 1), lower tri(0.5, 1, 1) height 0.5 on [0, 1]: UMF area
     // 1/2, LMF area 0.5·0.5/2 = 0.125, FOU area 0.375 (75 % of the UMF's).
