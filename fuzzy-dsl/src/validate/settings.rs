@@ -7,8 +7,8 @@
 use std::collections::HashMap;
 
 use super::{Ctx, names, num};
-use crate::core::{TNorm, TrAlgorithm};
-use crate::model::{Settings, TypeReduction};
+use crate::core::{Defuzzifier, SNorm, TNorm, TrAlgorithm};
+use crate::model::{Coverage, Sampling, Settings, TypeReduction};
 use crate::syntax::ast::{Item, SettingValue, Span};
 
 /// Largest accepted `resolution`.
@@ -25,12 +25,31 @@ pub enum SettingKey {
     Algorithm,
     /// `resolution = N`.
     Resolution,
+    /// `or = max | probabilistic | bounded`.
+    Or,
+    /// `coverage = error | warn | allow`.
+    Coverage,
+    /// `sampling = endpoints | midpoint`.
+    Sampling,
+    /// `defuzzifier = centroid | bisector | mean_of_maximum | …`.
+    Defuzzifier,
+    /// `activation_threshold = t` with `0 ≤ t ≤ 1`.
+    ActivationThreshold,
 }
 
 impl SettingKey {
     /// Every setting, in documentation order.
-    pub const ALL: [SettingKey; 4] =
-        [SettingKey::And, SettingKey::TypeReduction, SettingKey::Algorithm, SettingKey::Resolution];
+    pub const ALL: [SettingKey; 9] = [
+        SettingKey::And,
+        SettingKey::Or,
+        SettingKey::TypeReduction,
+        SettingKey::Algorithm,
+        SettingKey::Resolution,
+        SettingKey::Sampling,
+        SettingKey::Defuzzifier,
+        SettingKey::Coverage,
+        SettingKey::ActivationThreshold,
+    ];
 
     /// The name written in `.fzl` files.
     pub const fn keyword(self) -> &'static str {
@@ -39,6 +58,11 @@ impl SettingKey {
             SettingKey::TypeReduction => "type_reduction",
             SettingKey::Algorithm => "algorithm",
             SettingKey::Resolution => "resolution",
+            SettingKey::Or => "or",
+            SettingKey::Coverage => "coverage",
+            SettingKey::Sampling => "sampling",
+            SettingKey::Defuzzifier => "defuzzifier",
+            SettingKey::ActivationThreshold => "activation_threshold",
         }
     }
 
@@ -65,6 +89,20 @@ impl SettingKey {
                 settings.algorithm = keyword(self, value, &table)?;
             }
             SettingKey::Resolution => settings.resolution = resolution(value)?,
+            SettingKey::Or => {
+                settings.s_norm = keyword(self, value, &SNorm::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Coverage => {
+                settings.coverage = keyword(self, value, &Coverage::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Sampling => {
+                settings.sampling = keyword(self, value, &Sampling::ALL.map(|v| (v.keyword(), v)))?;
+            }
+            SettingKey::Defuzzifier => {
+                let table = Defuzzifier::ALL.map(|v| (v.keyword(), v));
+                settings.defuzzifier = keyword(self, value, &table)?;
+            }
+            SettingKey::ActivationThreshold => settings.activation_threshold = threshold(value)?,
         }
         Ok(())
     }
@@ -76,6 +114,11 @@ impl SettingKey {
             SettingKey::TypeReduction => TypeReduction::ALL.map(TypeReduction::keyword).to_vec(),
             SettingKey::Algorithm => TrAlgorithm::ALL.map(TrAlgorithm::keyword).to_vec(),
             SettingKey::Resolution => Vec::new(),
+            SettingKey::Or => SNorm::ALL.map(SNorm::keyword).to_vec(),
+            SettingKey::Coverage => Coverage::ALL.map(Coverage::keyword).to_vec(),
+            SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
+            SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
+            SettingKey::ActivationThreshold => Vec::new(),
         }
     }
 
@@ -86,6 +129,11 @@ impl SettingKey {
             SettingKey::TypeReduction => "type reduction",
             SettingKey::Algorithm => "type-reduction algorithm",
             SettingKey::Resolution => "resolution",
+            SettingKey::Or => "s-norm",
+            SettingKey::Coverage => "coverage level",
+            SettingKey::Sampling => "sampling",
+            SettingKey::Defuzzifier => "defuzzifier",
+            SettingKey::ActivationThreshold => "activation threshold",
         }
     }
 }
@@ -122,6 +170,12 @@ pub enum SettingError {
         /// The setting.
         key: SettingKey,
     },
+    /// `activation_threshold` is not a number in `[0, 1]`.
+    #[error("activation_threshold must be a number from 0 to 1, found {shown}")]
+    Threshold {
+        /// The value as written (a number, or a name in backquotes).
+        shown: String,
+    },
     /// `resolution` is not an integer in `[2, MAX_RESOLUTION]`.
     #[error("resolution must be an integer from 2 to {}, found {shown}", num(MAX_RESOLUTION))]
     Resolution {
@@ -138,6 +192,7 @@ impl SettingError {
             SettingError::UnknownSetting { .. } => true,
             SettingError::UnknownValue { .. }
             | SettingError::ExpectedName { .. }
+            | SettingError::Threshold { .. }
             | SettingError::Resolution { .. } => false,
         }
     }
@@ -152,6 +207,11 @@ impl SettingError {
                 names::help(value, &key.values(), "one of")
             }
             SettingError::ExpectedName { key } => format!("one of: {}", key.values().join(", ")),
+            SettingError::Threshold { .. } => {
+                "rules whose upper firing is below it do not fire, e.g. \
+                 `activation_threshold = 1e-6;` (FuzzyLite's `General` activation)"
+                    .to_string()
+            }
             SettingError::Resolution { .. } => {
                 "the number of sample points of each output universe, e.g. `resolution = 101;`"
                     .to_string()
@@ -240,5 +300,13 @@ fn resolution(value: Value<'_>) -> Result<usize, SettingError> {
         }
         Value::Number(x) => Err(SettingError::Resolution { shown: num(x) }),
         Value::Name(v) => Err(SettingError::Resolution { shown: format!("`{v}`") }),
+    }
+}
+
+fn threshold(value: Value<'_>) -> Result<f64, SettingError> {
+    match value {
+        Value::Number(x) if (0.0..=1.0).contains(&x) => Ok(x),
+        Value::Number(x) => Err(SettingError::Threshold { shown: num(x) }),
+        Value::Name(v) => Err(SettingError::Threshold { shown: format!("`{v}`") }),
     }
 }
