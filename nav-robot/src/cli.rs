@@ -156,6 +156,10 @@ pub struct ControllerArgs {
     /// Interpret FLC-RO from this spec file (overrides `--specs`).
     #[arg(long, value_name = "FILE")]
     pub ro: Option<PathBuf>,
+    /// `fuzzy-route`'s settings: a TOML file of `RouteConfig` fields
+    /// (missing ones keep their defaults).
+    #[arg(long, value_name = "FILE")]
+    pub route_config: Option<PathBuf>,
 }
 
 impl ControllerArgs {
@@ -173,7 +177,16 @@ impl ControllerArgs {
 
     /// Loads and checks the navigator's specs and settings once.
     pub fn factory(&self) -> Result<Box<dyn NavigatorFactory>, crate::navigator::NavigatorError> {
-        (self.navigator.prepare)(&NavigatorOptions { controllers: self.choice() })
+        (self.navigator.prepare)(&self.options()?)
+    }
+
+    /// The options every navigator's set-up gets.
+    pub fn options(&self) -> Result<NavigatorOptions, crate::navigator::NavigatorError> {
+        let route = match &self.route_config {
+            Some(p) => NavigatorOptions::read_route(p)?,
+            None => Default::default(),
+        };
+        Ok(NavigatorOptions { controllers: self.choice(), route })
     }
 }
 

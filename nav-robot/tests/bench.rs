@@ -23,7 +23,7 @@ fn config(navigators: &[&str], families: &[Family], episodes: u64) -> BenchConfi
 }
 
 fn run(cfg: &BenchConfig, shard: Shard) -> BenchResult {
-    let factories = runner::prepare(cfg).unwrap();
+    let factories = runner::prepare(cfg, &Default::default()).unwrap();
     runner::run(cfg, shard, &factories, &Progress::off()).unwrap()
 }
 

@@ -5,9 +5,10 @@ use super::progress::Progress;
 use super::shard::Shard;
 use super::{BenchConfig, BenchError, BenchResult, aggregate, json, merge, report, runner, table};
 use crate::cli::error_chain;
+use crate::controllers::ControllerChoice;
 use crate::families::Family;
 use crate::families::split::Split;
-use crate::navigator::{NAVIGATORS, NavigatorEntry, parse_navigator};
+use crate::navigator::{NAVIGATORS, NavigatorEntry, NavigatorOptions, parse_navigator};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -52,6 +53,23 @@ pub struct BenchArgs {
     /// SVG into DIR.
     #[arg(long, value_name = "DIR", requires = "only")]
     pub trace: Option<PathBuf>,
+    /// Interpret the fuzzy navigators' specs (`flc_rt.fzl`, `flc_ro.fzl`,
+    /// `route_blend.fzl`) from DIR instead of the compiled-in controllers.
+    #[arg(long, value_name = "DIR")]
+    pub specs: Option<PathBuf>,
+    /// `fuzzy-route`'s settings: a TOML file of `RouteConfig` fields.
+    #[arg(long, value_name = "FILE")]
+    pub route_config: Option<PathBuf>,
+}
+
+/// The navigator options `args` ask for (`--specs`, `--route-config`).
+pub fn options(args: &BenchArgs) -> Result<NavigatorOptions, BenchError> {
+    let controllers = args.specs.as_deref().map(ControllerChoice::from_dir).unwrap_or_default();
+    let route = match &args.route_config {
+        Some(p) => NavigatorOptions::read_route(p).map_err(BenchError::Navigator)?,
+        None => Default::default(),
+    };
+    Ok(NavigatorOptions { controllers, route })
 }
 
 /// Options of `bench-merge`.
@@ -109,7 +127,8 @@ pub fn bench(args: BenchArgs) -> i32 {
 fn bench_inner(args: &BenchArgs) -> Result<(), BenchError> {
     let cfg = config(args);
     let shard = args.shard.unwrap_or(Shard::WHOLE);
-    let factories = runner::prepare(&cfg)?;
+    let options = options(args)?;
+    let factories = runner::prepare(&cfg, &options)?;
     // One tick per scene generated and per run.
     let total = cfg
         .count_in(shard)
@@ -147,7 +166,7 @@ fn output(
         let factories = match factories {
             Some(f) => f,
             None => {
-                owned = runner::prepare(&result.config)?;
+                owned = runner::prepare(&result.config, &NavigatorOptions::default())?;
                 &owned
             }
         };

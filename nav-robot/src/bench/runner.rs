@@ -45,14 +45,18 @@ pub fn scene(
     })
 }
 
-/// Sets up each navigator of `config` once (its specs loaded and checked).
-pub fn prepare(config: &BenchConfig) -> Result<Vec<Box<dyn NavigatorFactory>>, BenchError> {
+/// Sets up each navigator of `config` once with `options` (its specs loaded
+/// and checked).
+pub fn prepare(
+    config: &BenchConfig,
+    options: &NavigatorOptions,
+) -> Result<Vec<Box<dyn NavigatorFactory>>, BenchError> {
     config
         .navigators
         .iter()
         .map(|name| {
             let entry = find(name).map_err(BenchError::Navigator)?;
-            (entry.prepare)(&NavigatorOptions::default()).map_err(BenchError::Navigator)
+            (entry.prepare)(options).map_err(BenchError::Navigator)
         })
         .collect()
 }

@@ -3,7 +3,9 @@
 //! names up here.
 
 use super::NavigatorFactory;
+use super::route::RouteConfig;
 use crate::controllers::{ControllerChoice, ControllerError};
+use std::path::{Path, PathBuf};
 
 /// The navigators, in the order reports list them.
 #[rustfmt::skip]
@@ -23,6 +25,37 @@ pub struct NavigatorOptions {
     /// FLC-RT / FLC-RO overrides (`--specs`, `--rt`, `--ro`) for the fuzzy
     /// navigators that use the paper's controllers.
     pub controllers: ControllerChoice,
+    /// `fuzzy-route`'s settings (`--route-config FILE`; default
+    /// [`RouteConfig::default`]).
+    pub route: RouteConfig,
+}
+
+impl NavigatorOptions {
+    /// Reads `fuzzy-route`'s settings from a TOML file of [`RouteConfig`]
+    /// fields (missing fields keep their defaults; unknown ones are errors).
+    ///
+    /// ```
+    /// let dir = std::env::temp_dir().join("nav-route-config-doc");
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let f = dir.join("route.toml");
+    /// std::fs::write(&f, "lookahead = 0.7\n").unwrap();
+    /// let c = nav_robot::navigator::NavigatorOptions::read_route(&f).unwrap();
+    /// assert_eq!(c.lookahead, 0.7);
+    /// std::fs::write(&f, "lookahed = 0.7\n").unwrap();
+    /// let e = nav_robot::navigator::NavigatorOptions::read_route(&f).unwrap_err();
+    /// assert!(format!("{:?}", e).contains("lookahed"));
+    /// ```
+    pub fn read_route(path: &Path) -> Result<RouteConfig, NavigatorError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| NavigatorError::RouteConfigIo { path: path.to_path_buf(), source })?;
+        let config: RouteConfig = toml::from_str(&text)
+            .map_err(|source| NavigatorError::RouteConfig { path: path.to_path_buf(), source })?;
+        config.check().map_err(|problem| NavigatorError::RouteConfigValue {
+            path: path.to_path_buf(),
+            problem,
+        })?;
+        Ok(config)
+    }
 }
 
 /// A navigator in the registry.
@@ -46,6 +79,32 @@ pub enum NavigatorError {
         name: String,
         /// The registered names, comma-separated.
         choices: String,
+    },
+    /// The route settings file could not be read.
+    #[error("cannot read route settings {}", path.display())]
+    RouteConfigIo {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The route settings file is not valid TOML of [`RouteConfig`] fields.
+    #[error("route settings {}", path.display())]
+    RouteConfig {
+        /// The file.
+        path: PathBuf,
+        /// The parse error (with its line and column).
+        #[source]
+        source: toml::de::Error,
+    },
+    /// A route setting is out of range.
+    #[error("route settings {}: {problem}", path.display())]
+    RouteConfigValue {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong.
+        problem: String,
     },
     /// Its controllers failed to load.
     #[error("navigator `{navigator}`")]

@@ -2,8 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Settings of `fuzzy-route` (the `[route]` table is not read from scenario
-/// files yet: these are the defaults every scene gets).
+/// Settings of `fuzzy-route`: the defaults, or a TOML file of these fields
+/// given with `--route-config FILE` (`run`, `sweep`, `bench`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RouteConfig {
@@ -11,8 +11,11 @@ pub struct RouteConfig {
     pub cell: f64,
     /// The map covers the box around start and target grown by this, metres.
     pub margin: f64,
-    /// Route cells keep this far from every echo, metres: the footprint's
-    /// circumscribed radius (0.334 m for the Pioneer) plus a little.
+    /// Route cells keep this far from every echo, metres (rounded to the
+    /// cells within it). Less than the footprint's circumscribed radius
+    /// (0.334 m for the Pioneer): the 30° cone places echoes up to 0.5 m
+    /// off the true surface, so a full-radius inflation closes gaps the
+    /// robot fits through; the guard keeps the body clear instead.
     pub inflate: f64,
     /// Route cells within this distance of an echo cost 2.5 times as much,
     /// so routes keep clear where there is room, metres.
@@ -47,6 +50,20 @@ pub struct RouteConfig {
     /// Consecutive failed replannings after which the navigator gives up
     /// (stops, labelled `no-route`).
     pub give_up_after: usize,
+    /// The guard remembers echo points for this long, seconds (0: this
+    /// scan's only). Longer memories made the dev scenes time out: each
+    /// echo is spread over its cone, and remembered cones close gaps.
+    pub guard_memory: f64,
+    /// Echoes farther than this are not given to the guard, metres.
+    pub guard_range: f64,
+    /// The guard keeps the footprint this far from every echo point, metres.
+    pub guard_margin: f64,
+    /// A back-off only drives the rear into the footprints of this many
+    /// past poses (space the robot's own body has just occupied).
+    pub trail_len: usize,
+    /// Check every command with the guard (`false`: only back-offs, against
+    /// the trail).
+    pub guard_all: bool,
 }
 
 impl Default for RouteConfig {
@@ -54,19 +71,73 @@ impl Default for RouteConfig {
         RouteConfig {
             cell: 0.1,
             margin: 6.0,
-            inflate: 0.3,
+            inflate: 0.26,
             caution: 0.6,
             map_range: 2.0,
             replan_every: 3,
-            lookahead: 1.0,
+            lookahead: 0.5,
             free_radius: 0.4,
-            turn_in_place: 1.4,
+            turn_in_place: 1.0,
             backoff: 0.3,
             turn_speed: 0.15,
             yield_rate: 0.15,
             yield_range: 1.5,
             fade_every: 20,
             give_up_after: 30,
+            guard_memory: 0.0,
+            guard_range: 1.5,
+            guard_margin: 0.03,
+            trail_len: 40,
+            guard_all: true,
         }
+    }
+}
+
+impl RouteConfig {
+    /// Checks every setting is finite and in a range where the navigator
+    /// works and stays bounded (the map is at most 4096² cells whatever
+    /// the settings); the message names the first bad field.
+    ///
+    /// ```
+    /// use nav_robot::navigator::route::RouteConfig;
+    /// assert!(RouteConfig::default().check().is_ok());
+    /// let bad = RouteConfig { cell: f64::NAN, ..RouteConfig::default() };
+    /// assert!(bad.check().unwrap_err().contains("cell"));
+    /// ```
+    pub fn check(&self) -> Result<(), String> {
+        let reals = [
+            ("cell", self.cell, 0.01, 1.0),
+            ("margin", self.margin, 0.0, 50.0),
+            ("inflate", self.inflate, 0.0, 2.0),
+            ("caution", self.caution, 0.0, 3.0),
+            ("map_range", self.map_range, 0.0, 10.0),
+            ("lookahead", self.lookahead, 0.0, 10.0),
+            ("free_radius", self.free_radius, 0.0, 2.0),
+            ("turn_in_place", self.turn_in_place, 0.0, std::f64::consts::PI),
+            ("backoff", self.backoff, 0.0, 2.0),
+            ("turn_speed", self.turn_speed, 0.0, 2.0),
+            ("yield_rate", self.yield_rate, 0.0, 10.0),
+            ("yield_range", self.yield_range, 0.0, 10.0),
+            ("guard_memory", self.guard_memory, 0.0, 60.0),
+            ("guard_range", self.guard_range, 0.0, 10.0),
+            ("guard_margin", self.guard_margin, 0.0, 0.5),
+        ];
+        for (name, v, lo, hi) in reals {
+            if !(lo..=hi).contains(&v) {
+                return Err(format!("`{name}` = {v} is outside [{lo}, {hi}]"));
+            }
+        }
+        let counts = [
+            ("replan_every", self.replan_every, 1, 1000),
+            ("fade_every", self.fade_every, 1, 100_000),
+            ("give_up_after", self.give_up_after, 1, 100_000),
+            ("trail_len", self.trail_len, 0, 10_000),
+        ];
+        for (name, v, lo, hi) in counts {
+            if !(lo..=hi).contains(&v) {
+                return Err(format!("`{name}` = {v} is outside [{lo}, {hi}]"));
+            }
+        }
+        Ok(())
     }
 }

@@ -25,14 +25,15 @@
 
 mod config;
 pub mod echo_map;
+pub mod guard;
 pub mod plan;
 
 pub use config::RouteConfig;
 
 use super::fuzzy::{NavigatorConfig, govern};
 use super::{
-    Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError, NavigatorFactory,
-    Observation, Rgb, front_min, target_errors,
+    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError,
+    NavigatorFactory, Observation, Rgb, cone_offsets, front_min, target_errors,
 };
 use crate::controllers::{Controllers, LoadedChoice, WheelController};
 use crate::geometry::{Vec2, wrap_angle};
@@ -49,7 +50,7 @@ pub const ROUTE: NavigatorEntry = NavigatorEntry {
             .controllers
             .load()
             .map_err(|source| NavigatorError::Controllers { navigator: "fuzzy-route", source })?;
-        Ok(Box::new(RouteFactory { loaded, config: RouteConfig::default() }))
+        Ok(Box::new(RouteFactory { loaded, config: o.route }))
     },
 };
 
@@ -105,6 +106,12 @@ pub struct RouteNavigator {
     /// Readings of the last two steps and the forward speed commanded then.
     history: [(Vec<f64>, f64); 2],
     last_v: f64,
+    /// Echo points of the last `guard_memory` seconds, for the guard.
+    recent: EchoMemory,
+    /// Beam offsets the guard spreads each echo over.
+    offsets: Vec<f64>,
+    /// The robot's recent footprints (where it may back into).
+    trail: guard::Trail,
 }
 
 impl std::fmt::Debug for RouteNavigator {
@@ -139,7 +146,40 @@ impl RouteNavigator {
             failures: 0,
             history: [(Vec::new(), 0.0), (Vec::new(), 0.0)],
             last_v: 0.0,
+            recent: EchoMemory::default(),
+            offsets: cone_offsets(cone_deg, 3),
+            trail: guard::Trail::default(),
         }
+    }
+
+    /// The command the wheels get: `(r, l)` when its sweep over one period
+    /// is clear of the recent echoes ([`guard::guard`]), else a safe
+    /// fallback, relabelled.
+    fn guarded(&mut self, obs: &Observation<'_>, (r, l): (f64, f64), label: Label) -> Command {
+        let c = self.config;
+        if !c.guard_all {
+            self.last_v = 0.5 * (r + l);
+            return Command { v_r: r, v_l: l, label };
+        }
+        let pts: Vec<_> = self.recent.points().collect();
+        let trail = &self.trail;
+        let ((r, l), g) = guard::guard(
+            obs.robot,
+            obs.pose,
+            (r, l),
+            obs.dt,
+            &pts,
+            c.guard_margin,
+            c.turn_speed,
+            |cmd| trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt),
+        );
+        let label = match g {
+            guard::Guarded::Kept => label,
+            guard::Guarded::Replaced => Label { source: "guard", mode: "guard", colour: TURN },
+            guard::Guarded::Stopped => Label { source: "guard", mode: "blocked", colour: WAIT },
+        };
+        self.last_v = 0.5 * (r + l);
+        Command { v_r: r, v_l: l, label }
     }
 
     fn remember(&mut self, obs: &Observation<'_>) {
@@ -175,15 +215,17 @@ impl RouteNavigator {
         }
     }
 
-    /// The axis (radians, counter-clockwise from the heading) of the sonar
-    /// within 60° of the heading whose echo, within `yield_range`, closes fastest beyond what the
-    /// robot's own speed explains, in each of the last two periods: a mover.
-    fn mover(&self, obs: &Observation<'_>) -> Option<f64> {
+    /// The closing rate of the fastest-closing echo within `half_width` of
+    /// the heading and within `yield_range`: the rate at which it closes
+    /// beyond what the robot's own speed explains, in each of the last two
+    /// periods (the smaller of the two), m/s. `None`: no echo closes like a
+    /// mover.
+    fn mover(&self, obs: &Observation<'_>, half_width: f64) -> Option<f64> {
         let c = self.config;
         let [(r1, v1), (r2, v2)] = &self.history;
         let now = &obs.scan.ranges;
-        let mut best: Option<(f64, f64)> = None;
-        for i in obs.ring.within(0.0, 60f64.to_radians()) {
+        let mut best: Option<f64> = None;
+        for i in obs.ring.within(0.0, half_width) {
             let (Some(&a), Some(&b), Some(&x), Some(axis)) =
                 (r2.get(i), r1.get(i), now.get(i), obs.ring.axis(i))
             else {
@@ -198,11 +240,11 @@ impl RouteNavigator {
             let rate2 = (b - x) / obs.dt - own(*v1);
             let plausible = |r: f64| r > c.yield_rate && r < 1.0;
             let rate = rate1.min(rate2);
-            if plausible(rate1) && plausible(rate2) && best.is_none_or(|(r, _)| rate > r) {
-                best = Some((rate, axis));
+            if plausible(rate1) && plausible(rate2) && best.is_none_or(|b| rate > b) {
+                best = Some(rate);
             }
         }
-        best.map(|(rate, _)| rate)
+        best
     }
 
     fn replan(&mut self, from: Vec2, to: Vec2) {
@@ -243,6 +285,15 @@ impl Navigator for RouteNavigator {
     fn step(&mut self, obs: &Observation<'_>) -> Command {
         let c = self.config;
         self.remember(obs);
+        self.recent.update(
+            obs.t,
+            c.guard_memory,
+            obs.pose,
+            obs.ring,
+            obs.scan,
+            c.guard_range.min(self.max_range),
+            &self.offsets,
+        );
         let p = [obs.pose.x, obs.pose.y];
         let blocked_ahead = self.waypoint(p).is_none_or(|(wp, _)| {
             self.map.as_ref().is_some_and(|m| !line_of_sight(m, p, wp, c.free_radius))
@@ -264,7 +315,8 @@ impl Navigator for RouteNavigator {
             }
         }
         self.steps += 1;
-        let mover = self.mover(obs);
+        self.trail.push(obs.pose, c.trail_len);
+        let mover = self.mover(obs, 60f64.to_radians());
         self.history.swap(0, 1);
         self.history[0] = (obs.scan.ranges.clone(), self.last_v);
 
@@ -278,8 +330,7 @@ impl Navigator for RouteNavigator {
             let (d, th) = target_errors(obs.pose, obs.target);
             let (r, l) = self.controllers.rt.wheel_speeds(d, th);
             let (r, l) = govern(&self.governor, obs.ring, obs.scan, r, l);
-            self.last_v = 0.5 * (r + l);
-            return Command { v_r: r, v_l: l, label: label("RT", "direct", TRACK) };
+            return self.guarded(obs, (r, l), label("RT", "direct", TRACK));
         };
         let (_, bearing) = target_errors(obs.pose, wp);
         let (d_target, _) = target_errors(obs.pose, obs.target);
@@ -291,8 +342,19 @@ impl Navigator for RouteNavigator {
             // An obstacle near the side instead: creep forward while turning,
             // so the rear corners swing clear of it.
             let s = c.turn_speed * bearing.signum();
+            let back = (-c.turn_speed - 0.5 * s, -c.turn_speed + 0.5 * s);
+            let straight_back = (-c.turn_speed, -c.turn_speed);
+            let rear_clear = |cmd| self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt);
             if front_min(obs.ring, obs.scan, 60f64.to_radians()) < c.backoff {
-                (-c.turn_speed - 0.5 * s, -c.turn_speed + 0.5 * s, label("turn", "back-off", TURN))
+                // Back only into the robot's own recent footprints (nothing
+                // looks behind); failing that, turn where it stands.
+                if rear_clear(back) {
+                    (back.0, back.1, label("turn", "back-off", TURN))
+                } else if rear_clear(straight_back) {
+                    (straight_back.0, straight_back.1, label("turn", "back-off", TURN))
+                } else {
+                    (-s, s, label("turn", "turn", TURN))
+                }
             } else if obs.scan.d_ro < c.backoff {
                 (c.turn_speed - 0.5 * s, c.turn_speed + 0.5 * s, label("turn", "arc", TURN))
             } else {
@@ -329,8 +391,7 @@ impl Navigator for RouteNavigator {
                 lab = label(lab.source, "yield", WAIT);
             }
         }
-        self.last_v = 0.5 * (r + l);
-        Command { v_r: r, v_l: l, label: lab }
+        self.guarded(obs, (r, l), lab)
     }
 
     fn reset(&mut self) {
@@ -340,6 +401,8 @@ impl Navigator for RouteNavigator {
         self.failures = 0;
         self.history = [(Vec::new(), 0.0), (Vec::new(), 0.0)];
         self.last_v = 0.0;
+        self.recent.clear();
+        self.trail.clear();
     }
 
     fn legend(&self) -> &'static [LegendEntry] {

@@ -1,0 +1,208 @@
+//! The collision guard: before a command goes to the wheels, the footprint
+//! is swept along it for one control period against the echo points of the
+//! last few seconds (a short memory in the world frame, so that a wall
+//! seen in front is still there when the robot backs or turns toward it
+//! with its blind rear). A command whose sweep comes within `margin` of a
+//! point is replaced by the first safe one of: the same turn rate at half
+//! and at no forward speed, the turn on the spot either way, a slow
+//! straight reverse, and standing still (the command of a dynamic window,
+//! Fox et al. 1997, reduced to its admissibility test).
+
+use crate::geometry::Vec2;
+use crate::robot::{Pose, RobotParams};
+
+/// Sub-steps of the sweep over one period: the footprint's corners move at
+/// most `0.334 m × ω × dt / SWEEP_STEPS` between checks.
+const SWEEP_STEPS: usize = 4;
+
+/// True when the footprint, driven at `(v_r, v_l)` for `dt` from `pose`,
+/// comes within `margin` of one of `points` at any of the sweep's
+/// sub-steps (the start pose is not checked: where the robot is now is
+/// not something a command can change).
+///
+/// ```
+/// use nav_robot::navigator::route::guard::sweep_hits;
+/// use nav_robot::robot::{Pose, RobotParams};
+/// let p = RobotParams::default(); // 0.51 m × 0.43 m, centred on the axle
+/// let at = Pose { x: 0.0, y: 0.0, theta: 0.0 };
+/// let wall = [[0.4, 0.0]]; // 0.145 m ahead of the front face
+/// assert!(!sweep_hits(&p, at, 0.2, 0.2, 0.3, &wall, 0.02)); // 6 cm forward
+/// assert!(sweep_hits(&p, at, 0.5, 0.5, 0.3, &wall, 0.02)); // 15 cm: no
+/// assert!(!sweep_hits(&p, at, -0.5, -0.5, 0.3, &wall, 0.02)); // backing away
+/// ```
+pub fn sweep_hits(
+    robot: &RobotParams,
+    pose: Pose,
+    v_r: f64,
+    v_l: f64,
+    dt: f64,
+    points: &[Vec2],
+    margin: f64,
+) -> bool {
+    let [hx, hy] = robot.half_extents();
+    let (hx, hy) = (hx + margin, hy + margin);
+    (1..=SWEEP_STEPS).any(|k| {
+        let q = robot.step(pose, v_r, v_l, dt * k as f64 / SWEEP_STEPS as f64);
+        let (s, c) = q.theta.sin_cos();
+        points.iter().any(|p| {
+            let (dx, dy) = (p[0] - q.x, p[1] - q.y);
+            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+            lx.abs() <= hx && ly.abs() <= hy
+        })
+    })
+}
+
+/// What the guard did to a command.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Guarded {
+    /// The command was safe and is unchanged.
+    Kept,
+    /// The command was replaced by a slower or turning one.
+    Replaced,
+    /// Nothing but standing still was safe.
+    Stopped,
+}
+
+/// The command to send instead of `(v_r, v_l)`: the command itself when its
+/// sweep is clear, otherwise the first clear one of the fallbacks listed in
+/// the module documentation, `turn_speed` being the wheel speed of a turn on
+/// the spot. A fallback that reverses is only taken when `rear_clear` says
+/// so (the sonars do not see behind; see [`Trail`]).
+#[allow(clippy::too_many_arguments)]
+pub fn guard(
+    robot: &RobotParams,
+    pose: Pose,
+    (v_r, v_l): (f64, f64),
+    dt: f64,
+    points: &[Vec2],
+    margin: f64,
+    turn_speed: f64,
+    rear_clear: impl Fn((f64, f64)) -> bool,
+) -> ((f64, f64), Guarded) {
+    let swept = |c: (f64, f64)| !sweep_hits(robot, pose, c.0, c.1, dt, points, margin);
+    let clear = |c: (f64, f64)| swept(c) && (c.0 + c.1 >= 0.0 || rear_clear(c));
+    if swept((v_r, v_l)) {
+        return ((v_r, v_l), Guarded::Kept);
+    }
+    let (v, w) = (0.5 * (v_r + v_l), 0.5 * (v_r - v_l));
+    // Prefer turning the way the command turned.
+    let side = if w < 0.0 { -1.0 } else { 1.0 };
+    let fallbacks = [
+        (0.5 * v + w, 0.5 * v - w),
+        (w, -w),
+        (side * turn_speed, -side * turn_speed),
+        (-side * turn_speed, side * turn_speed),
+        (-turn_speed, -turn_speed),
+    ];
+    fallbacks
+        .into_iter()
+        .find(|&c| clear(c))
+        .map_or(((0.0, 0.0), Guarded::Stopped), |c| (c, Guarded::Replaced))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const P: RobotParams =
+        RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
+    const AT: Pose = Pose { x: 0.0, y: 0.0, theta: 0.0 };
+
+    #[test]
+    fn a_turn_on_the_spot_sweeps_the_corners() {
+        // A point 0.3 m ahead, 0.1 m left: outside the grown footprint
+        // (|x| ≤ 0.275, |y| ≤ 0.235) now. Turned left by φ it is at
+        // (0.3 cos φ + 0.1 sin φ, 0.1 cos φ − 0.3 sin φ) in the robot frame:
+        // (0.316, 0.007) at φ = 0.3, still ahead of the face. Turned right
+        // (φ = −0.3) it is at (0.257, 0.184): inside.
+        let pt = [[0.3, 0.1]];
+        // ω = (v_r − v_l)/0.33: ±0.165 m/s wheels for 0.3 s turn 0.3 rad.
+        assert!(!sweep_hits(&P, AT, 0.165, -0.165, 0.3, &pt, 0.02), "left");
+        assert!(sweep_hits(&P, AT, -0.165, 0.165, 0.3, &pt, 0.02), "right");
+    }
+
+    #[test]
+    fn the_guard_falls_back_in_order() {
+        // A wall across the front 0.29 m ahead, 0.015 m beyond the grown
+        // face: forward is unsafe; so is the smallest turn on the spot, as
+        // the grown corner (0.275, 0.235) turned by 0.09 rad (wheels ±0.05
+        // m/s) reaches x = 0.275 cos 0.09 + 0.235 sin 0.09 = 0.295; backing
+        // is safe.
+        let wall: Vec<Vec2> = (0..21).map(|k| [0.29, -0.5 + 0.05 * k as f64]).collect();
+        let (c, g) = guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, 0.15, |_| true);
+        assert_eq!(g, Guarded::Replaced);
+        assert_eq!(c, (-0.15, -0.15));
+        // Nothing around: kept.
+        assert_eq!(
+            guard(&P, AT, (0.4, 0.3), 0.3, &[], 0.02, 0.15, |_| true),
+            ((0.4, 0.3), Guarded::Kept)
+        );
+        // Boxed in front and behind: stop.
+        let mut boxed = wall.clone();
+        boxed.extend(wall.iter().map(|p| [-p[0], p[1]]));
+        assert_eq!(
+            guard(&P, AT, (0.4, 0.3), 0.3, &boxed, 0.02, 0.15, |_| true).1,
+            Guarded::Stopped
+        );
+        // Nothing seen behind, but the rear is not known to be clear: stop.
+        assert_eq!(
+            guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, 0.15, |_| false).1,
+            Guarded::Stopped
+        );
+    }
+}
+
+/// Where the robot's own body has been: the footprints of the last poses.
+/// A static obstacle cannot be inside any of them, so a reverse whose rear
+/// stays inside the trail cannot hit one, although no sonar looks back.
+#[derive(Debug, Clone, Default)]
+pub struct Trail {
+    poses: std::collections::VecDeque<Pose>,
+}
+
+impl Trail {
+    /// Remembers `pose`, keeping the last `len` poses.
+    pub fn push(&mut self, pose: Pose, len: usize) {
+        self.poses.push_back(pose);
+        while self.poses.len() > len {
+            self.poses.pop_front();
+        }
+    }
+
+    /// True when `p` lies inside the footprint at one of the remembered
+    /// poses.
+    pub fn covers(&self, robot: &RobotParams, p: Vec2) -> bool {
+        let [hx, hy] = robot.half_extents();
+        self.poses.iter().any(|q| {
+            let (s, c) = q.theta.sin_cos();
+            let (dx, dy) = (p[0] - q.x, p[1] - q.y);
+            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+            lx.abs() <= hx && ly.abs() <= hy
+        })
+    }
+
+    /// True when driving `(v_r, v_l)` for `dt` keeps the footprint's rear
+    /// corners and the middle of its rear face inside the trail at every
+    /// sub-step of the sweep.
+    pub fn covers_rear(
+        &self,
+        robot: &RobotParams,
+        pose: Pose,
+        (v_r, v_l): (f64, f64),
+        dt: f64,
+    ) -> bool {
+        let [hx, hy] = robot.half_extents();
+        (1..=SWEEP_STEPS).all(|k| {
+            let q = robot.step(pose, v_r, v_l, dt * k as f64 / SWEEP_STEPS as f64);
+            let (s, c) = q.theta.sin_cos();
+            [(-hx, hy), (-hx, 0.0), (-hx, -hy)]
+                .into_iter()
+                .all(|(lx, ly)| self.covers(robot, [q.x + c * lx - s * ly, q.y + s * lx + c * ly]))
+        })
+    }
+
+    /// Forgets everything.
+    pub fn clear(&mut self) {
+        self.poses.clear();
+    }
+}
