@@ -157,6 +157,15 @@ pub fn mf(m: &Mf) -> TokenStream {
                 (float(left), float(rising), float(falling), float(right), float(h));
             quote!(fz::Mf::SigmoidDifference { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
         }
+        // A constant slice: `'static` by promotion, no allocation.
+        Mf::Discrete { points, h } => {
+            let points = points.iter().map(|&(x, y)| {
+                let (x, y) = (float(x), float(y));
+                quote!((#x, #y))
+            });
+            let h = float(h);
+            quote!(fz::Mf::Discrete { points: &[#(#points),*], h: #h })
+        }
     }
 }
 

@@ -143,6 +143,8 @@ fn points(mf: Mf) -> Option<Vec<(f64, f64)>> {
         Mf::Tri { a, b, c, h } => vec![(a, 0.0), (b, h), (c, 0.0)],
         Mf::Trap { a, b, c, d, h } => vec![(a, 0.0), (b, h), (c, h), (d, 0.0)],
         Mf::Ramp { start, end, h } => vec![(start, 0.0), (end, h)],
+        // The same semantics: linear between points, constant beyond them.
+        Mf::Discrete { points, h } => points.iter().map(|&(x, y)| (x, h * y)).collect(),
         // Curved shapes, and the rectangle's vertical edges, are no point list.
         Mf::Gauss { .. }
         | Mf::GaussPlateau { .. }

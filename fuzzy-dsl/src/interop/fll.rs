@@ -160,6 +160,11 @@ fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), Ex
             Mf::SigmoidDifference { left, rising, falling, right, h } => {
                 ("SigmoidDifference", vec![left, rising, falling, right], h)
             }
+            // `Discrete x1 y1 x2 y2 …`: the same interpolation and the same
+            // constant extension beyond the first and last points.
+            Mf::Discrete { points, h } => {
+                ("Discrete", points.iter().flat_map(|&(x, y)| [x, y]).collect(), h)
+            }
             Mf::GaussValley { .. } => {
                 return Err(ExportError::Shape {
                     variable: v.name.clone(),

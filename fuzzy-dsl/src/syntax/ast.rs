@@ -123,12 +123,26 @@ pub struct TermDecl {
 pub struct MfCall {
     /// The function name (`tri`, `trap`, `gauss`, …).
     pub func: Ident,
-    /// The arguments.
+    /// The number arguments.
     pub args: Vec<Number>,
+    /// The `(x, y)` point arguments (`discrete`), in order; number and point
+    /// arguments are kept apart, validation refuses a call that mixes them.
+    pub points: Vec<Point>,
     /// The span of `(args)`, parentheses included.
     pub args_span: Span,
     /// `height h`: the keyword's span and the value.
     pub height: Option<(Span, Number)>,
+}
+
+/// `(x, y)`: a point argument.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// The abscissa.
+    pub x: Number,
+    /// The ordinate.
+    pub y: Number,
+    /// The whole `(x, y)`, parentheses included.
+    pub span: Span,
 }
 
 /// `rules { … }`

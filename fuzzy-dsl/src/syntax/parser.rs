@@ -173,6 +173,7 @@ impl<'s> Walker<'s> {
         let upper = upper.unwrap_or(MfCall {
             func: Ident { name: String::new(), span: sp },
             args: Vec::new(),
+            points: Vec::new(),
             args_span: sp,
             height: None,
         });
@@ -184,6 +185,7 @@ impl<'s> Walker<'s> {
         let mut call = MfCall {
             func: Ident { name: String::new(), span: sp },
             args: Vec::new(),
+            points: Vec::new(),
             args_span: sp,
             height: None,
         };
@@ -195,7 +197,20 @@ impl<'s> Walker<'s> {
                     open =
                         self.source[c.as_span().end()..].find('(').map(|i| c.as_span().end() + i);
                 }
-                Rule::args => call.args = c.into_inner().map(|e| self.number(e)).collect(),
+                Rule::args => {
+                    for a in c.into_inner() {
+                        match a.as_rule() {
+                            Rule::point => {
+                                let sp = span(&a);
+                                let mut xy = a.into_inner().map(|e| self.number(e));
+                                if let (Some(x), Some(y)) = (xy.next(), xy.next()) {
+                                    call.points.push(Point { x, y, span: sp });
+                                }
+                            }
+                            _ => call.args.push(self.number(a)),
+                        }
+                    }
+                }
                 Rule::height => {
                     if let Some(close) = self.source[..c.as_span().start()].rfind(')') {
                         call.args_span = Span::new(open.unwrap_or(close), close + 1);

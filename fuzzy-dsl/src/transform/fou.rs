@@ -22,7 +22,8 @@
 //! - **Type-1 terms** (lower = upper, any shape) are left alone at every
 //!   scale.
 //! - **Every other IT2 pair** (bell, sigmoid, cosine, the S/Z/Π shapes,
-//!   concave, Gaussian products, sigmoid products/differences, and any pair
+//!   concave, Gaussian products, sigmoid products/differences, discrete point
+//!   lists, and any pair
 //!   of different kinds other than tri/trap) has no single agreed "FOU
 //!   width": [`scale_model`] refuses it with [`FouError::Unsupported`] at
 //!   the term's line and column, unless the scale is exactly 1.
@@ -250,6 +251,7 @@ fn shape_name(m: &Mf) -> &'static str {
         Mf::GaussProduct { .. } => "gauss_product",
         Mf::SigmoidProduct { .. } => "sigmoid_product",
         Mf::SigmoidDifference { .. } => "sigmoid_difference",
+        Mf::Discrete { .. } => "discrete",
     }
 }
 
@@ -402,6 +404,7 @@ fn mf_text(m: &Mf) -> String {
         | Mf::PiShape { .. }
         | Mf::GaussProduct { .. }
         | Mf::SigmoidProduct { .. }
-        | Mf::SigmoidDifference { .. } => String::new(),
+        | Mf::SigmoidDifference { .. }
+        | Mf::Discrete { .. } => String::new(),
     }
 }

@@ -37,7 +37,9 @@ impl Piece {
     }
 }
 
-/// Where an upper MF is positive (`None`: everywhere).
+/// Where an upper MF is positive (`None`: everywhere). For a `discrete`
+/// term, whose positive set may have holes, the smallest piece holding it
+/// ([`positive_pieces`] gives the holes).
 pub fn positive_set(mf: &Mf) -> Option<Piece> {
     match *mf {
         Mf::Tri { a, b, c, .. } => {
@@ -74,6 +76,13 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
         // Positive except where the two sigmoids cross (isolated points,
         // not reported as gaps).
         Mf::SigmoidDifference { .. } => None,
+        Mf::Discrete { points, .. } => {
+            let pieces = discrete_pieces(points);
+            let lo = pieces.first()?;
+            let hi = pieces.iter().max_by(|p, q| p.hi.total_cmp(&q.hi))?;
+            let hull = Piece { lo: lo.lo, hi: hi.hi, lo_closed: lo.lo_closed, hi_closed: hi.hi_closed };
+            (hull.lo > f64::NEG_INFINITY || hull.hi < f64::INFINITY).then_some(hull)
+        }
         Mf::PiShape { bottom_left, top_right, bottom_right, .. } => Some(Piece {
             lo: bottom_left,
             hi: bottom_right,
@@ -81,6 +90,44 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
             hi_closed: top_right == bottom_right,
         }),
     }
+}
+
+/// Where an upper MF is positive, as pieces whose union is that set (`None`:
+/// everywhere): [`positive_set`] for every shape but `discrete`, whose
+/// positive set may have holes (at a point with `y = 0` between two
+/// segments, or a flat run of zeros).
+pub fn positive_pieces(mf: &Mf) -> Vec<Option<Piece>> {
+    match *mf {
+        Mf::Discrete { points, .. } => discrete_pieces(points).into_iter().map(Some).collect(),
+        _ => vec![positive_set(mf)],
+    }
+}
+
+/// The positive set of a piecewise-linear point list (constant beyond its
+/// ends), as closed single points and open segments, sorted by `lo`.
+fn discrete_pieces(points: &[(f64, f64)]) -> Vec<Piece> {
+    let mut out = Vec::new();
+    let open = |lo: f64, hi: f64| Piece { lo, hi, lo_closed: false, hi_closed: false };
+    if let Some(&(x0, y0)) = points.first()
+        && y0 > 0.0
+    {
+        out.push(Piece { lo: f64::NEG_INFINITY, hi: x0, lo_closed: true, hi_closed: false });
+    }
+    for (k, &(x, y)) in points.iter().enumerate() {
+        if y > 0.0 {
+            out.push(Piece { lo: x, hi: x, lo_closed: true, hi_closed: true });
+        }
+        match points.get(k + 1) {
+            // Linear between the points: positive inside unless both are 0.
+            Some(&(x1, y1)) if y > 0.0 || y1 > 0.0 => out.push(open(x, x1)),
+            Some(_) => {}
+            None if y > 0.0 => {
+                out.push(Piece { lo: x, hi: f64::INFINITY, lo_closed: false, hi_closed: true })
+            }
+            None => {}
+        }
+    }
+    out
 }
 
 /// The parts of `u` covered by none of `pieces` (`None` in `pieces`: a
@@ -125,7 +172,8 @@ pub(crate) fn check(ctx: &mut Ctx<'_>, decl: &VariableDecl, var: &Variable, leve
     if level == Coverage::Allow {
         return;
     }
-    let pieces: Vec<Option<Piece>> = var.terms.iter().map(|t| positive_set(&t.set.upper)).collect();
+    let pieces: Vec<Option<Piece>> =
+        var.terms.iter().flat_map(|t| positive_pieces(&t.set.upper)).collect();
     for gap in gaps(var.universe, &pieces).iter().take(5) {
         let place = if gap.lo == gap.hi {
             format!("at {}", gap.describe())
@@ -170,6 +218,24 @@ mod tests {
         assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["2"]);
         let g = gaps(u, &[tri(0.0, 0.0, 3.0), tri(2.0, 3.0, 4.0)]);
         assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[4, 5]"]);
+    }
+
+    #[test]
+    fn discrete_terms_have_holes() {
+        let u = Universe::new(0.0, 4.0);
+        // Positive on [0, 2) ∪ (2, 3): a hole at 2 and [3, 4] (a run of 0s).
+        static PTS: [(f64, f64); 5] = [(0.0, 1.0), (1.0, 0.5), (2.0, 0.0), (3.0, 0.0), (3.5, 0.0)];
+        let hole = Mf::Discrete { points: &[(0.0, 1.0), (2.0, 0.0), (3.0, 1.0)], h: 1.0 };
+        assert!(gaps(u, &positive_pieces(&hole)).iter().map(Piece::describe).eq(["2"]));
+        let runs = positive_pieces(&Mf::Discrete { points: &PTS, h: 1.0 });
+        let g = gaps(u, &runs);
+        assert_eq!(g.iter().map(Piece::describe).collect::<Vec<_>>(), ["[2, 4]"]);
+        let hull = positive_set(&Mf::Discrete { points: &PTS, h: 1.0 });
+        assert_eq!(hull.map(|p| p.describe()), Some("[-inf, 2)".to_string()));
+        // Positive at both ends: extends to ±∞ (no gap anywhere).
+        let both = Mf::Discrete { points: &[(1.0, 0.2), (2.0, 0.0), (3.0, 0.4)], h: 1.0 };
+        assert!(gaps(u, &positive_pieces(&both)).iter().map(Piece::describe).eq(["2"]));
+        assert_eq!(positive_set(&both), None);
     }
 
     #[test]

@@ -1,10 +1,11 @@
 //! Membership functions: known functions, argument counts, parameter order,
 //! finiteness, universes, heights, and the lower MF staying below the upper.
 
-use super::shapes::{Form, ShapeKind};
+use super::shapes::{Build, Form, ShapeKind, ShapeSpec};
 use super::{Ctx, names, num};
 use crate::core::{It2Set, Universe};
 use crate::syntax::ast::{MfCall, Span, TermDecl};
+
 
 /// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
 pub const SAMPLES: usize = 2001;
@@ -71,7 +72,45 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
         return None;
     };
     let shape = kind.spec();
+    match shape.build {
+        Build::Numbers(build) => numbers(ctx, mf, var, universe, shape, build),
+        Build::Points(build) => points(ctx, mf, var, universe, shape, build),
+    }
+}
+
+/// The height of a call (1 without `height`), and whether it is in (0, 1].
+fn height(ctx: &mut Ctx<'_>, mf: &MfCall) -> (f64, bool) {
+    match mf.height {
+        None => (1.0, true),
+        Some((_, h)) => {
+            let ok = h.value > 0.0 && h.value <= 1.0;
+            if !ok {
+                ctx.error(format!("height {} is not in (0, 1]", num(h.value)), h.span);
+            }
+            (h.value, ok)
+        }
+    }
+}
+
+/// A call of a shape with number parameters ([`Build::Numbers`]).
+fn numbers(
+    ctx: &mut Ctx<'_>,
+    mf: &MfCall,
+    var: &str,
+    universe: Option<Universe>,
+    shape: &ShapeSpec,
+    build: fn(&[f64], f64) -> Option<It2Set>,
+) -> Option<It2Set> {
+    let fname = mf.func.name.as_str();
     let params = shape.params;
+    if let Some(p) = mf.points.first() {
+        ctx.error_help(
+            format!("`{fname}` takes numbers, not `(x, y)` points"),
+            p.span,
+            format!("write `{fname}({})`", params.join(", ")),
+        );
+        return None;
+    }
     if mf.args.len() != params.len() {
         ctx.error_help(
             format!("`{fname}` takes {} arguments, found {}", params.len(), mf.args.len()),
@@ -87,17 +126,8 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
             ok = false;
         }
     }
-    let h = match mf.height {
-        None => 1.0,
-        Some((_, h)) => {
-            if !(h.value > 0.0 && h.value <= 1.0) {
-                ctx.error(format!("height {} is not in (0, 1]", num(h.value)), h.span);
-                ok = false;
-            }
-            h.value
-        }
-    };
-    if !ok {
+    let (h, height_ok) = height(ctx, mf);
+    if !(ok && height_ok) {
         return None;
     }
     let v: Vec<f64> = mf.args.iter().map(|a| a.value).collect();
@@ -160,7 +190,105 @@ fn call(ctx: &mut Ctx<'_>, mf: &MfCall, var: &str, universe: Option<Universe>) -
     if !ok {
         return None;
     }
-    (shape.build)(&v, h)
+    build(&v, h)
+}
+
+/// A call of a shape with `(x, y)` point arguments ([`Build::Points`]):
+/// at least two points, finite, `x` strictly increasing (reported at the
+/// first point that is not right of its predecessor), `y` in `[0, 1]`, `x`
+/// in the universe when the shape locates it.
+fn points(
+    ctx: &mut Ctx<'_>,
+    mf: &MfCall,
+    var: &str,
+    universe: Option<Universe>,
+    shape: &ShapeSpec,
+    build: fn(&[(f64, f64)], f64) -> Option<It2Set>,
+) -> Option<It2Set> {
+    let fname = mf.func.name.as_str();
+    let (px, py) = match *shape.params {
+        [x, y] => (x, y),
+        _ => ("x", "y"),
+    };
+    let form = format!("write `{fname}(({px}1, {py}1), ({px}2, {py}2), …)`");
+    if let Some(a) = mf.args.first() {
+        ctx.error_help(format!("`{fname}` takes `({px}, {py})` points, not numbers"), a.span, form);
+        return None;
+    }
+    if mf.points.len() < 2 {
+        ctx.error_help(
+            format!("`{fname}` needs at least 2 points, found {}", mf.points.len()),
+            mf.args_span,
+            form,
+        );
+        return None;
+    }
+    let mut ok = true;
+    for (k, p) in mf.points.iter().enumerate() {
+        for (c, name) in [(p.x, px), (p.y, py)] {
+            if !c.value.is_finite() {
+                let msg = format!("`{name}` of point {} of `{fname}` is not a finite number", k + 1);
+                ctx.error(msg, c.span);
+                ok = false;
+            }
+        }
+    }
+    let (h, height_ok) = height(ctx, mf);
+    if !(ok && height_ok) {
+        return None;
+    }
+    for (k, w) in mf.points.windows(2).enumerate() {
+        let (prev, p) = (w[0], w[1]);
+        if !(p.x.value > prev.x.value) {
+            ctx.error_help(
+                format!(
+                    "points of `{fname}` out of order: point {} has {px} = {}, not above point {}'s {px} = {}",
+                    k + 2,
+                    num(p.x.value),
+                    k + 1,
+                    num(prev.x.value)
+                ),
+                p.span,
+                format!("`{fname}` needs strictly increasing {px}: {px}1 < {px}2 < …"),
+            );
+            ok = false;
+        }
+    }
+    for (k, p) in mf.points.iter().enumerate() {
+        if !(0.0..=1.0).contains(&p.y.value) {
+            ctx.error(
+                format!(
+                    "`{py}` = {} of point {} of `{fname}` is not in [0, 1]",
+                    num(p.y.value),
+                    k + 1
+                ),
+                p.y.span,
+            );
+            ok = false;
+        }
+    }
+    if let Some(u) = universe.filter(|_| shape.located.contains(&0)) {
+        for (k, p) in mf.points.iter().enumerate() {
+            if p.x.value < u.lo || p.x.value > u.hi {
+                ctx.error(
+                    format!(
+                        "`{px}` = {} of point {} of `{fname}` is outside the universe [{}, {}] of `{var}`",
+                        num(p.x.value),
+                        k + 1,
+                        num(u.lo),
+                        num(u.hi)
+                    ),
+                    p.x.span,
+                );
+                ok = false;
+            }
+        }
+    }
+    if !ok {
+        return None;
+    }
+    let v: Vec<(f64, f64)> = mf.points.iter().map(|p| (p.x.value, p.y.value)).collect();
+    build(&v, h)
 }
 
 /// `a <= b <= c` from the ordered pairs.
@@ -176,17 +304,20 @@ fn chain(params: &[&str], order: &[(usize, usize)], op: &str) -> String {
 }
 
 /// Reports the first point of the universe where the lower MF exceeds the
-/// upper one. Exact for two piecewise-linear MFs: their difference is linear
-/// between consecutive breakpoints, so it is checked at the breakpoints and
-/// at both one-sided limits of every piece. Other shapes are also sampled
-/// densely. Returns whether the set is valid.
+/// upper one. Exact for two piecewise-linear MFs (`tri`, `trap`, `ramp`,
+/// `rectangle`, `discrete`, in any pairing): their difference is linear
+/// between consecutive points of the union of both MFs' breakpoints (every
+/// `x` of a `discrete` term included), so it is checked at those points
+/// and at both one-sided limits of every piece. Other shapes are also
+/// sampled densely. Returns whether the set is valid.
 fn lower_below_upper(ctx: &mut Ctx<'_>, set: &It2Set, u: Universe, term: &str, span: Span) -> bool {
     let diff = |x: f64| set.lower.eval(x) - set.upper.eval(x);
     let linear = set.upper.is_piecewise_linear() && set.lower.is_piecewise_linear();
     let mut points = vec![u.lo, u.hi];
     for mf in [set.upper, set.lower] {
         let (bp, n) = mf.breakpoints();
-        points.extend(bp[..n].iter().copied().filter(|x| *x >= u.lo && *x <= u.hi));
+        let xs = bp[..n].iter().copied().chain(mf.points().iter().map(|p| p.0));
+        points.extend(xs.filter(|x| *x >= u.lo && *x <= u.hi));
     }
     points.sort_by(f64::total_cmp);
     points.dedup();

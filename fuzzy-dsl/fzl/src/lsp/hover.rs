@@ -132,6 +132,7 @@ fn call(c: &MfCall) -> String {
             Some(p) => format!("{p} = {}", a.value),
             None => format!("{}", a.value),
         })
+        .chain(c.points.iter().map(|p| format!("({}, {})", p.x.value, p.y.value)))
         .collect();
     let height = c.height.map_or(String::new(), |(_, h)| format!(" height {}", h.value));
     format!("`{}({}){height}`: {}", c.func.name, args.join(", "), shape_words(kind))

@@ -7,7 +7,7 @@
 use fuzzy_dsl::core::{Defuzzifier, Hedge, SNorm, TNorm, TrAlgorithm};
 use fuzzy_dsl::model::{Coverage, Sampling, TypeReduction};
 use fuzzy_dsl::validate::settings::{MAX_RESOLUTION, SettingKey};
-use fuzzy_dsl::validate::shapes::{Form, ShapeKind};
+use fuzzy_dsl::validate::shapes::{Build, Form, ShapeKind};
 
 /// Keywords that start an item of a controller body.
 pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
@@ -143,12 +143,20 @@ pub fn shape_words(kind: ShapeKind) -> &'static str {
         ShapeKind::GaussProduct => "the product of two Gaussians",
         ShapeKind::SigmoidProduct => "the product of two sigmoids",
         ShapeKind::SigmoidDifference => "the difference of two sigmoids",
+        ShapeKind::Discrete => {
+            "piecewise linear through `(x, y)` points, constant beyond the first and last"
+        }
     }
 }
 
 /// A shape's completion snippet: `tri(${1:a}, ${2:b}, ${3:c})`.
+/// A point-list shape takes two points: `discrete((${1:x1}, ${2:y1}), …)`.
 pub fn shape_snippet(kind: ShapeKind) -> String {
     let spec = kind.spec();
+    if let Build::Points(_) = spec.build {
+        let [x, y] = [0, 1].map(|i| spec.params.get(i).copied().unwrap_or("?"));
+        return format!("{}((${{1:{x}1}}, ${{2:{y}1}}), (${{3:{x}2}}, ${{4:{y}2}}))", spec.keyword);
+    }
     let params: Vec<String> =
         spec.params.iter().enumerate().map(|(i, p)| format!("${{{}:{p}}}", i + 1)).collect();
     format!("{}({})", spec.keyword, params.join(", "))
@@ -161,7 +169,14 @@ pub fn shape_signature(kind: ShapeKind) -> String {
         Form::Single => "membership function",
         Form::Constructor => "IT2 constructor",
     };
-    format!("{}({}): {form}", spec.keyword, spec.params.join(", "))
+    let args = match spec.build {
+        Build::Numbers(_) => spec.params.join(", "),
+        Build::Points(_) => {
+            let point = format!("({})", spec.params.join(", "));
+            format!("{point}, {point}, …")
+        }
+    };
+    format!("{}({args}): {form}", spec.keyword)
 }
 
 #[cfg(test)]
@@ -172,6 +187,11 @@ mod tests {
     #[test]
     fn snippets_number_every_parameter() {
         assert_eq!(shape_snippet(ShapeKind::Tri), "tri(${1:a}, ${2:b}, ${3:c})");
+        assert_eq!(shape_snippet(ShapeKind::Discrete), "discrete((${1:x1}, ${2:y1}), (${3:x2}, ${4:y2}))");
+        assert_eq!(
+            shape_signature(ShapeKind::Discrete),
+            "discrete((x, y), (x, y), …): membership function"
+        );
         assert_eq!(setting_snippet(SettingKey::And), "and = ${1|min,product|};");
         assert_eq!(setting_snippet(SettingKey::Resolution), "resolution = ${1:101};");
         assert_eq!(setting_snippet(SettingKey::Or), "or = ${1|max,probabilistic,bounded|};");

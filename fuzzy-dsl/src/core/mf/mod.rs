@@ -13,6 +13,7 @@ use super::Interval;
 mod bell;
 mod concave;
 mod cosine;
+mod discrete;
 mod gauss;
 mod gauss_plateau;
 mod gauss_product;
@@ -250,6 +251,18 @@ pub enum Mf {
         /// Height.
         h: f64,
     },
+    /// Piecewise linear through `points` (strictly increasing `x`, each
+    /// `y ∈ [0, 1]`), times `h`; left of the first point the first `y`,
+    /// right of the last the last `y` (FuzzyLite's `Discrete`). The points
+    /// are borrowed for `'static` so that `Mf` stays `Copy`: generated code
+    /// writes them as a constant slice, the interpreter interns them once
+    /// per distinct list (`validate::shapes`).
+    Discrete {
+        /// The `(x, y)` points.
+        points: &'static [(f64, f64)],
+        /// Height.
+        h: f64,
+    },
 }
 
 impl Mf {
@@ -281,7 +294,8 @@ impl Mf {
             | Mf::PiShape { .. }
             | Mf::GaussProduct { .. }
             | Mf::SigmoidProduct { .. }
-            | Mf::SigmoidDifference { .. } => [0.0, 0.0],
+            | Mf::SigmoidDifference { .. }
+            | Mf::Discrete { .. } => [0.0, 0.0],
         }
     }
 
@@ -326,6 +340,7 @@ impl Mf {
             Mf::SigmoidDifference { left, rising, falling, right, h } => {
                 sigmoid_difference::eval(x, left, rising, falling, right, h)
             }
+            Mf::Discrete { points, h } => discrete::eval(x, points, h),
         }
     }
 
@@ -349,7 +364,8 @@ impl Mf {
             | Mf::PiShape { h, .. }
             | Mf::GaussProduct { h, .. }
             | Mf::SigmoidProduct { h, .. }
-            | Mf::SigmoidDifference { h, .. } => h,
+            | Mf::SigmoidDifference { h, .. }
+            | Mf::Discrete { h, .. } => h,
         }
     }
 
@@ -371,6 +387,14 @@ impl Mf {
             Mf::Concave { inflection, end, .. } if inflection == end => Some((end, f64::INFINITY)),
             Mf::Concave { .. } | Mf::GaussProduct { .. } => None,
             Mf::SigmoidProduct { .. } | Mf::SigmoidDifference { .. } => None,
+            // Constant beyond its ends: zero outside the points only if
+            // both end values are 0.
+            Mf::Discrete { points, .. } => {
+                let (&(x0, y0), &(xn, yn)) = (points.first()?, points.last()?);
+                let lo = if y0 == 0.0 { x0 } else { f64::NEG_INFINITY };
+                let hi = if yn == 0.0 { xn } else { f64::INFINITY };
+                (lo > f64::NEG_INFINITY || hi < f64::INFINITY).then_some((lo, hi))
+            }
         }
     }
 
@@ -379,6 +403,7 @@ impl Mf {
     pub fn is_piecewise_linear(&self) -> bool {
         match self {
             Mf::Tri { .. } | Mf::Trap { .. } | Mf::Ramp { .. } | Mf::Rectangle { .. } => true,
+            Mf::Discrete { .. } => true,
             Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => false,
             Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } | Mf::Cosine { .. } => false,
             Mf::SShape { .. } | Mf::ZShape { .. } | Mf::Concave { .. } | Mf::PiShape { .. } => {
@@ -392,7 +417,8 @@ impl Mf {
 
     /// The points where the MF's formula changes (feet, peaks, plateau
     /// ends). Used by validation to check `LMF ≤ UMF` exactly on piecewise
-    /// linear shapes.
+    /// linear shapes. A [`Mf::Discrete`] has any number of them: here only
+    /// its first and last `x`, all of them in [`Mf::points`].
     pub fn breakpoints(&self) -> ([f64; 4], usize) {
         match *self {
             Mf::Tri { a, b, c, .. } => ([a, b, c, 0.0], 3),
@@ -419,7 +445,17 @@ impl Mf {
             Mf::SigmoidProduct { left, right, .. } | Mf::SigmoidDifference { left, right, .. } => {
                 ([left, right, 0.0, 0.0], 2)
             }
+            Mf::Discrete { points, .. } => match (points.first(), points.last()) {
+                (Some(&(x0, _)), Some(&(xn, _))) => ([x0, xn, 0.0, 0.0], 2),
+                (None, _) | (_, None) => ([0.0; 4], 0),
+            },
         }
+    }
+
+    /// The `(x, y)` points of a [`Mf::Discrete`] (every `x` is a
+    /// breakpoint); empty for the other shapes.
+    pub fn points(&self) -> &'static [(f64, f64)] {
+        if let Mf::Discrete { points, .. } = *self { points } else { &[] }
     }
 }
 

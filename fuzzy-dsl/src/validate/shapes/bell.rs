@@ -1,7 +1,7 @@
 //! `bell(center, width, slope)`: the generalised bell (FuzzyLite's `Bell`,
 //! MATLAB's `gbellmf`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `width > 0`, `slope > 0`, `center` in the universe.
@@ -14,8 +14,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[1, 2],
     located: &[0],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [center, width, slope] => Some(It2Set::type1(Mf::Bell { center, width, slope, h })),
         _ => None,
-    },
+    }),
 };

@@ -1,7 +1,7 @@
 //! `concave(inflection, end)`: a concave edge reaching full membership at
 //! `end`, half at `inflection` (FuzzyLite's `Concave`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `inflection ≠ end`, both in the universe.
@@ -14,8 +14,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [inflection, end] => Some(It2Set::type1(Mf::Concave { inflection, end, h })),
         _ => None,
-    },
+    }),
 };

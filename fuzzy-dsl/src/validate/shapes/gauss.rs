@@ -1,6 +1,6 @@
 //! `gauss(mean, sigma)`: a Gaussian.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `sigma > 0`, `mean` in the universe.
@@ -13,8 +13,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[1],
     located: &[0],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [mean, sigma] => Some(It2Set::type1(Mf::Gauss { mean, sigma, h })),
         _ => None,
-    },
+    }),
 };

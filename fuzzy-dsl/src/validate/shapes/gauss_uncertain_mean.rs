@@ -2,7 +2,7 @@
 //! uncertain in `[m1, m2]` (Mendel, *Uncertain Rule-Based Fuzzy Systems*,
 //! 2nd ed., §6.3): a plateau upper MF and a valley lower MF.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `m1 ≤ m2`, both in the universe; `sigma > 0`.
@@ -15,11 +15,11 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[2],
     located: &[0, 1],
     form: Form::Constructor,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [m1, m2, sigma] => Some(It2Set {
             upper: Mf::GaussPlateau { m1, m2, sigma, h },
             lower: Mf::GaussValley { m1, m2, sigma, h },
         }),
         _ => None,
-    },
+    }),
 };

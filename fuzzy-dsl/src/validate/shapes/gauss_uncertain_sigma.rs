@@ -2,7 +2,7 @@
 //! deviation is uncertain in `[s1, s2]` (Mendel, *Uncertain Rule-Based Fuzzy
 //! Systems*, 2nd ed., §6.3): upper MF with `s2`, lower MF with `s1`.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `0 < s1 < s2`, `mean` in the universe.
@@ -15,11 +15,11 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[1, 2],
     located: &[0],
     form: Form::Constructor,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [mean, s1, s2] => Some(It2Set {
             upper: Mf::Gauss { mean, sigma: s2, h },
             lower: Mf::Gauss { mean, sigma: s1, h },
         }),
         _ => None,
-    },
+    }),
 };

@@ -4,7 +4,8 @@
 //! `gauss_uncertain_mean(…)`, …). Each has its own file holding its
 //! [`ShapeSpec`]: keyword, parameter names, order and sign constraints,
 //! which parameters must lie in the universe, and how the checked values
-//! build the core's [`Mf`](crate::core::Mf)s. Adding a shape is its file
+//! build the core's [`Mf`](crate::core::Mf)s from numbers or, for
+//! `discrete`, from `(x, y)` points ([`Build`]). Adding a shape is its file
 //! plus one variant here; [`ShapeKind::spec`] and [`ShapeKind::index`] are
 //! exhaustive matches, so the compiler asks for both, and [`ShapeKind::ALL`]
 //! is checked against [`ShapeKind::index`] at compile time.
@@ -14,6 +15,7 @@ use crate::core::It2Set;
 mod bell;
 mod concave;
 mod cosine;
+mod discrete;
 mod gauss;
 mod gauss_product;
 mod gauss_uncertain_mean;
@@ -41,6 +43,22 @@ pub enum Form {
     Constructor,
 }
 
+/// How a shape's arguments are written, and how the checked values build
+/// its set.
+#[derive(Debug, Clone, Copy)]
+pub enum Build {
+    /// One number per parameter (`tri(a, b, c)`): the set from the checked
+    /// values (as many as `params`) and the height; `None` only for a wrong
+    /// number of values.
+    Numbers(fn(&[f64], f64) -> Option<It2Set>),
+    /// A list of `(x, y)` points (`discrete((0, 0), (1, 1))`), checked by
+    /// validation: at least two, finite, `x` strictly increasing, `y` in
+    /// `[0, 1]`, `x` in the universe when `located` holds 0. `params` names
+    /// the two coordinates; `order`, `distinct` and `positive` are unused.
+    /// `None` only for fewer than two points.
+    Points(fn(&[(f64, f64)], f64) -> Option<It2Set>),
+}
+
 /// The facts validation needs about one shape.
 #[derive(Debug, Clone, Copy)]
 pub struct ShapeSpec {
@@ -61,9 +79,8 @@ pub struct ShapeSpec {
     pub located: &'static [usize],
     /// Single MF or IT2 constructor.
     pub form: Form,
-    /// The set built from checked parameters (as many as `params`) and the
-    /// height; `None` only for a wrong number of parameters.
-    pub build: fn(&[f64], f64) -> Option<It2Set>,
+    /// The arguments' form, and the set built from checked values.
+    pub build: Build,
 }
 
 /// A membership-function shape of the language.
@@ -105,11 +122,13 @@ pub enum ShapeKind {
     SigmoidProduct,
     /// `sigmoid_difference(left, rising, falling, right)`.
     SigmoidDifference,
+    /// `discrete((x1, y1), (x2, y2), …)`.
+    Discrete,
 }
 
 impl ShapeKind {
     /// Every shape, in documentation order (`ALL[k.index()] == k`).
-    pub const ALL: [ShapeKind; 18] = [
+    pub const ALL: [ShapeKind; 19] = [
         ShapeKind::Tri,
         ShapeKind::Trap,
         ShapeKind::Gauss,
@@ -128,6 +147,7 @@ impl ShapeKind {
         ShapeKind::GaussProduct,
         ShapeKind::SigmoidProduct,
         ShapeKind::SigmoidDifference,
+        ShapeKind::Discrete,
     ];
 
     /// The shape's facts.
@@ -151,6 +171,7 @@ impl ShapeKind {
             ShapeKind::GaussProduct => &gauss_product::SPEC,
             ShapeKind::SigmoidProduct => &sigmoid_product::SPEC,
             ShapeKind::SigmoidDifference => &sigmoid_difference::SPEC,
+            ShapeKind::Discrete => &discrete::SPEC,
         }
     }
 
@@ -175,6 +196,7 @@ impl ShapeKind {
             ShapeKind::GaussProduct => 15,
             ShapeKind::SigmoidProduct => 16,
             ShapeKind::SigmoidDifference => 17,
+            ShapeKind::Discrete => 18,
         }
     }
 
@@ -230,8 +252,16 @@ mod tests {
     fn build_refuses_a_wrong_arity() {
         for k in ShapeKind::ALL {
             let spec = k.spec();
-            let too_many = vec![0.5; spec.params.len() + 1];
-            assert!((spec.build)(&too_many, 1.0).is_none(), "{}", spec.keyword);
+            match spec.build {
+                Build::Numbers(build) => {
+                    let too_many = vec![0.5; spec.params.len() + 1];
+                    assert!(build(&too_many, 1.0).is_none(), "{}", spec.keyword);
+                }
+                Build::Points(build) => {
+                    assert!(build(&[(0.5, 0.5)], 1.0).is_none(), "{}", spec.keyword);
+                    assert!(build(&[(0.0, 0.0), (1.0, 1.0)], 1.0).is_some(), "{}", spec.keyword);
+                }
+            }
         }
     }
 }

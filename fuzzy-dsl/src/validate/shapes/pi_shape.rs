@@ -1,7 +1,7 @@
 //! `pi_shape(bottom_left, top_left, top_right, bottom_right)`: smooth
 //! trapezoid (FuzzyLite's `PiShape`, MATLAB's `pimf`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `bottom_left ≤ top_left ≤ top_right ≤ bottom_right`, the feet distinct, all in the universe.
@@ -14,10 +14,10 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1, 2, 3],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [bottom_left, top_left, top_right, bottom_right] => {
             Some(It2Set::type1(Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h }))
         }
         _ => None,
-    },
+    }),
 };

@@ -1,7 +1,7 @@
 //! `ramp(start, end)`: 0 at `start`, full at `end`, rising or falling
 //! (FuzzyLite's `Ramp`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `start ≠ end`, both in the universe.
@@ -14,8 +14,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [start, end] => Some(It2Set::type1(Mf::Ramp { start, end, h })),
         _ => None,
-    },
+    }),
 };

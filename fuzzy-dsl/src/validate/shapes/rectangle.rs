@@ -1,6 +1,6 @@
 //! `rectangle(start, end)`: full on `[start, end]` (FuzzyLite's `Rectangle`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `start ≤ end`, both in the universe.
@@ -13,8 +13,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [start, end] => Some(It2Set::type1(Mf::Rectangle { start, end, h })),
         _ => None,
-    },
+    }),
 };

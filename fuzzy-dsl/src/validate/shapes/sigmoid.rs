@@ -1,7 +1,7 @@
 //! `sigmoid(inflection, slope)`: the logistic curve (FuzzyLite's `Sigmoid`,
 //! MATLAB's `sigmf`); a negative slope falls.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `inflection` in the universe; any finite slope.
@@ -14,8 +14,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [inflection, slope] => Some(It2Set::type1(Mf::Sigmoid { inflection, slope, h })),
         _ => None,
-    },
+    }),
 };

@@ -2,7 +2,7 @@
 //! difference of two sigmoids (FuzzyLite's `SigmoidDifference`, MATLAB's
 //! `dsigmf`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `left ≤ right`, both in the universe; any finite slopes.
@@ -15,10 +15,10 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 3],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [left, rising, falling, right] => {
             Some(It2Set::type1(Mf::SigmoidDifference { left, rising, falling, right, h }))
         }
         _ => None,
-    },
+    }),
 };

@@ -1,7 +1,7 @@
 //! `sigmoid_product(left, rising, falling, right)`: the product of two
 //! sigmoids (FuzzyLite's `SigmoidProduct`, MATLAB's `psigmf`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `left ≤ right`, both in the universe; any finite slopes.
@@ -14,10 +14,10 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 3],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [left, rising, falling, right] => {
             Some(It2Set::type1(Mf::SigmoidProduct { left, rising, falling, right, h }))
         }
         _ => None,
-    },
+    }),
 };

@@ -1,7 +1,7 @@
 //! `spike(center, width)`: `exp(−|10 (x − center) / width|)` (FuzzyLite's
 //! `Spike`).
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `width > 0`, `center` in the universe.
@@ -14,8 +14,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[1],
     located: &[0],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [center, width] => Some(It2Set::type1(Mf::Spike { center, width, h })),
         _ => None,
-    },
+    }),
 };

@@ -1,6 +1,6 @@
 //! `trap(a, b, c, d)`: a trapezoid with feet `a`, `d` and plateau `[b, c]`.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `a ≤ b ≤ c ≤ d`, all in the universe.
@@ -13,8 +13,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1, 2, 3],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [a, b, c, d] => Some(It2Set::type1(Mf::Trap { a, b, c, d, h })),
         _ => None,
-    },
+    }),
 };

@@ -1,6 +1,6 @@
 //! `tri(a, b, c)`: a triangle with feet `a`, `c` and peak `b`.
 
-use super::{Form, ShapeSpec};
+use super::{Build, Form, ShapeSpec};
 use crate::core::{It2Set, Mf};
 
 /// `a ≤ b ≤ c`, all in the universe.
@@ -13,8 +13,8 @@ pub(super) const SPEC: ShapeSpec = ShapeSpec {
     positive: &[],
     located: &[0, 1, 2],
     form: Form::Single,
-    build: |v, h| match *v {
+    build: Build::Numbers(|v, h| match *v {
         [a, b, c] => Some(It2Set::type1(Mf::Tri { a, b, c, h })),
         _ => None,
-    },
+    }),
 };
