@@ -12,7 +12,7 @@ controller p {
     input d [0, 5] m {
         S = trap(0, 0, 1, 2.5) lower trap(0, 0, 1, 2) height 0.8;
         M = tri(1, 2.5, 4) lower tri(1.5, 2.5, 3.5) height 0.8;
-        B = trap(2.5, 4, 5, 5);
+        B = discrete((2.5, 0), (4, 1), (5, 1)) lower discrete((2.5, 0), (4, 0.7), (5, 0.9));
     }
     input t [-pi, pi] rad {
         N = gauss_uncertain_sigma(-1, 0.3, 0.5);
@@ -71,6 +71,9 @@ fn assert_finite(src: &str) {
                     Mf::GaussPlateau { m1, m2, sigma, h }
                     | Mf::GaussValley { m1, m2, sigma, h } => {
                         vec![m1, m2, sigma, h]
+                    }
+                    Mf::Discrete { points, h } => {
+                        points.iter().flat_map(|&(x, y)| [x, y]).chain([h]).collect()
                     }
                 };
                 assert!(params.iter().all(|p| p.is_finite()), "{mf:?}");

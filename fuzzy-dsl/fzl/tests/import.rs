@@ -102,7 +102,10 @@ fn or_not_hedges_parentheses_settings_and_shapes_map() {
         .replace("  implication: AlgebraicProduct\n", "  disjunction: AlgebraicSum\n  implication: AlgebraicProduct\n")
         .replace("activation: General", "activation: Threshold >= 0.25")
         .replace("Centroid 100", "Bisector 50")
-        .replace("term: L Triangle 0 0 1", "term: L Bell 0 0.2 2 0.9\n  term: M SigmoidDifference 0.2 10 10 0.8")
+        .replace(
+            "term: L Triangle 0 0 1",
+            "term: L Bell 0 0.2 2 0.9\n  term: M SigmoidDifference 0.2 10 10 0.8\n  term: D Discrete 0 1 0.5 0.25 1 0",
+        )
         .replace(
             "rule: if x is A then y is L\n",
             "rule: if (x is very A or x is not somewhat B) and x is extremely seldom A then y is M\n",
@@ -116,6 +119,7 @@ fn or_not_hedges_parentheses_settings_and_shapes_map() {
         "activation_threshold = 0.25;",
         "L = bell(0, 0.2, 2) height 0.9;",
         "M = sigmoid_difference(0.2, 10, 10, 0.8);",
+        "D = discrete((0, 1), (0.5, 0.25), (1, 0));",
         "if (x is very A or x is not somewhat B) and x is extremely seldom A then y is M;",
     ] {
         assert!(fzl.contains(needle), "`{needle}` not in\n{fzl}");
@@ -125,11 +129,6 @@ fn or_not_hedges_parentheses_settings_and_shapes_map() {
 #[test]
 fn unsupported_constructs_are_located_errors() {
     let cases = [
-        (
-            "term: L Triangle 0 0 1",
-            "term: L Discrete 0 0 1 1",
-            "14:11: FLL term kind `Discrete` is not supported",
-        ),
         (
             "term: L Triangle 0 0 1",
             "term: L Constant 0.3",

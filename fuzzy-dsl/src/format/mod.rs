@@ -298,8 +298,8 @@ impl<'s> Formatter<'s> {
     }
 
     /// An expression as written: its tokens, with one space where the
-    /// source had whitespace. Stops before `, ; ] ) {` at depth 0 and before
-    /// `lower`.
+    /// source had whitespace, or an `(x, y)` point. Stops before
+    /// `, ; ] ) {` at depth 0 and before `lower`.
     fn expr(&mut self) -> Result<String, FormatError> {
         let mut s = String::new();
         let mut depth = 0usize;
@@ -312,7 +312,10 @@ impl<'s> Formatter<'s> {
                 _ => {}
             }
             self.bump()?;
-            if t.spaced && !s.is_empty() && !s.ends_with('(') && t.text != ")" {
+            // A comma inside parentheses separates a point's coordinates
+            // (`(x, y)`): none before it, one space after.
+            let spaced = t.spaced || s.ends_with(',');
+            if spaced && !s.is_empty() && !s.ends_with('(') && t.text != ")" && t.text != "," {
                 s.push(' ');
             }
             s.push_str(t.text);

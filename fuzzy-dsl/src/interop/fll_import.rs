@@ -6,7 +6,9 @@
 //!   `Sigmoid`, `Spike`, `Cosine`, `SShape`, `ZShape`, `Concave`, `PiShape`,
 //!   `GaussianProduct`, `SigmoidProduct`, `SigmoidDifference`, with
 //!   FuzzyLite's parameter order (the `.fzl` shapes take the same) and its
-//!   optional trailing height;
+//!   optional trailing height, and `Discrete x1 y1 x2 y2 … [height]` as
+//!   `discrete((x1, y1), (x2, y2), …)` (its points must be sorted by
+//!   strictly increasing `x`: FuzzyLite does not sort them either);
 //! - one `RuleBlock` whose rules join antecedents with `and` / `or`, group
 //!   them with parentheses and modify them with `not`, `very`, `somewhat`,
 //!   `extremely`, `seldom`; consequents joined with `and`, an optional
@@ -28,7 +30,7 @@
 //!
 //! Everything else is an error located at its FLL line and column: the
 //! hedge `any`, hedges in consequents, Takagi–Sugeno terms (`Constant`,
-//! `Linear`, `Function`), `Discrete` terms, weighted defuzzifiers, other
+//! `Linear`, `Function`), weighted defuzzifiers, other
 //! activation methods and aggregations, `lock-previous: true`, disabled
 //! variables or rule blocks, several rule blocks, outputs with different
 //! defuzzifiers. The converted text is formatted ([`crate::format`]) and
@@ -158,9 +160,12 @@ fn is_name(s: &str) -> bool {
 /// let spec = import(fll).unwrap();
 /// assert!(spec.fzl.contains("resolution = 100;\n    sampling = midpoint;"));
 /// assert!(spec.fzl.contains("if x is B then y is H;"));
-/// let discrete = fll.replace("Triangle 0 1 1", "Discrete 0 0 1 1");
-/// let err = import(&discrete).unwrap_err().to_string();
-/// assert_eq!(err, "12:11: FLL term kind `Discrete` is not supported");
+/// let discrete = fll.replace("Triangle 0 1 1", "Discrete 0 0 0.5 0.2 1 1 0.9");
+/// let spec = import(&discrete).unwrap();
+/// assert!(spec.fzl.contains("H = discrete((0, 0), (0.5, 0.2), (1, 1)) height 0.9;"));
+/// let constant = fll.replace("Triangle 0 1 1", "Constant 1");
+/// let err = import(&constant).unwrap_err().to_string();
+/// assert_eq!(err, "12:11: FLL term kind `Constant` is not supported");
 /// ```
 pub fn import(fll: &str) -> Result<Imported, ImportError> {
     let mut engine = String::from("imported");
@@ -307,6 +312,20 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     return Err(syntax(c, "a term name usable in .fzl", name));
                 }
                 let Some((kc, kind)) = arg(2) else { return Err(syntax(col, "a term kind", "")) };
+                // `Discrete x1 y1 x2 y2 … [height]`: an odd count ends with
+                // the height (FuzzyLite's `Discrete::configure`).
+                if kind == "Discrete" {
+                    let values: Vec<String> = (3..w.len()).map(number).collect::<Result<_, _>>()?;
+                    let (pairs, height) = values.split_at(values.len() - values.len() % 2);
+                    let points: Vec<String> =
+                        pairs.chunks(2).map(|xy| format!("({})", xy.join(", "))).collect();
+                    let mut t = format!("{name} = discrete({})", points.join(", "));
+                    if let Some(h) = height.first() {
+                        t.push_str(&format!(" height {h}"));
+                    }
+                    v.terms.push(t);
+                    continue;
+                }
                 // FuzzyLite's parameter order is the `.fzl` shape's.
                 let (func, n) = match kind {
                     "Triangle" => ("tri", 3),
