@@ -5,6 +5,8 @@
 
 #[path = "diagnostics/connectives.rs"]
 mod connectives;
+#[path = "diagnostics/discrete.rs"]
+mod discrete;
 #[path = "diagnostics/mfs.rs"]
 mod mfs;
 #[path = "diagnostics/names.rs"]

@@ -204,6 +204,28 @@ fn terms_and_mfs() {
 }
 
 #[test]
+fn point_arguments() {
+    // `discrete`: `(x, y)` points, type-1 or with a `lower` clause.
+    accepts(Rule::mf, "discrete((0, 0), (1, 1))");
+    accepts(Rule::mf, "discrete((0, 0.5), (1 + 1, -(-1)), (pi, 0),) height 0.9");
+    accepts(Rule::term_def, "D = discrete((0, 0), (2, 1)) lower discrete((0, 0), (2, 0.8));");
+    accepts(Rule::point, "(0, 1)");
+    accepts(Rule::point, "( -1 , 2 * 0.5 )");
+    accepts(Rule::point, "((1), (2))");
+    rejects(Rule::point, "(1)");
+    rejects(Rule::point, "(1, 2, 3)");
+    rejects(Rule::point, "(1,)");
+    rejects(Rule::point, "1, 2");
+    rejects(Rule::mf, "discrete((0, 0) (1, 1))");
+    rejects(Rule::mf, "discrete((0, 0), (1, 1)");
+    // A point is one `point` pair with two `expr`s; `(x)` stays a number.
+    assert_eq!(children(Rule::args, "(0, 1), (2), 3"), [Rule::point, Rule::expr, Rule::expr]);
+    assert_eq!(children(Rule::point, "(0, 1)"), [Rule::expr, Rule::expr]);
+    // Mixed calls parse (validation refuses them, located).
+    accepts(Rule::mf, "tri((0, 1), 2, 3)");
+}
+
+#[test]
 fn rule_lists() {
     accepts(Rule::rules_list, "rules { }");
     accepts(

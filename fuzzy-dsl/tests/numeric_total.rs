@@ -68,6 +68,12 @@ fn mf() -> BoxedStrategy<Mf> {
         (f(), f(), f(), f(), f()).prop_map(|(left, rising, falling, right, h)| {
             Mf::SigmoidDifference { left, rising, falling, right, h }
         }),
+        // Any points, unsorted and non-finite included (leaked: `Mf` borrows
+        // them for 'static; a few bytes per case in a test).
+        (prop::collection::vec((f(), f()), 0..6), f()).prop_map(|(points, h)| Mf::Discrete {
+            points: Box::leak(points.into_boxed_slice()),
+            h
+        }),
     ]
     .boxed()
 }
