@@ -5,9 +5,10 @@
 //! `f64::MAX` and subnormals. Also checks that `infer`, `infer_array` and
 //! `infer_batch` agree with `infer_interval`.
 //!
-//! The rule-condition constructs (`or`, parentheses, `not`, hedges) and the
+//! The rule-condition constructs (`or`, parentheses, `not`, hedges), the
 //! settings that came with them (`or`, `sampling`, `activation_threshold`,
-//! the type-1 defuzzifiers) are covered by `specs/examples/*.fzl` (every
+//! the type-1 defuzzifiers) and the `discrete` shape (input and output,
+//! type-1 and IT2) are covered by `specs/examples/*.fzl` (every
 //! construct, and the tipper under each defuzzifier) and by twelve random
 //! specs (`specs/random/`, made by `random_specs.rs`; `language.rs` checks
 //! that they are the generator's output).
@@ -127,6 +128,8 @@ fn edges(spec: &Spec, input: usize) -> Vec<f64> {
         for mf in [t.set.upper, t.set.lower] {
             let (b, n) = mf.breakpoints();
             xs.extend_from_slice(&b[..n]);
+            // Every point of a `discrete` term.
+            xs.extend(mf.points().iter().map(|p| p.0));
         }
     }
     let mut out = Vec::new();

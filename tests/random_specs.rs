@@ -1,5 +1,6 @@
 //! A generator of random valid `.fzl` specs that use the rule-condition
-//! constructs (`or`, parentheses, `not`, hedges, weights) and the settings
+//! constructs (`or`, parentheses, `not`, hedges, weights), the shapes
+//! `tri`, `trap`, `gauss` and `discrete` (type-1 or IT2), and the settings
 //! (`or`, `sampling`, `activation_threshold`, `defuzzifier` on type-1
 //! specs, every type reduction and algorithm).
 //!
@@ -65,7 +66,7 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
     // shoulders).
     let clamp = |x: f64| round(x).clamp(lo, hi);
     let h = if rng.below(3) == 0 { rng.range(0.5, 0.95) } else { 1.0 };
-    match rng.below(3) {
+    match rng.below(4) {
         0 => {
             let a = clamp(centre - width);
             let c = clamp(centre + width);
@@ -89,6 +90,30 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
             let a2 = rng.range(a, b);
             let d2 = rng.range(c, d);
             format!("{upper} lower trap({}, {}, {}, {}) height {}", n(a2), n(b), n(c), n(d2), n(h))
+        }
+        2 => {
+            // Five points around the centre (fewer where clamping to the
+            // universe makes x repeat: the higher y is kept, a shoulder).
+            let xs = [centre - width, centre - width / 2.0, centre, centre + width / 2.0, centre + width];
+            let ys = [0.0, rng.range(0.1, 0.9), 1.0, rng.range(0.1, 0.9), 0.0];
+            let mut pts: Vec<(f64, f64)> = Vec::new();
+            for (x, y) in xs.into_iter().map(clamp).zip(ys) {
+                match pts.last_mut() {
+                    Some(last) if last.0 == x => last.1 = last.1.max(y),
+                    _ => pts.push((x, y)),
+                }
+            }
+            let list = |pts: &[(f64, f64)]| {
+                pts.iter().map(|&(x, y)| format!("({}, {})", n(x), n(y))).collect::<Vec<_>>().join(", ")
+            };
+            let upper = format!("discrete({})", list(&pts));
+            if type1 {
+                return upper;
+            }
+            // The same x, each y scaled down: below the upper MF everywhere.
+            let lower: Vec<(f64, f64)> =
+                pts.iter().map(|&(x, y)| (x, round(y * rng.range(0.3, 1.0)))).collect();
+            format!("{upper} lower discrete({}) height {}", list(&lower), n(h))
         }
         _ => {
             let s = round(width / 2.0).max(0.01);
