@@ -325,3 +325,63 @@ fn fuzzylite_evaluates_exported_or_not_hedges_snorms_and_defuzzifiers_as_fzl_doe
         assert!(diff < 1e-6, "variant {k}: fzl and FuzzyLite differ by {diff}");
     }
 }
+
+#[test]
+fn fuzzylite_evaluates_exported_discrete_terms_as_fzl_does() {
+    if !Path::new(FUZZYLITE).exists() {
+        eprintln!("SKIPPED: {FUZZYLITE} not found (`apt-get install -y fuzzylite`)");
+        return;
+    }
+    let dir = dir();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../specs/examples/tipper_t1.fzl");
+    let base = std::fs::read_to_string(path).unwrap();
+    // Discrete terms on both inputs and the output. `rancid` and
+    // `delicious` rely on FuzzyLite's constant extension beyond the first
+    // and last point (1 on [0, 1) and on (9, 10]); `average` has a height.
+    let replacements = [
+        ("good = gauss(5, 1.5);", "good = discrete((2, 0), (4, 0.7), (5, 1), (6, 0.7), (8, 0));"),
+        ("rancid = trap(0, 0, 1, 3);", "rancid = discrete((1, 1), (3, 0));"),
+        ("delicious = trap(7, 9, 10, 10);", "delicious = discrete((7, 0), (8, 0.6), (9, 1));"),
+        (
+            "average = tri(10, 15, 20);",
+            "average = discrete((10, 0), (12, 0.5), (15, 1), (17.5, 0.25), (20, 0)) height 0.8;",
+        ),
+    ];
+    let mut text = base.clone();
+    for (old, new) in replacements {
+        assert!(text.contains(old), "the tipper changed: `{old}`");
+        text = text.replace(old, new);
+    }
+    let spec = dir.join("tipper_discrete.fzl");
+    std::fs::write(&spec, text).unwrap();
+    let fll = export_fll(&spec);
+    let fll_text = std::fs::read_to_string(&fll).unwrap();
+    for term in [
+        "term: rancid Discrete 1 1 3 0\n",
+        "term: average Discrete 10 0 12 0.5 15 1 17.5 0.25 20 0 0.8\n",
+    ] {
+        assert!(fll_text.contains(term), "`{term}` not in\n{fll_text}");
+    }
+    let names = ["service", "food"];
+    let mut state = 17;
+    // The points themselves, both ends and beyond the end points, and
+    // random inputs.
+    let mut rows: Vec<Vec<f64>> = [0.0, 0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 7.0, 8.0, 9.0, 9.5, 10.0]
+        .iter()
+        .flat_map(|&a| [vec![a, 5.0], vec![5.0, a], vec![a, a]])
+        .collect();
+    rows.extend(
+        (0..300).map(|_| vec![uniform(&mut state, 0.0, 10.0), uniform(&mut state, 0.0, 10.0)]),
+    );
+    let (ours, theirs) = (fzl_rows(&spec, &names, &rows), fuzzylite_rows(&fll, &names, &rows));
+    assert_eq!(ours.len(), rows.len());
+    assert_eq!(theirs.len(), rows.len());
+    let diff = ours
+        .iter()
+        .flatten()
+        .zip(theirs.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!("discrete terms: max |fzl - fuzzylite| over {} inputs: {diff:e}", rows.len());
+    assert!(diff < 1e-6, "fzl and FuzzyLite differ by {diff}");
+}
