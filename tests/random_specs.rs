@@ -94,7 +94,13 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
         2 => {
             // Five points around the centre (fewer where clamping to the
             // universe makes x repeat: the higher y is kept, a shoulder).
-            let xs = [centre - width, centre - width / 2.0, centre, centre + width / 2.0, centre + width];
+            let xs = [
+                centre - width,
+                centre - width / 2.0,
+                centre,
+                centre + width / 2.0,
+                centre + width,
+            ];
             let ys = [0.0, rng.range(0.1, 0.9), 1.0, rng.range(0.1, 0.9), 0.0];
             let mut pts: Vec<(f64, f64)> = Vec::new();
             for (x, y) in xs.into_iter().map(clamp).zip(ys) {
@@ -104,7 +110,10 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
                 }
             }
             let list = |pts: &[(f64, f64)]| {
-                pts.iter().map(|&(x, y)| format!("({}, {})", n(x), n(y))).collect::<Vec<_>>().join(", ")
+                pts.iter()
+                    .map(|&(x, y)| format!("({}, {})", n(x), n(y)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             };
             let upper = format!("discrete({})", list(&pts));
             if type1 {

@@ -16,10 +16,8 @@ fn values(m: Mf, pairs: &[(f64, f64)]) {
     }
 }
 
-const RISE_FALL_FLAT: Mf = Mf::Discrete {
-    points: &[(1.0, 0.0), (2.0, 1.0), (4.0, 0.5), (5.0, 0.5), (6.0, 0.2)],
-    h: 1.0,
-};
+const RISE_FALL_FLAT: Mf =
+    Mf::Discrete { points: &[(1.0, 0.0), (2.0, 1.0), (4.0, 0.5), (5.0, 0.5), (6.0, 0.2)], h: 1.0 };
 
 #[test]
 fn at_the_points() {
@@ -76,7 +74,8 @@ fn degenerate_lists() {
     // No point at all: 0.
     values(Mf::Discrete { points: &[], h: 1.0 }, &[(0.0, 0.0), (1.0, 0.0)]);
     // Unsorted (refused by validation): no panic, no NaN.
-    let unsorted = Mf::Discrete { points: &[(0.0, 0.0), (2.0, 1.0), (1.0, 0.5), (1.0, 0.2)], h: 1.0 };
+    let unsorted =
+        Mf::Discrete { points: &[(0.0, 0.0), (2.0, 1.0), (1.0, 0.5), (1.0, 0.2)], h: 1.0 };
     for x in [-1.0, 0.5, 1.0, 1.5, 2.0, 3.0] {
         assert!(!unsorted.eval(x).is_nan(), "{x}");
     }

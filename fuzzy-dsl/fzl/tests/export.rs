@@ -128,3 +128,33 @@ fn conditions_export_to_fcl_and_fll_and_fcl_refuses_hedges_at_the_rule() {
     assert!(fll.contains("  defuzzifier: Bisector 101\n"), "{fll}");
     assert!(fll.contains("  activation: General\n"), "{fll}");
 }
+
+#[test]
+fn discrete_terms_export_to_fcl_and_fll_as_point_lists() {
+    let dir = std::env::temp_dir().join(format!("fzl-export-discrete-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = dir.join("d.fzl");
+    std::fs::write(
+        &spec,
+        "controller d {
+            type_reduction = centroid;
+            input x [0, 4] { A = discrete((0, 1), (2, 0.5), (4, 0)); B = tri(0, 4, 4); }
+            output y [0, 1] { L = discrete((0, 1), (0.5, 0.2), (1, 0)) height 0.5; H = tri(0, 1, 1); }
+            rules { if x is A then y is L; if x is B then y is H; }
+        }",
+    )
+    .unwrap();
+    let spec = spec.to_str().unwrap();
+    let out = fzl(&["export", spec, "--to", "fcl"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let fcl = text(&out.stdout);
+    // FCL's point lists: linear between the points, constant beyond them,
+    // the same as `discrete`; the height multiplies each y.
+    assert!(fcl.contains("    TERM A := (0, 1) (2, 0.5) (4, 0);\n"), "{fcl}");
+    assert!(fcl.contains("    TERM L := (0, 0.5) (0.5, 0.1) (1, 0);\n"), "{fcl}");
+    let out = fzl(&["export", spec, "--to", "fll"]);
+    assert_eq!(out.status.code(), Some(0), "{}", text(&out.stderr));
+    let fll = text(&out.stdout);
+    assert!(fll.contains("  term: A Discrete 0 1 2 0.5 4 0\n"), "{fll}");
+    assert!(fll.contains("  term: L Discrete 0 1 0.5 0.2 1 0 0.5\n"), "{fll}");
+}

@@ -223,7 +223,7 @@ proptest! {
 /// `import(export(spec))` evaluates as `spec` bit for bit when the spec
 /// samples as FuzzyLite does (`sampling = midpoint`): every construct of the
 /// tipper's variants (`or`, `not`, hedges, parentheses, s-norms,
-/// defuzzifiers, thresholds) maps both ways.
+/// defuzzifiers, thresholds) and `discrete` terms map both ways.
 #[test]
 fn import_of_export_is_exact_with_midpoint_sampling() {
     use fuzzy_dsl::interop::{ExportOptions, fll};
@@ -231,21 +231,40 @@ fn import_of_export_is_exact_with_midpoint_sampling() {
     let base = std::fs::read_to_string(path).unwrap();
     let rule = "if service is good then tip is average;";
     assert!(base.contains(rule) && base.contains("or = max;"), "the tipper changed");
+    // The third variant has `discrete` terms (with a height on the output).
+    let discrete: &[(&str, &str)] = &[
+        ("rancid = trap(0, 0, 1, 3);", "rancid = discrete((1, 1), (2, 0.4), (3, 0));"),
+        ("average = tri(10, 15, 20);", "average = discrete((10, 0), (15, 1), (20, 0)) height 0.7;"),
+    ];
     let variants = [
         (
             "bounded",
             "bisector",
             "0.2",
             "if (service is extremely good or food is seldom delicious) and service is not very poor then tip is average;",
+            &[][..],
         ),
         (
             "probabilistic",
             "largest_of_maximum",
             "1e-6",
             "if service is somewhat good then tip is average weight 0.5;",
+            &[][..],
+        ),
+        (
+            "max",
+            "centroid",
+            "1e-6",
+            "if service is good or food is rancid then tip is average;",
+            discrete,
         ),
     ];
-    for (or, defuzzifier, threshold, rule_text) in variants {
+    for (or, defuzzifier, threshold, rule_text, terms) in variants {
+        let mut base = base.clone();
+        for (old, new) in terms {
+            assert!(base.contains(old), "the tipper changed: `{old}`");
+            base = base.replace(old, new);
+        }
         let text = base
             .replace("or = max;", &format!("or = {or};"))
             .replace("defuzzifier = centroid;", &format!("defuzzifier = {defuzzifier};"))
@@ -263,6 +282,9 @@ fn import_of_export_is_exact_with_midpoint_sampling() {
         settings.coverage = back.model().settings.coverage;
         assert_eq!(back.model().settings, settings, "{}", imported.fzl);
         assert!(imported.fzl.contains(rule_text), "{}", imported.fzl);
+        for (_, new) in terms {
+            assert!(imported.fzl.contains(new), "`{new}` not in\n{}", imported.fzl);
+        }
         for i in 0..=40 {
             for j in 0..=40 {
                 let x = [i as f64 / 4.0, j as f64 / 4.0];

@@ -80,7 +80,8 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
             let pieces = discrete_pieces(points);
             let lo = pieces.first()?;
             let hi = pieces.iter().max_by(|p, q| p.hi.total_cmp(&q.hi))?;
-            let hull = Piece { lo: lo.lo, hi: hi.hi, lo_closed: lo.lo_closed, hi_closed: hi.hi_closed };
+            let hull =
+                Piece { lo: lo.lo, hi: hi.hi, lo_closed: lo.lo_closed, hi_closed: hi.hi_closed };
             (hull.lo > f64::NEG_INFINITY || hull.hi < f64::INFINITY).then_some(hull)
         }
         Mf::PiShape { bottom_left, top_right, bottom_right, .. } => Some(Piece {

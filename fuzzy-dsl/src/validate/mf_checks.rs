@@ -6,7 +6,6 @@ use super::{Ctx, names, num};
 use crate::core::{It2Set, Universe};
 use crate::syntax::ast::{MfCall, Span, TermDecl};
 
-
 /// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
 pub const SAMPLES: usize = 2001;
 
@@ -227,7 +226,8 @@ fn points(
     for (k, p) in mf.points.iter().enumerate() {
         for (c, name) in [(p.x, px), (p.y, py)] {
             if !c.value.is_finite() {
-                let msg = format!("`{name}` of point {} of `{fname}` is not a finite number", k + 1);
+                let msg =
+                    format!("`{name}` of point {} of `{fname}` is not a finite number", k + 1);
                 ctx.error(msg, c.span);
                 ok = false;
             }

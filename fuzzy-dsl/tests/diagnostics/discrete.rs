@@ -64,7 +64,10 @@ t.fzl:2:49: error: `x` = 2.5 of point 2 of `discrete` is outside the universe [0
 
 #[test]
 fn lower_above_upper_at_a_shared_point() {
-    let src = spec(&[("S = tri(0, 0, 2)", "S = discrete((0, 1), (2, 0)) lower discrete((0, 0.5), (1, 0.9), (2, 0))")]);
+    let src = spec(&[(
+        "S = tri(0, 0, 2)",
+        "S = discrete((0, 1), (2, 0)) lower discrete((0, 0.5), (1, 0.9), (2, 0))",
+    )]);
     let expected = r#"t.fzl:2:59: error: lower MF of `S` exceeds its upper MF near x = 1
   |
 2 |     input d [0, 2] m { S = discrete((0, 1), (2, 0)) lower discrete((0, 0.5), (1, 0.9), (2, 0)); B = tri(0, 2, 2); }
@@ -75,7 +78,10 @@ fn lower_above_upper_at_a_shared_point() {
 
 #[test]
 fn lower_above_upper_at_a_lower_breakpoint() {
-    let src = spec(&[("S = tri(0, 0, 2)", "S = tri(0, 0, 2) lower discrete((0, 0.2), (0.5, 0.8), (2, 0))")]);
+    let src = spec(&[(
+        "S = tri(0, 0, 2)",
+        "S = tri(0, 0, 2) lower discrete((0, 0.2), (0.5, 0.8), (2, 0))",
+    )]);
     let expected = r#"t.fzl:2:47: error: lower MF of `S` exceeds its upper MF near x = 0.5
   |
 2 |     input d [0, 2] m { S = tri(0, 0, 2) lower discrete((0, 0.2), (0.5, 0.8), (2, 0)); B = tri(0, 2, 2); }

@@ -187,7 +187,10 @@ mod tests {
     #[test]
     fn snippets_number_every_parameter() {
         assert_eq!(shape_snippet(ShapeKind::Tri), "tri(${1:a}, ${2:b}, ${3:c})");
-        assert_eq!(shape_snippet(ShapeKind::Discrete), "discrete((${1:x1}, ${2:y1}), (${3:x2}, ${4:y2}))");
+        assert_eq!(
+            shape_snippet(ShapeKind::Discrete),
+            "discrete((${1:x1}, ${2:y1}), (${3:x2}, ${4:y2}))"
+        );
         assert_eq!(
             shape_signature(ShapeKind::Discrete),
             "discrete((x, y), (x, y), …): membership function"

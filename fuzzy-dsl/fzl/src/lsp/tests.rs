@@ -148,6 +148,9 @@ fn completion_in_cells_headers_and_rules() {
     let tri = items.as_array().unwrap().iter().find(|i| i["label"] == "tri").unwrap();
     assert_eq!(tri["insertText"], "tri(${1:a}, ${2:b}, ${3:c})");
     assert_eq!(tri["insertTextFormat"], 2);
+    // The point-list shape, from the same registry, with a two-point snippet.
+    let discrete = items.as_array().unwrap().iter().find(|i| i["label"] == "discrete").unwrap();
+    assert_eq!(discrete["insertText"], "discrete((${1:x1}, ${2:y1}), (${3:x2}, ${4:y2}))");
 }
 
 #[test]
