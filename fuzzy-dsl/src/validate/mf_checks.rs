@@ -1,7 +1,7 @@
 //! Membership functions: known functions, argument counts, parameter order,
 //! finiteness, universes, heights, and the lower MF staying below the upper.
 
-use super::shapes::{Build, Form, ShapeKind, ShapeSpec};
+use super::shapes::{Build, BuildNumbers, BuildPoints, Form, ShapeKind, ShapeSpec};
 use super::{Ctx, names, num};
 use crate::core::{It2Set, Universe};
 use crate::syntax::ast::{MfCall, Span, TermDecl};
@@ -98,7 +98,7 @@ fn numbers(
     var: &str,
     universe: Option<Universe>,
     shape: &ShapeSpec,
-    build: fn(&[f64], f64) -> Option<It2Set>,
+    build: BuildNumbers,
 ) -> Option<It2Set> {
     let fname = mf.func.name.as_str();
     let params = shape.params;
@@ -202,7 +202,7 @@ fn points(
     var: &str,
     universe: Option<Universe>,
     shape: &ShapeSpec,
-    build: fn(&[(f64, f64)], f64) -> Option<It2Set>,
+    build: BuildPoints,
 ) -> Option<It2Set> {
     let fname = mf.func.name.as_str();
     let (px, py) = match *shape.params {

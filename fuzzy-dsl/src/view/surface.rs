@@ -111,7 +111,7 @@ pub fn grid_lines(v: &Variable) -> Vec<(f64, &str)> {
                 let top = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
                 let mut at = points.iter().filter(|p| p.1 == top).map(|p| p.0);
                 let first = at.next().unwrap_or(0.0);
-                [first, at.last().unwrap_or(first)]
+                [first, at.next_back().unwrap_or(first)]
             }
         };
         let peaks = if peaks[0] == peaks[1] { &peaks[..1] } else { peaks };

@@ -11,6 +11,9 @@ fuzzy_macros::controller!(
     pub FlcRtCentroid = "../../../specs/flc_rt.fzl",
     type_reduction = centroid
 );
+// Every rule construct and the other shapes (`discrete` point lists
+// included: constant slices, no allocation).
+fuzzy_macros::controller!(pub Connectives = "../../../specs/examples/connectives_it2.fzl");
 
 /// Both controllers on one input pair, in a `no_std` context.
 pub fn demo(d: f64, theta: f64) -> [f64; 4] {
@@ -25,5 +28,6 @@ mod tests {
     fn runs() {
         assert!(super::demo(1.0, 0.2).iter().all(|v| v.is_finite()));
         assert!(super::FlcRtCentroid::infer(f64::NAN, 0.0).v_r == 0.0);
+        assert!(super::Connectives::infer(0.1, 0.3).u.is_finite());
     }
 }

@@ -43,6 +43,12 @@ pub enum Form {
     Constructor,
 }
 
+/// Builds a shape's set from checked numbers and the height.
+pub type BuildNumbers = fn(&[f64], f64) -> Option<It2Set>;
+
+/// Builds a shape's set from checked `(x, y)` points and the height.
+pub type BuildPoints = fn(&[(f64, f64)], f64) -> Option<It2Set>;
+
 /// How a shape's arguments are written, and how the checked values build
 /// its set.
 #[derive(Debug, Clone, Copy)]
@@ -50,13 +56,13 @@ pub enum Build {
     /// One number per parameter (`tri(a, b, c)`): the set from the checked
     /// values (as many as `params`) and the height; `None` only for a wrong
     /// number of values.
-    Numbers(fn(&[f64], f64) -> Option<It2Set>),
+    Numbers(BuildNumbers),
     /// A list of `(x, y)` points (`discrete((0, 0), (1, 1))`), checked by
     /// validation: at least two, finite, `x` strictly increasing, `y` in
     /// `[0, 1]`, `x` in the universe when `located` holds 0. `params` names
     /// the two coordinates; `order`, `distinct` and `positive` are unused.
     /// `None` only for fewer than two points.
-    Points(fn(&[(f64, f64)], f64) -> Option<It2Set>),
+    Points(BuildPoints),
 }
 
 /// The facts validation needs about one shape.
