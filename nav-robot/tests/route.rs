@@ -12,7 +12,11 @@ use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sim::Sim;
 
 fn route(choice: ControllerChoice) -> Box<dyn NavigatorFactory> {
-    (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions { controllers: choice }).unwrap()
+    (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
+        controllers: choice,
+        ..Default::default()
+    })
+    .unwrap()
 }
 
 #[test]
@@ -51,11 +55,77 @@ fn interpreted_specs_drive_identical_trajectories() {
     let mut scenes: Vec<Scenario> =
         paper_scenarios().iter().map(|p| Scenario::from_file(p).unwrap()).collect();
     for fam in [Family::Clutter, Family::Trap, Family::Corridor, Family::Dynamic] {
-        scenes.push(generate(fam, episode_seed(1, fam, Split::Dev, 0)).unwrap().scenario);
+        for i in 0..3 {
+            scenes.push(generate(fam, episode_seed(1, fam, Split::Dev, i)).unwrap().scenario);
+        }
     }
     for sc in scenes {
         let a = nav_robot::csv::to_csv(&Sim::new(sc.clone(), generated.build(&sc)).run());
         let b = nav_robot::csv::to_csv(&Sim::new(sc.clone(), interpreted.build(&sc)).run());
         assert_eq!(a, b, "{}", sc.name);
     }
+}
+
+#[test]
+fn route_config_files_are_read_and_bad_ones_refused_with_their_place() {
+    let dir = std::env::temp_dir().join(format!("nav-route-config-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bench = |file: &std::path::Path| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_nav-robot"))
+            .args([
+                "bench",
+                "--navigators",
+                "fuzzy-route",
+                "--families",
+                "paper",
+                "--episodes",
+                "2",
+            ])
+            .arg("--route-config")
+            .arg(file)
+            .output()
+            .unwrap()
+    };
+    // Every default written out: the same table as no file at all.
+    let defaults = dir.join("defaults.toml");
+    std::fs::write(
+        &defaults,
+        toml::to_string(&nav_robot::navigator::route::RouteConfig::default()).unwrap(),
+    )
+    .unwrap();
+    let with = bench(&defaults);
+    let without = std::process::Command::new(env!("CARGO_BIN_EXE_nav-robot"))
+        .args(["bench", "--navigators", "fuzzy-route", "--families", "paper", "--episodes", "2"])
+        .output()
+        .unwrap();
+    assert!(with.status.success(), "{}", String::from_utf8_lossy(&with.stderr));
+    let table = |o: &std::process::Output| {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.starts_with("fuzzy-route"))
+            .map(|l| l[..60].to_string())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(table(&with), table(&without));
+    // A misspelt field: exit 2, the field and its line named.
+    let typo = dir.join("typo.toml");
+    std::fs::write(&typo, "cell = 0.1\nlookahed = 0.5\n").unwrap();
+    let o = bench(&typo);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("typo.toml") && err.contains("lookahed") && err.contains("line 2"),
+        "{err}"
+    );
+    // An absurd value: exit 2, the field named.
+    let absurd = dir.join("absurd.toml");
+    std::fs::write(&absurd, "cell = 1e-9\n").unwrap();
+    let o = bench(&absurd);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("`cell` = 0.000000001 is outside [0.01, 1]"), "{err}");
+    // A missing file.
+    let o = bench(&dir.join("missing.toml"));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read route settings"));
 }

@@ -79,7 +79,7 @@ impl Default for RouteConfig {
             free_radius: 0.4,
             turn_in_place: 1.0,
             backoff: 0.3,
-            turn_speed: 0.15,
+            turn_speed: 0.2,
             yield_rate: 0.15,
             yield_range: 1.5,
             fade_every: 20,
