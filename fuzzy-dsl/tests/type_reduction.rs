@@ -193,3 +193,36 @@ proptest! {
         }
     }
 }
+
+/// A centroid whose EKM iterations subtract most of the denominator away:
+/// before the sums were taken afresh after such a step, EKM's right end was
+/// 2.0, outside the output universe [-0.06, 1.709]. Every exact algorithm
+/// must give the exhaustive search's ends (every switch point evaluated
+/// from scratch, no incremental sums).
+#[test]
+fn ekm_survives_cancellation_in_its_incremental_sums() {
+    let spec = |alg: &str| {
+        format!(
+            "controller r {{ and = product; or = probabilistic; type_reduction = centroid;
+  algorithm = {alg}; resolution = 10; sampling = midpoint; coverage = allow;
+  activation_threshold = 0.01;
+  input x0 [-0.793, 0.773] {{
+    T0 = tri(-0.793, -0.793, 0.773) lower tri(-0.793, -0.793, 0.485) height 1;
+    T1 = tri(-0.242, 0.773, 0.773) lower tri(0.187, 0.773, 0.773) height 0.819; }}
+  output y0 [-0.06, 1.709] {{
+    T0 = trap(-0.06, -0.06, 0.401, 1.709) lower trap(-0.06, -0.06, 0.401, 0.427) height 0.552;
+    T1 = tri(0.543, 1.709, 1.709) lower tri(0.931, 1.709, 1.709) height 1; }}
+  rules {{ if x0 is T0 and x0 is very T0 then y0 is T1 weight 0.5;
+    if (x0 is extremely T0 and x0 is T0 and x0 is T1) or x0 is seldom not T1
+      then y0 is T0 weight 0.5; }} }}"
+        )
+    };
+    let exhaustive = fuzzy_dsl::Spec::from_source("r.fzl", &spec("exhaustive")).unwrap();
+    let want = exhaustive.eval_interval(&[0.773]).unwrap()[0];
+    assert!(want.hi <= 1.709 && (want.hi - 1.62055).abs() < 1e-9, "{want:?}");
+    for alg in ["km", "ekm", "eiasc"] {
+        let s = fuzzy_dsl::Spec::from_source("r.fzl", &spec(alg)).unwrap();
+        let got = s.eval_interval(&[0.773]).unwrap()[0];
+        assert!(close(got.lo, want.lo, 1e-12) && close(got.hi, want.hi, 1e-12), "{alg}: {got:?}");
+    }
+}

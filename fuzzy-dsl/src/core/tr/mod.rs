@@ -290,6 +290,11 @@ pub(crate) fn iterate(
         } else {
             (num - dx, den - dd)
         };
+        // A subtraction that cancels most of `den` leaves rounding residue
+        // (1e-17 where the true sum is 0.3), and the next switch point and
+        // `num / den` garbage: sum afresh then.
+        let (n2, d2) =
+            if d2 < 1e-6 * den { switched_sums(side, x, lo, up, k_new) } else { (n2, d2) };
         if !(d2 > 0.0) {
             break;
         }

@@ -22,7 +22,9 @@ use crate::core::Interval;
 /// ```
 ///
 /// where `x_0`, `x_{n−1}` are the first and last points with `up > 0`,
-/// and the end is the midpoint of its two bounds. Where `A + B = 0` (all the
+/// and the end is the midpoint of its two bounds, each bound clipped to
+/// `[x_0, x_{n−1}]` (the correction can reach past the weighted points;
+/// PyIT2FLS does not clip). Where `A + B = 0` (all the
 /// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
 /// is returned instead.
@@ -75,14 +77,19 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
         b += wb[i] * (last - x[i]);
     }
     let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
+    // The correction can reach past the weighted points, where no weighted
+    // mean lies: the bounds are clipped to [first, last], which still holds
+    // the exact end.
     Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
-            Interval::new(outer - corr, outer)
+            let inner = outer - corr;
+            Interval::new(if inner < first { first } else { inner }, outer)
         }
         Side::Right => {
             let inner = if y0 > yn { y0 } else { yn };
-            Interval::new(inner, inner + corr)
+            let outer = inner + corr;
+            Interval::new(inner, if outer > last { last } else { outer })
         }
     })
 }
