@@ -161,8 +161,15 @@ pub struct Trail {
 }
 
 impl Trail {
-    /// Remembers `pose`, keeping the last `len` poses.
+    /// Remembers `pose`, keeping the last `len` poses; a pose within 2 cm
+    /// and 0.05 rad of the last one remembered is not added (standing or
+    /// dithering in place must not push the way back out of the trail).
     pub fn push(&mut self, pose: Pose, len: usize) {
+        if self.poses.back().is_some_and(|q| {
+            (q.x - pose.x).hypot(q.y - pose.y) < 0.02 && (q.theta - pose.theta).abs() < 0.05
+        }) {
+            return;
+        }
         self.poses.push_back(pose);
         while self.poses.len() > len {
             self.poses.pop_front();
@@ -204,5 +211,39 @@ impl Trail {
     /// Forgets everything.
     pub fn clear(&mut self) {
         self.poses.clear();
+    }
+}
+
+#[cfg(test)]
+mod trail_tests {
+    use super::*;
+
+    const P: RobotParams =
+        RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
+
+    #[test]
+    fn the_trail_covers_where_the_body_was_and_standing_still_keeps_it() {
+        let mut t = Trail::default();
+        // Driven 1 m along +x in 10 cm steps, heading +x.
+        for k in 0..=10 {
+            t.push(Pose { x: 0.1 * k as f64, y: 0.0, theta: 0.0 }, 40);
+        }
+        let at = Pose { x: 1.0, y: 0.0, theta: 0.0 };
+        // Backing 6 cm keeps the rear face (x = 0.745 − 0.06) inside the
+        // footprint at x = 0.9 (which spans 0.645..1.155).
+        assert!(t.covers_rear(&P, at, (-0.2, -0.2), 0.3));
+        // A point beside the track, 0.3 m off the centre line (the
+        // footprint's half width is 0.215), is not covered.
+        assert!(!t.covers(&P, [0.5, 0.3]));
+        // Standing still for 100 steps does not flush the trail.
+        for _ in 0..100 {
+            t.push(at, 40);
+        }
+        assert!(t.covers(&P, [0.2, 0.0]));
+        // Forty new poses do.
+        for k in 1..=40 {
+            t.push(Pose { x: 1.0 + 0.1 * k as f64, y: 0.0, theta: 0.0 }, 40);
+        }
+        assert!(!t.covers(&P, [0.2, 0.0]));
     }
 }
