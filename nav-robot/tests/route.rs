@@ -129,3 +129,26 @@ fn route_config_files_are_read_and_bad_ones_refused_with_their_place() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("cannot read route settings"));
 }
+
+#[test]
+fn bench_with_interpreted_specs_gives_the_compiled_table() {
+    let bench = |extra: &[&str]| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_nav-robot"))
+            .args(["bench", "--navigators", "fuzzy-route", "--families", "clutter,paper"])
+            .args(["--episodes", "2", "--split", "dev"])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        // The rows without the µs/step column (wall time differs).
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .filter(|l| l.starts_with("fuzzy-route"))
+            .map(|l| l.rsplit_once(' ').map_or(l, |(a, _)| a).trim_end().to_string())
+            .collect::<Vec<_>>()
+    };
+    let dir = workspace_specs_dir();
+    let interpreted = bench(&["--specs", dir.to_str().unwrap()]);
+    assert_eq!(interpreted.len(), 2);
+    assert_eq!(bench(&[]), interpreted);
+}
