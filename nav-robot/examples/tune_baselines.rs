@@ -65,7 +65,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                                 format!(
                                     "k_rep={k_rep} rho0={rho0} memory={memory} escape={escape:?}"
                                 ),
-                                Box::new(ApfFactory { config: c }),
+                                Box::new(ApfFactory::new(c)),
                             ));
                         }
                     }
@@ -82,7 +82,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                                 DwaConfig { alpha, beta, v_max, memory, ..DwaConfig::default() };
                             out.push((
                                 format!("alpha={alpha} beta={beta} v_max={v_max} memory={memory}"),
-                                Box::new(DwaFactory { config: c }),
+                                Box::new(DwaFactory::new(c)),
                             ));
                         }
                     }
@@ -107,7 +107,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                             };
                             out.push((
                                 format!("alpha={alpha} beta={beta} gamma={gamma} margin={margin}"),
-                                Box::new(DwaFactory { config: c }),
+                                Box::new(DwaFactory::new(c)),
                             ));
                         }
                     }
@@ -125,7 +125,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                             format!(
                                 "heading_time={heading_time} dist_cap={dist_cap} v_min={v_min}"
                             ),
-                            Box::new(DwaFactory { config: c }),
+                            Box::new(DwaFactory::new(c)),
                         ));
                     }
                 }
@@ -146,7 +146,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                             };
                             out.push((
                                 format!("tau_high={tau_high} window={window} safety={safety} memory={memory}"),
-                                Box::new(VfhFactory { config: c }),
+                                Box::new(VfhFactory::new(c)),
                             ));
                         }
                     }
@@ -167,7 +167,7 @@ fn grid(name: &str) -> Vec<(String, Box<dyn NavigatorFactory>)> {
                             };
                             out.push((
                                 format!("side={side:?} follow_distance={follow_distance} hit_distance={hit_distance} v_follow={v_follow}"),
-                                Box::new(Bug2Factory { config: c }),
+                                Box::new(Bug2Factory::new(c)),
                             ));
                         }
                     }

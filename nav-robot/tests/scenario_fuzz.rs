@@ -113,6 +113,8 @@ fn apply(src: &str, m: &Mutation) -> String {
             let (a, b) = nums[k % nums.len()];
             format!("{}{v}{}", &src[..a], &src[b..])
         }
+        // A chain of mutations can have truncated the text to nothing.
+        Mutation::DeleteLine(_) | Mutation::DuplicateLine(_) if lines.is_empty() => String::new(),
         Mutation::DeleteLine(k) => {
             let k = k % lines.len();
             lines

@@ -36,10 +36,11 @@
 //!   a ChaCha8 stream seeded by the episode's seed (the scenario's `seed`,
 //!   xor a constant for this stream), so a seed gives one trajectory.
 
+use super::configured::{ConfigFactory, Configured};
 use super::steer::{heading_control, wheels};
 use super::{
-    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory,
-    Observation, Rgb, cone_offsets, front_min,
+    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, Observation, Rgb,
+    cone_offsets, front_min,
 };
 use crate::geometry::Vec2;
 use crate::scenario::Scenario;
@@ -52,7 +53,7 @@ use serde::Deserialize;
 pub const APF: NavigatorEntry = NavigatorEntry {
     name: "apf",
     summary: "artificial potential fields on the sonar points (Khatib 1986), local-minimum escape (Koren & Borenstein 1991)",
-    prepare: |_| Ok(Box::new(ApfFactory { config: ApfConfig::default() })),
+    prepare: |_| Ok(Box::new(ApfFactory::new(ApfConfig::default()))),
 };
 
 /// Koren & Borenstein's two escapes from a local minimum.
@@ -146,19 +147,14 @@ impl Default for ApfConfig {
 }
 
 /// Builds [`Apf`] navigators with one configuration.
-#[derive(Debug, Clone)]
-pub struct ApfFactory {
-    /// The parameters.
-    pub config: ApfConfig,
-}
+pub type ApfFactory = ConfigFactory<Apf>;
 
-impl NavigatorFactory for ApfFactory {
-    fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(Apf::new(self.config, scenario.seed, &scenario.sonar))
-    }
+impl Configured for Apf {
+    type Config = ApfConfig;
+    const NAME: &'static str = "apf";
 
-    fn describe(&self) -> String {
-        format!("apf {:?}", self.config)
+    fn configured(config: ApfConfig, scenario: &Scenario) -> Apf {
+        Apf::new(config, scenario.seed, &scenario.sonar)
     }
 }
 

@@ -26,11 +26,9 @@
 //!   reports mode `gave-up` for the rest of the episode (it ends as a
 //!   timeout), instead of circling for ever.
 
+use super::configured::{ConfigFactory, Configured};
 use super::steer::{heading_control, wheels};
-use super::{
-    Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory, Observation, Rgb,
-    front_min,
-};
+use super::{Command, Label, LegendEntry, Navigator, NavigatorEntry, Observation, Rgb, front_min};
 use crate::geometry::{Vec2, signed_line_distance};
 use crate::scenario::Scenario;
 use crate::sonar::{RingLayout, Scan};
@@ -40,7 +38,7 @@ use serde::Deserialize;
 pub const BUG2: NavigatorEntry = NavigatorEntry {
     name: "bug2",
     summary: "Bug2 on the sonars: M-line, boundary following, leave rule (Lumelsky & Stepanov 1987)",
-    prepare: |_| Ok(Box::new(Bug2Factory { config: Bug2Config::default() })),
+    prepare: |_| Ok(Box::new(Bug2Factory::new(Bug2Config::default()))),
 };
 
 /// Which side the followed obstacle is kept on.
@@ -136,19 +134,14 @@ impl Default for Bug2Config {
 }
 
 /// Builds [`Bug2`] navigators with one configuration.
-#[derive(Debug, Clone)]
-pub struct Bug2Factory {
-    /// The parameters.
-    pub config: Bug2Config,
-}
+pub type Bug2Factory = ConfigFactory<Bug2>;
 
-impl NavigatorFactory for Bug2Factory {
-    fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(Bug2::new(self.config, &scenario.sonar.layout()))
-    }
+impl Configured for Bug2 {
+    type Config = Bug2Config;
+    const NAME: &'static str = "bug2";
 
-    fn describe(&self) -> String {
-        format!("bug2 {:?}", self.config)
+    fn configured(config: Bug2Config, scenario: &Scenario) -> Bug2 {
+        Bug2::new(config, &scenario.sonar.layout())
     }
 }
 

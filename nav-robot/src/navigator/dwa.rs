@@ -49,10 +49,11 @@
 //! TransAccel 300 mm/s², RotAccel 100°/s²), so that the window means what it
 //! means on the robot.
 
+use super::configured::{ConfigFactory, Configured};
 use super::steer::wheels;
 use super::{
-    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory,
-    Observation, Rgb, cone_offsets,
+    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, Observation, Rgb,
+    cone_offsets,
 };
 use crate::geometry::{Vec2, wrap_angle};
 use crate::robot::{Pose, RobotParams};
@@ -64,7 +65,7 @@ use serde::Deserialize;
 pub const DWA: NavigatorEntry = NavigatorEntry {
     name: "dwa",
     summary: "dynamic window approach on the sonar points (Fox, Burgard & Thrun 1997)",
-    prepare: |_| Ok(Box::new(DwaFactory { config: DwaConfig::default() })),
+    prepare: |_| Ok(Box::new(DwaFactory::new(DwaConfig::default()))),
 };
 
 /// The DWA navigator's parameters (defaults: the tuned weights and horizon,
@@ -139,19 +140,14 @@ impl Default for DwaConfig {
 }
 
 /// Builds [`Dwa`] navigators with one configuration.
-#[derive(Debug, Clone)]
-pub struct DwaFactory {
-    /// The parameters.
-    pub config: DwaConfig,
-}
+pub type DwaFactory = ConfigFactory<Dwa>;
 
-impl NavigatorFactory for DwaFactory {
-    fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(Dwa::new(self.config, &scenario.sonar))
-    }
+impl Configured for Dwa {
+    type Config = DwaConfig;
+    const NAME: &'static str = "dwa";
 
-    fn describe(&self) -> String {
-        format!("dwa {:?}", self.config)
+    fn configured(config: DwaConfig, scenario: &Scenario) -> Dwa {
+        Dwa::new(config, &scenario.sonar)
     }
 }
 

@@ -5,7 +5,9 @@
 //!
 //! Adding a navigator is one new file (a type implementing [`Navigator`], a
 //! [`NavigatorFactory`] that builds it for a scenario, and a
-//! [`NavigatorEntry`] constant) plus one line in [`NAVIGATORS`].
+//! [`NavigatorEntry`] constant) plus one line in [`NAVIGATORS`]. A navigator
+//! made from one settings value implements [`configured::Configured`] and
+//! takes [`configured::ConfigFactory`] as its factory, as the baselines do.
 //!
 //! - [`fuzzy`]: the paper's two IT2 controllers switched as in its Fig. 4,
 //!   with a Bug2-style wall-following escape (`fuzzy-it2`), and the same
@@ -18,6 +20,7 @@
 
 pub mod apf;
 pub mod bug2;
+pub mod configured;
 pub mod dwa;
 pub mod fuzzy;
 mod registry;

@@ -31,10 +31,11 @@
 //! dense sector (mode `blocked`). Like DWA it is a local method: no escape
 //! from a concave trap.
 
+use super::configured::{ConfigFactory, Configured};
 use super::steer::{heading_control, wheels};
 use super::{
-    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorFactory,
-    Observation, Rgb, cone_offsets, front_min,
+    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, Observation, Rgb,
+    cone_offsets, front_min,
 };
 use crate::geometry::wrap_angle;
 use crate::scenario::Scenario;
@@ -46,7 +47,7 @@ use std::f64::consts::TAU;
 pub const VFH: NavigatorEntry = NavigatorEntry {
     name: "vfh",
     summary: "vector field histogram on the sonar points (Borenstein & Koren 1991, VFH+ Ulrich & Borenstein 1998)",
-    prepare: |_| Ok(Box::new(VfhFactory { config: VfhConfig::default() })),
+    prepare: |_| Ok(Box::new(VfhFactory::new(VfhConfig::default()))),
 };
 
 /// The VFH+ navigator's parameters (defaults: the tuned values, see the
@@ -116,19 +117,14 @@ impl Default for VfhConfig {
 }
 
 /// Builds [`Vfh`] navigators with one configuration.
-#[derive(Debug, Clone)]
-pub struct VfhFactory {
-    /// The parameters.
-    pub config: VfhConfig,
-}
+pub type VfhFactory = ConfigFactory<Vfh>;
 
-impl NavigatorFactory for VfhFactory {
-    fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(Vfh::new(self.config, &scenario.sonar))
-    }
+impl Configured for Vfh {
+    type Config = VfhConfig;
+    const NAME: &'static str = "vfh";
 
-    fn describe(&self) -> String {
-        format!("vfh {:?}", self.config)
+    fn configured(config: VfhConfig, scenario: &Scenario) -> Vfh {
+        Vfh::new(config, &scenario.sonar)
     }
 }
 
