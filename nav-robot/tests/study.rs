@@ -118,3 +118,29 @@ fn spl_uses_the_shortest_path() {
     assert_eq!(spl(false, 4.0, 4.0), 0.0);
     assert_eq!(spl(true, 0.0, 1.0), 0.0);
 }
+
+#[test]
+fn a_fuzzy_route_arm_at_scale_1_is_the_fuzzy_route_navigator() {
+    use nav_robot::study::arms::Driver;
+    use nav_robot::study::runner::run_arm;
+    // Level 0 is the generated scene itself, and the scale-1 arm the specs
+    // themselves: the arm's run must be `fuzzy-route`'s own run (bench's
+    // runner), step for step, and differ from the `fuzzy-it2` arm's.
+    let route =
+        (nav_robot::navigator::find("fuzzy-route").unwrap().prepare)(&Default::default()).unwrap();
+    let a = arms(&specs(), None, &[1.0]).unwrap().remove(0);
+    let by_route = a.clone().driven_by(Driver::FuzzyRoute);
+    let mut differs = false;
+    for i in 0..4 {
+        let g =
+            generate(Family::Clutter, episode_seed(3, Family::Clutter, Split::Test, i)).unwrap();
+        let (direct, _) = nav_robot::bench::runner::run_one(&g, route.as_ref());
+        let arm = run_arm(&by_route, &g, 0.0);
+        assert_eq!(arm.outcome, direct.outcome, "episode {i}");
+        // The bench rounds to 6 decimals for its JSON.
+        let round6 = |x: f64| (x * 1e6).round() / 1e6;
+        assert_eq!(round6(arm.total_turn_rad), direct.turn_rad, "episode {i}");
+        differs |= run_arm(&a, &g, 0.0) != arm;
+    }
+    assert!(differs, "the fuzzy-it2 and fuzzy-route arms never differed");
+}

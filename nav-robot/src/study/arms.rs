@@ -1,10 +1,11 @@
 //! The study's arms: one pair of FLC-RT/FLC-RO controllers per FOU scale,
 //! from a pair of specs scaled in memory, each driven by the `fuzzy-it2`
-//! navigator.
+//! navigator or by `fuzzy-route` ([`Driver`]).
 
 use crate::controllers::{ControllerError, LoadedChoice};
 use crate::navigator::Navigator;
 use crate::navigator::fuzzy::FuzzyNavigator;
+use crate::navigator::route::{RouteConfig, RouteNavigator};
 use crate::scenario::Scenario;
 use fuzzy_dsl::Spec;
 use fuzzy_dsl::transform::fou::{FouError, scale_spec};
@@ -76,12 +77,38 @@ impl SpecPair {
     }
 }
 
+/// The navigator that drives an arm's FLC-RT and FLC-RO (`study
+/// --navigator`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Driver {
+    /// The paper's Fig. 4 switching with its wall follower (`fuzzy-it2`).
+    #[default]
+    #[value(name = "fuzzy-it2")]
+    FuzzyIt2,
+    /// The route navigator (`fuzzy-route`) with its default settings; its
+    /// blending spec (`specs/route_blend.fzl`, compiled in) is the same in
+    /// every arm: only FLC-RT and FLC-RO change.
+    #[value(name = "fuzzy-route")]
+    FuzzyRoute,
+}
+
+impl Driver {
+    /// Its registry name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Driver::FuzzyIt2 => "fuzzy-it2",
+            Driver::FuzzyRoute => "fuzzy-route",
+        }
+    }
+}
+
 /// One arm: a FOU scale and its loaded controllers.
 #[derive(Debug, Clone)]
 pub struct Arm {
     /// The FOU scale (0: type-1).
     pub scale: f64,
     loaded: LoadedChoice,
+    driver: Driver,
 }
 
 impl Arm {
@@ -89,7 +116,11 @@ impl Arm {
     pub fn new(pair: &SpecPair, scale: f64) -> Result<Arm, ArmsError> {
         let s = pair.scaled(scale)?;
         let source = format!("{} at FOU scale {scale}", pair.dir.display());
-        Ok(Arm { scale, loaded: LoadedChoice::from_specs(s.rt, s.ro, source)? })
+        Ok(Arm {
+            scale,
+            loaded: LoadedChoice::from_specs(s.rt, s.ro, source)?,
+            driver: Driver::default(),
+        })
     }
 
     /// The arm whose controllers are exactly `pair` (its own FOU), labelled
@@ -99,16 +130,31 @@ impl Arm {
         Ok(Arm {
             scale,
             loaded: LoadedChoice::from_specs(pair.rt.clone(), pair.ro.clone(), source)?,
+            driver: Driver::default(),
         })
     }
 
-    /// A fresh `fuzzy-it2` navigator with this arm's controllers.
+    /// The same arm driven by `driver`.
+    pub fn driven_by(self, driver: Driver) -> Arm {
+        Arm { driver, ..self }
+    }
+
+    /// A fresh navigator of the arm's [`Driver`] with its controllers.
     pub fn navigator(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(FuzzyNavigator::new(
-            scenario.navigator,
-            self.loaded.controllers(),
-            &scenario.sonar.layout(),
-        ))
+        match self.driver {
+            Driver::FuzzyIt2 => Box::new(FuzzyNavigator::new(
+                scenario.navigator,
+                self.loaded.controllers(),
+                &scenario.sonar.layout(),
+            )),
+            Driver::FuzzyRoute => Box::new(RouteNavigator::new(
+                RouteConfig::default(),
+                self.loaded.controllers(),
+                self.loaded.blend(),
+                scenario.sonar.max_range,
+                scenario.sonar.cone_deg,
+            )),
+        }
     }
 
     /// Where the controllers come from.

@@ -1,6 +1,6 @@
 //! `nav-robot study` and `nav-robot tune`.
 
-use super::arms::{ArmsError, SpecPair, arms};
+use super::arms::{ArmsError, Driver, SpecPair, arms};
 use super::cells::{Cell, cells, table};
 use super::runner::{Grid, Record, progress, run_grid};
 use super::tune::{Budget, dev_episodes, dimension, tune};
@@ -60,6 +60,9 @@ pub struct StudyArgs {
     /// Write the heatmap SVG here.
     #[arg(long)]
     pub heatmap: Option<PathBuf>,
+    /// The navigator driving every arm's FLC-RT and FLC-RO.
+    #[arg(long, value_enum, default_value_t = Driver::FuzzyIt2)]
+    pub navigator: Driver,
 }
 
 /// `K/N` with 1 ≤ K ≤ N.
@@ -76,6 +79,8 @@ fn parse_shard(s: &str) -> Result<(u64, u64), String> {
 /// What `study --json` prints.
 #[derive(Debug, Serialize)]
 pub struct StudyJson<'a> {
+    /// The navigator driving the arms.
+    pub navigator: &'static str,
     /// Where the IT2 specs come from.
     pub it2: String,
     /// Where the type-1 arm comes from.
@@ -121,7 +126,8 @@ pub fn study(args: StudyArgs) -> i32 {
     let built = (|| -> Result<_, ArmsError> {
         let it2 = SpecPair::load(&it2_dir)?;
         let t1 = args.t1.as_deref().map(SpecPair::load).transpose()?;
-        arms(&it2, t1.as_ref(), &scales)
+        let arms = arms(&it2, t1.as_ref(), &scales)?;
+        Ok(arms.into_iter().map(|a| a.driven_by(args.navigator)).collect::<Vec<_>>())
     })();
     let arms = match built {
         Ok(a) => a,
@@ -152,8 +158,9 @@ pub fn study(args: StudyArgs) -> i32 {
     let cells = cells(&records, &scales);
     if let Some(path) = &args.heatmap {
         let title = format!(
-            "IT2 (FOU scale s) − type-1 success, {} paired test episodes per cell; IT2 specs: {}{}",
+            "IT2 (FOU scale s) − type-1 success, {} paired test episodes per cell, {}; IT2 specs: {}{}",
             grid.indices().count(),
+            args.navigator.name(),
             it2_label,
             args.t1.as_ref().map(|t| format!(", type-1: {}", t.display())).unwrap_or_default()
         );
@@ -164,6 +171,7 @@ pub fn study(args: StudyArgs) -> i32 {
     }
     if args.json {
         let out = StudyJson {
+            navigator: args.navigator.name(),
             it2: it2_label.clone(),
             type1: args
                 .t1
@@ -189,9 +197,10 @@ pub fn study(args: StudyArgs) -> i32 {
     } else {
         print!("{}", table(&cells));
         println!(
-            "{} episodes × {} arms in {seconds:.1} s (IT2: {}; type-1: {})",
+            "{} episodes × {} arms in {seconds:.1} s ({}; IT2: {}; type-1: {})",
             records.len(),
             arms.len(),
+            args.navigator.name(),
             it2_label,
             args.t1.as_ref().map_or("IT2 at FOU 0".into(), |t| t.display().to_string())
         );
