@@ -9,8 +9,13 @@
 //! - `inference/flc_rt_exhaustive/{generated,interpreted}`: the same
 //!   controller with `algorithm = exhaustive`;
 //! - `inference/flc_rt/batch1024{,_exhaustive}/generated`: `infer_batch`
-//!   over 1024 inputs (throughput reported per inference).
+//!   over 1024 inputs (throughput reported per inference);
+//! - `inference/flc_rt/handwritten`: a plain hand-written Rust FLC-RT
+//!   (`handwritten.rs`), on the same 64 inputs as `inference/flc_rt/*`, so
+//!   that every run shows the generated code's ratio to it.
 #![allow(clippy::unwrap_used, missing_docs)]
+
+mod handwritten;
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -61,8 +66,38 @@ fn bench_pair(
     g.finish();
 }
 
+/// The hand-written baseline agrees with the generated code (to 1e-9, on a
+/// grid over both universes, outside them and at NaN) before it is timed.
+fn check_handwritten(h: &handwritten::HandwrittenRt) {
+    let mut xs: Vec<[f64; 2]> = inputs([-1.0, -4.0], [7.0, 4.0], 4096);
+    xs.extend([[f64::NAN, 0.0], [1.0, f64::NAN], [f64::INFINITY, f64::NEG_INFINITY]]);
+    for [d, t] in xs {
+        let g = FlcRt::infer_interval(d, t);
+        let [vr, vl] = h.infer(d, t);
+        for (a, b) in [(g.v_r.lo, vr[0]), (g.v_r.hi, vr[1]), (g.v_l.lo, vl[0]), (g.v_l.hi, vl[1])] {
+            assert!((a - b).abs() < 1e-9, "handwritten differs at ({d}, {t}): {a} vs {b}");
+        }
+    }
+}
+
 fn inference(c: &mut Criterion) {
     bench_pair(c, "flc_rt", &interpreter("specs/flc_rt.fzl"), FlcRt::infer_array);
+    let hand = handwritten::HandwrittenRt::new();
+    check_handwritten(&hand);
+    {
+        let xs = inputs([0.0, -std::f64::consts::PI], [6.0, std::f64::consts::PI], 64);
+        let mut g = c.benchmark_group("inference/flc_rt");
+        g.throughput(Throughput::Elements(1));
+        let mut k = 0;
+        g.bench_function("handwritten", |b| {
+            b.iter(|| {
+                k = (k + 1) & 63;
+                let [d, t] = black_box(xs[k]);
+                hand.infer(d, t)
+            })
+        });
+        g.finish();
+    }
     bench_pair(c, "flc_ro", &interpreter("specs/flc_ro.fzl"), FlcRo::infer_array);
     let centroid = interpreter_with("specs/flc_rt.fzl", &[("type_reduction", "centroid")]);
     bench_pair(c, "flc_rt_centroid101", &centroid, FlcRtCentroid::infer_array);
