@@ -7,7 +7,10 @@
 //!   PyIT2FLS does), and the term orders that sort `c_l` and `c_r`;
 //! - centroid: the output samples (`linspace(lo, hi, N)` or the midpoints
 //!   of `N` intervals, by `sampling`) and every term's LMF/UMF on them;
-//! - each rule's condition as a flat postfix program ([`Op`]).
+//! - each rule's condition as a flat postfix program ([`Op`]);
+//! - each input's sparse-firing segments ([`sparse`]).
+
+pub mod sparse;
 
 use crate::core::{Defuzzifier, Hedge, Interval, SNorm, TNorm, TrAlgorithm, Universe};
 use crate::model::{Antecedent, Model, TypeReduction};
@@ -88,6 +91,8 @@ pub struct Plan {
     pub stack_depth: usize,
     /// Firings whose upper end is below it are dropped (0: none).
     pub activation_threshold: f64,
+    /// Per input, its sparse-firing segments.
+    pub segments: Vec<sparse::InputSegments>,
 }
 
 impl Plan {
@@ -172,6 +177,7 @@ impl Plan {
             rules,
             stack_depth,
             activation_threshold: s.activation_threshold,
+            segments: (0..model.inputs.len()).map(|i| sparse::input_segments(model, i)).collect(),
         }
     }
 }

@@ -29,12 +29,16 @@ pub(super) fn infer_body(
     names: &Names,
 ) -> Result<TokenStream, CodegenError> {
     let t = t_norm(plan.t_norm);
-    let memberships = memberships(model, names);
-    let rules = rule_firings(model, names);
+    let sparse = sparse_arms(model, plan).is_some();
+    let (memberships, rules) = if sparse {
+        (sparse_firing(model, plan, names), TokenStream::new())
+    } else {
+        (memberships(model, names), rule_firings(model, names))
+    };
     let mut outputs = Vec::with_capacity(model.outputs.len());
     for (o, op) in plan.outputs.iter().enumerate() {
         let name = &names.outputs[o];
-        let value = output(model, plan, o, op);
+        let value = output(model, plan, o, op, sparse);
         let doc = format!(
             " Output `{}`: {} rule(s), {} term(s).",
             model.outputs[o].name,
@@ -68,6 +72,275 @@ pub(super) fn infer_body(
         #(#outputs)*
         #interval { #(#fields),* }
     })
+}
+
+/// The most segment combinations for which sparse firing is generated (a
+/// `match` arm per group of combinations with the same live rules); beyond
+/// it, dense code evaluates every term and rule.
+const MAX_SPARSE_COMBINATIONS: usize = 256;
+
+/// The inputs that some rule uses.
+fn used_inputs(model: &Model) -> Vec<usize> {
+    (0..model.inputs.len())
+        .filter(|&i| model.rules.iter().any(|r| r.antecedent.atoms().iter().any(|a| a.0 == i)))
+        .collect()
+}
+
+/// One `match` arm of sparse firing: the segment combinations (one segment
+/// per used input) where exactly `rules` can fire, which need the terms
+/// `terms` (`(input, term)`, ascending) evaluated.
+struct Arm {
+    combinations: Vec<Vec<usize>>,
+    terms: Vec<(usize, usize)>,
+    rules: Vec<usize>,
+}
+
+/// The arms of sparse firing, the largest group last (it becomes the `_`
+/// arm); `None` when the segments do not pay (every input has a single
+/// segment) or are too many ([`MAX_SPARSE_COMBINATIONS`]).
+fn sparse_arms(model: &Model, plan: &Plan) -> Option<Vec<Arm>> {
+    let used = used_inputs(model);
+    let segs: Vec<&crate::plan::sparse::InputSegments> =
+        used.iter().map(|&i| &plan.segments[i]).collect();
+    let combinations = segs.iter().try_fold(1usize, |n, s| n.checked_mul(s.len()))?;
+    if used.is_empty()
+        || combinations > MAX_SPARSE_COMBINATIONS
+        || segs.iter().all(|s| s.cuts.is_empty())
+    {
+        return None;
+    }
+    let mut arms: Vec<Arm> = Vec::new();
+    let mut combo = vec![0usize; used.len()];
+    loop {
+        let live = |i: usize, t: usize| {
+            used.iter().position(|&u| u == i).is_some_and(|k| segs[k].is_live(combo[k], t))
+        };
+        let rules: Vec<usize> = (0..model.rules.len())
+            .filter(|&r| crate::plan::sparse::may_fire(&model.rules[r].antecedent, &live))
+            .collect();
+        let mut terms: Vec<(usize, usize)> = rules
+            .iter()
+            .flat_map(|&r| model.rules[r].antecedent.atoms())
+            .filter(|&(i, t)| live(i, t))
+            .collect();
+        terms.sort_unstable();
+        terms.dedup();
+        match arms.iter_mut().find(|a| a.rules == rules && a.terms == terms) {
+            Some(a) => a.combinations.push(combo.clone()),
+            None => arms.push(Arm { combinations: vec![combo.clone()], terms, rules }),
+        }
+        // The next combination (the last input varies fastest).
+        let mut k = used.len();
+        loop {
+            if k == 0 {
+                let last = (0..arms.len()).max_by_key(|&a| (arms[a].combinations.len(), a))?;
+                let biggest = arms.remove(last);
+                arms.push(biggest);
+                return Some(arms);
+            }
+            k -= 1;
+            combo[k] += 1;
+            if combo[k] < segs[k].len() {
+                break;
+            }
+            combo[k] = 0;
+        }
+    }
+}
+
+/// Steps 1–3 with sparse firing: each used input clamped and placed in its
+/// segment ([`crate::plan::sparse`]), then one `match` over the segments
+/// whose arms evaluate only the live terms and rules and merge the firings
+/// into `__acc_{output}` (per term in rule order, as the dense code does).
+fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let mut out = TokenStream::new();
+    let used = used_inputs(model);
+    for (i, var) in model.inputs.iter().enumerate() {
+        let x = &names.inputs[i];
+        if !used.contains(&i) {
+            let doc = format!(" Input `{}` is used by no rule.", var.name);
+            out.extend(quote! { #[doc = #doc] let _ = #x; });
+            continue;
+        }
+        let segs = &plan.segments[i];
+        let u = universe(var.universe);
+        for (k, t) in var.terms.iter().enumerate() {
+            let c = format_ident!("__S_{}_{}", i, k);
+            let set = it2_set(&t.set);
+            let doc = format!(
+                " `{}` is `{}` = {} ({}:{}:{})",
+                var.name, t.name, t.source, names.spec_path, t.location.line, t.location.col
+            );
+            out.extend(quote! {
+                #[doc = #doc]
+                const #c: fz::It2Set = #set;
+            });
+        }
+        let (xi, seg) = (format_ident!("__x_{}", i), format_ident!("__seg_{}", i));
+        let cuts = float_array(&segs.cuts);
+        let n_cuts = index(segs.cuts.len());
+        let nan = index(segs.nan());
+        let doc = format!(
+            " `{}` clamped to its universe, and its segment: the number of its terms' support \
+             bounds below it ({}: NaN, where no term is live).",
+            var.name,
+            segs.nan()
+        );
+        let some = if segs.cuts.is_empty() {
+            quote!((x, 0))
+        } else {
+            quote! {{
+                const __CUTS: [f64; #n_cuts] = #cuts;
+                (x, fz::segment(x, &__CUTS))
+            }}
+        };
+        out.extend(quote! {
+            #[doc = #doc]
+            let (#xi, #seg): (f64, usize) = match #u.clamp(#x) {
+                ::core::option::Option::Some(x) => #some,
+                ::core::option::Option::None => (0.0, #nan),
+            };
+        });
+    }
+    let acc_fn = match plan.type_reduction {
+        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
+        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    };
+    for (o, op) in plan.outputs.iter().enumerate() {
+        let acc = acc_ident(o);
+        let n = index(op.n_terms);
+        let doc = format!(" The merged firing of each term of `{}`.", model.outputs[o].name);
+        out.extend(quote! {
+            #[doc = #doc]
+            let mut #acc = [fz::Interval::ZERO; #n];
+        });
+    }
+    let Some(arms) = sparse_arms(model, plan) else {
+        return out;
+    };
+    let segs_of: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    // One input: its segment; several: their tuple (the patterns follow).
+    let scrutinee = match segs_of.as_slice() {
+        [one] => quote!(#one),
+        more => quote!((#(#more),*)),
+    };
+    let n_arms = arms.len();
+    let arms = arms.iter().enumerate().map(|(a, arm)| {
+        let pattern = if a + 1 == n_arms {
+            quote!(_)
+        } else {
+            let pats = arm.combinations.iter().map(|c| {
+                let c = c.iter().map(|&s| index(s));
+                quote!((#(#c),*))
+            });
+            quote!(#(#pats)|*)
+        };
+        let mut body = TokenStream::new();
+        for &(i, t) in &arm.terms {
+            let (mu, c, xi) =
+                (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
+            body.extend(quote!(let #mu: fz::Interval = #c.eval(#xi);));
+        }
+        for &r in &arm.rules {
+            let rule = &model.rules[r];
+            let f = firing_ident(r);
+            let live = |i: usize, t: usize| arm.terms.contains(&(i, t));
+            let expr = rule_expr(model, rule, &|i, t| {
+                if live(i, t) {
+                    let mu = mu_term_ident(i, t);
+                    quote!(#mu)
+                } else {
+                    quote!(fz::Interval::ZERO)
+                }
+            });
+            let doc = rule_doc(names, r, rule);
+            let merges = rule.consequents.iter().map(|&(o, term)| {
+                let (acc, term) = (acc_ident(o), index(term));
+                quote!(#acc_fn(&mut #acc[#term], #f);)
+            });
+            body.extend(quote! {
+                #[doc = #doc]
+                let #f: fz::Interval = #expr;
+                #(#merges)*
+            });
+        }
+        let live_doc = live_comment(model, arm);
+        quote! {
+            #[doc = #live_doc]
+            #pattern => { #body }
+        }
+    });
+    let doc = " Only the terms and rules that can be non-zero in the inputs' segments are \
+               evaluated; the others are exactly `[0, 0]` and merging them would change no bit.";
+    out.extend(quote! {
+        #[doc = #doc]
+        match #scrutinee {
+            #(#arms)*
+        }
+    });
+    out
+}
+
+/// ` Live: rules 2, 7 (d_rt is S, M; theta_rt is N, Z).` for an arm.
+fn live_comment(model: &Model, arm: &Arm) -> String {
+    if arm.rules.is_empty() {
+        return " No rule can fire.".to_string();
+    }
+    let rules = arm.rules.iter().map(|r| (r + 1).to_string()).collect::<Vec<_>>().join(", ");
+    let mut by_input: Vec<String> = Vec::new();
+    for (i, var) in model.inputs.iter().enumerate() {
+        let terms: Vec<&str> = arm
+            .terms
+            .iter()
+            .filter(|p| p.0 == i)
+            .map(|&(_, t)| var.terms[t].name.as_str())
+            .collect();
+        if !terms.is_empty() {
+            by_input.push(format!("{} is {}", var.name, terms.join(", ")));
+        }
+    }
+    let s = if arm.rules.len() == 1 { "" } else { "s" };
+    format!(" Rule{s} {rules} ({}).", by_input.join("; "))
+}
+
+fn mu_term_ident(input: usize, term: usize) -> Ident {
+    format_ident!("__mu_{}_{}", input, term)
+}
+
+fn acc_ident(output: usize) -> Ident {
+    format_ident!("__acc_{}", output)
+}
+
+/// ` Rule 7 (spec.fzl:12:5): if … then …`.
+fn rule_doc(names: &Names, r: usize, rule: &crate::model::Rule) -> String {
+    format!(
+        " Rule {} ({}:{}:{}): {}",
+        r + 1,
+        names.spec_path,
+        rule.location.line,
+        rule.location.col,
+        rule.text
+    )
+}
+
+/// A rule's (weighted, thresholded) firing expression, with `atom(input,
+/// term)` for each clause's membership.
+fn rule_expr(
+    model: &Model,
+    rule: &crate::model::Rule,
+    atom: &dyn Fn(usize, usize) -> TokenStream,
+) -> TokenStream {
+    let mut expr = condition_with(&rule.antecedent, atom);
+    if rule.weight != 1.0 {
+        let w = float(rule.weight);
+        expr = quote!(#expr.scale(#w));
+    }
+    let t = model.settings.activation_threshold;
+    if t > 0.0 {
+        let t = float(t);
+        expr = quote!(fz::activate(#expr, #t));
+    }
+    expr
 }
 
 /// Step 1: clamp each used input and evaluate its terms.
@@ -122,24 +395,11 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
     let mut out = TokenStream::new();
     for (r, rule) in model.rules.iter().enumerate() {
         let f = firing_ident(r);
-        let mut expr = condition(&rule.antecedent);
-        if rule.weight != 1.0 {
-            let w = float(rule.weight);
-            expr = quote!(#expr.scale(#w));
-        }
-        let t = model.settings.activation_threshold;
-        if t > 0.0 {
-            let t = float(t);
-            expr = quote!(fz::activate(#expr, #t));
-        }
-        let doc = format!(
-            " Rule {} ({}:{}:{}): {}",
-            r + 1,
-            names.spec_path,
-            rule.location.line,
-            rule.location.col,
-            rule.text
-        );
+        let expr = rule_expr(model, rule, &|i, t| {
+            let (mu, t) = (mu_ident(i), index(t));
+            quote!(#mu[#t])
+        });
+        let doc = rule_doc(names, r, rule);
         out.extend(quote! {
             #[doc = #doc]
             let #f: fz::Interval = #expr;
@@ -151,12 +411,10 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
 /// A rule condition as one expression, evaluated in the order of the
 /// interpreter's postfix program (`plan::Op`): left operand, right
 /// operand, connective; a clause's hedges innermost first.
-fn condition(a: &Antecedent) -> TokenStream {
+fn condition_with(a: &Antecedent, atom: &dyn Fn(usize, usize) -> TokenStream) -> TokenStream {
     match a {
         Antecedent::Is { input, term, hedges } => {
-            let mu = mu_ident(*input);
-            let t = index(*term);
-            let mut e = quote!(#mu[#t]);
+            let mut e = atom(*input, *term);
             for &h in hedges.iter().rev() {
                 let h = hedge(h);
                 e = quote!(#h.apply_interval(#e));
@@ -164,18 +422,19 @@ fn condition(a: &Antecedent) -> TokenStream {
             e
         }
         Antecedent::And(x, y) => {
-            let (x, y) = (condition(x), condition(y));
+            let (x, y) = (condition_with(x, atom), condition_with(y, atom));
             quote!(fz::firing(__T, #x, #y))
         }
         Antecedent::Or(x, y) => {
-            let (x, y) = (condition(x), condition(y));
+            let (x, y) = (condition_with(x, atom), condition_with(y, atom));
             quote!(fz::disjunction(__S, #x, #y))
         }
     }
 }
 
-/// Steps 3–5 for output `o`.
-fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream {
+/// Steps 3–5 for output `o` (step 3 already done into `__acc_{o}` when
+/// `sparse`).
+fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, sparse: bool) -> TokenStream {
     let n_terms = index(op.n_terms);
     let acc_fn = match plan.type_reduction {
         TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
@@ -277,11 +536,15 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
         }
     };
     let accumulate: Vec<TokenStream> = accumulate.collect();
-    let acc = if accumulate.is_empty() {
+    let acc = if sparse {
+        let a = acc_ident(o);
+        quote!(let acc = #a;)
+    } else if accumulate.is_empty() {
         quote!(let acc = [fz::Interval::ZERO; #n_terms];)
     } else {
         quote!(let mut acc = [fz::Interval::ZERO; #n_terms];)
     };
+    let accumulate = if sparse { Vec::new() } else { accumulate };
     quote! {{
         #acc
         #(#accumulate)*

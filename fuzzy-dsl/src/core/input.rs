@@ -74,3 +74,26 @@ impl Universe {
         self.lo + (k as f64 + 0.5) * dx
     }
 }
+
+/// The segment of a (clamped, not NaN) input between the cut points `cuts`
+/// (ascending): the number of cuts strictly below `x`, so segment `k` is
+/// `(cuts[k−1], cuts[k]]`. Branch-free: one comparison and one add per cut.
+/// Sparse firing evaluates only the terms and rules that can be non-zero in
+/// the segment (see `fuzzy_dsl::plan::sparse`).
+///
+/// ```
+/// use fuzzy_dsl::core::segment;
+/// let cuts = [0.1, 0.3, 0.8];
+/// assert_eq!(segment(0.0, &cuts), 0);
+/// assert_eq!(segment(0.1, &cuts), 0);
+/// assert_eq!(segment(0.2, &cuts), 1);
+/// assert_eq!(segment(5.0, &cuts), 3);
+/// ```
+#[inline(always)]
+pub fn segment(x: f64, cuts: &[f64]) -> usize {
+    let mut k = 0;
+    for &c in cuts {
+        k += (x > c) as usize;
+    }
+    k
+}

@@ -40,7 +40,7 @@ pub use hedge::Hedge;
 pub use infer::{
     accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
 };
-pub use input::Universe;
+pub use input::{Universe, segment};
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};
 pub use snorm::{SNorm, disjunction};

@@ -471,6 +471,26 @@ impl It2Set {
         [self.upper.slopes(), self.lower.slopes()]
     }
 
+    /// The hull of the upper and the lower MF's [`Mf::support`]
+    /// (`±∞` where either is unbounded): outside it the membership is
+    /// exactly `[0, 0]`, which sparse firing (`fuzzy_dsl::plan::sparse`)
+    /// relies on.
+    ///
+    /// ```
+    /// use fuzzy_dsl::core::{It2Set, Mf};
+    /// let m = It2Set {
+    ///     upper: Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 1.0 },
+    ///     lower: Mf::Tri { a: 0.2, b: 0.6, c: 1.3, h: 0.8 },
+    /// };
+    /// assert_eq!(m.support(), (0.1, 1.5));
+    /// assert_eq!(m.eval(0.1), fuzzy_dsl::core::Interval::ZERO);
+    /// ```
+    pub fn support(&self) -> (f64, f64) {
+        const ALL: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
+        let (a, b) = (self.upper.support().unwrap_or(ALL), self.lower.support().unwrap_or(ALL));
+        (a.0.min(b.0), a.1.max(b.1))
+    }
+
     /// Whether the set is type-1 (lower = upper).
     pub fn is_type1(&self) -> bool {
         self.upper == self.lower
