@@ -37,6 +37,8 @@ mod ekm;
 #[allow(clippy::indexing_slicing)]
 mod exhaustive;
 #[allow(clippy::indexing_slicing)]
+mod few_points;
+#[allow(clippy::indexing_slicing)]
 mod km;
 #[allow(clippy::indexing_slicing)]
 mod nie_tan;
@@ -148,7 +150,7 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
     }
     // Each algorithm returns NaN itself when Σ up = 0 (nothing fired).
     match alg {
-        TrAlgorithm::Km => km::km(side, x, lo, up),
+        TrAlgorithm::Km => few_points::km_few(side, x, lo, up),
         TrAlgorithm::Ekm => ekm::ekm(side, x, lo, up),
         TrAlgorithm::Eiasc => eiasc::eiasc(side, x, lo, up),
         TrAlgorithm::Exhaustive => exhaustive::exhaustive(side, x, lo, up),
