@@ -10,6 +10,7 @@
 //! - each rule's condition as a flat postfix program ([`Op`]);
 //! - each input's sparse-firing segments ([`sparse`]).
 
+pub mod flat;
 pub mod sparse;
 
 use crate::core::{Defuzzifier, Hedge, Interval, SNorm, TNorm, TrAlgorithm, Universe};

@@ -4,10 +4,11 @@ use std::path::{Path, PathBuf};
 
 use crate::core::{
     Defuzzifier, Interval, accumulate_max, accumulate_sum, activate, aggregate, defuzzify,
-    disjunction, finish, firing, reduce_interval,
+    disjunction, finish, firing, reduce_interval, segment,
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
+use crate::plan::flat::{Condition, FlatPlan};
 use crate::plan::{Op, Plan};
 
 /// Why a spec could not be loaded.
@@ -81,12 +82,8 @@ pub struct Spec {
     model: Model,
     plan: Plan,
     warnings: Diagnostics,
-    /// Per input, per term: the MF slopes' reciprocals (computed once here,
-    /// folded as constants in generated code; the same bits either way).
-    slopes: Vec<Vec<[[f64; 2]; 2]>>,
-    /// Per output: `(rule, term)` for every rule that concludes it, in rule
-    /// order.
-    conclusions: Vec<Vec<(usize, usize)>>,
+    /// The plan's flat tables.
+    flat: FlatPlan,
 }
 
 /// Reusable buffers for [`Spec::eval_with`]: evaluation without allocation.
@@ -94,7 +91,8 @@ pub struct Spec {
 pub struct Scratch {
     memberships: Vec<Interval>,
     stack: Vec<Interval>,
-    rule_firing: Vec<Interval>,
+    /// The live rules (bit `r` of word `r / 64`).
+    mask: Vec<u64>,
     term_firing: Vec<Interval>,
     lo_l: Vec<f64>,
     up_l: Vec<f64>,
@@ -120,17 +118,8 @@ impl Spec {
     /// Build the interpreter for an already validated model.
     pub fn from_model(model: Model, warnings: Diagnostics) -> Spec {
         let plan = Plan::new(&model);
-        let conclusions = (0..model.outputs.len())
-            .map(|o| {
-                let concluding = model.rules.iter().enumerate().filter_map(|(r, rule)| {
-                    rule.consequents.iter().find(|(out, _)| *out == o).map(|&(_, t)| (r, t))
-                });
-                concluding.collect()
-            })
-            .collect();
-        let slopes =
-            model.inputs.iter().map(|v| v.terms.iter().map(|t| t.set.slopes()).collect()).collect();
-        Spec { model, plan, warnings, slopes, conclusions }
+        let flat = FlatPlan::new(&model, &plan);
+        Spec { model, plan, warnings, flat }
     }
 
     /// The same controller with other inference settings (t-norm, type
@@ -151,6 +140,7 @@ impl Spec {
     pub fn with_settings(mut self, settings: crate::model::Settings) -> Spec {
         self.model.settings = settings;
         self.plan = Plan::new(&self.model);
+        self.flat = FlatPlan::new(&self.model, &self.plan);
         self
     }
 
@@ -212,68 +202,86 @@ impl Spec {
         let Scratch {
             memberships: mu,
             stack,
-            rule_firing,
+            mask,
             term_firing: acc,
             lo_l,
             up_l,
             lo_r,
             up_r,
         } = scratch;
-        // 1. Memberships of every input term (NaN: [0, 0]).
+        let (plan, fp) = (&self.plan, &self.flat);
         mu.clear();
-        for ((v, slopes), &x) in m.inputs.iter().zip(&self.slopes).zip(inputs) {
-            match v.universe.clamp(x) {
-                Some(x) => {
-                    mu.extend(v.terms.iter().zip(slopes).map(|(t, s)| t.set.eval_with_slopes(x, s)))
+        mu.resize(fp.n_memberships, Interval::ZERO);
+        mask.clear();
+        mask.resize(fp.words, !0);
+        // 1. Each input clamped and placed in its sparse-firing segment;
+        //    only that segment's live terms are evaluated (the others are
+        //    exactly [0, 0]), and only the rules that no input's segment
+        //    forces to [0, 0] stay in the mask.
+        for (((v, segs), &x), &base) in
+            m.inputs.iter().zip(&plan.segments).zip(inputs).zip(&fp.segment_base)
+        {
+            let (x, s) = match v.universe.clamp(x) {
+                Some(x) => (x, segment(x, &segs.cuts)),
+                None => (0.0, segs.nan()),
+            };
+            let g = base + s;
+            let live = fp.live_start.get(g..g + 2).unwrap_or(&[0, 0]);
+            for &k in fp.live_terms.get(live[0]..live[1]).unwrap_or(&[]) {
+                if let (Some(slot), Some((set, slopes))) = (mu.get_mut(k), fp.sets.get(k)) {
+                    *slot = set.eval_with_slopes(x, slopes);
                 }
-                None => mu.extend(v.terms.iter().map(|_| Interval::ZERO)),
+            }
+            let words = fp.rule_masks.get(g * fp.words..(g + 1) * fp.words).unwrap_or(&[]);
+            for (w, &bits) in mask.iter_mut().zip(words) {
+                *w &= bits;
             }
         }
-        // 2. Each rule's firing interval: its condition's postfix program
-        //    (hedges, `and` by the t-norm, `or` by the s-norm), times its
-        //    weight (not applied when 1, as in generated code).
-        rule_firing.clear();
-        stack.reserve(self.plan.stack_depth);
-        for r in &self.plan.rules {
-            stack.clear();
-            for op in self.plan.ops.get(r.start..r.end).unwrap_or(&[]) {
-                match *op {
-                    Op::Load(k) => stack.push(mu.get(k).copied().unwrap_or(Interval::ZERO)),
-                    Op::Hedge(h) => {
-                        if let Some(top) = stack.last_mut() {
-                            *top = h.apply_interval(*top);
+        // 2–3. Each live rule's firing interval (a rule-table conjunction
+        //    folded by the t-norm in clause order, else its postfix
+        //    program), times its weight (not applied when 1, as in generated
+        //    code), after the activation threshold; merged into its
+        //    consequent terms in rule order.
+        acc.clear();
+        acc.resize(fp.n_output_terms, Interval::ZERO);
+        let t = plan.activation_threshold;
+        let centre_of_sets = plan.type_reduction == TypeReduction::CentreOfSets;
+        for (w, &word) in mask.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                let r = w * 64 + bits.trailing_zeros() as usize;
+                bits &= bits - 1;
+                let (Some(rule), Some(cond)) = (plan.rules.get(r), fp.conditions.get(r)) else {
+                    break;
+                };
+                let f = match *cond {
+                    Condition::Conjunction { start, end } => {
+                        let clauses = fp.clauses.get(start..end).unwrap_or(&[]);
+                        let mut it = clauses.iter().map(|&k| mu.get(k).copied().unwrap_or_default());
+                        let first = it.next().unwrap_or_default();
+                        it.fold(first, |a, b| firing(plan.t_norm, a, b))
+                    }
+                    Condition::Program => self.run_program(stack, mu, rule),
+                };
+                let f = if rule.weight == 1.0 { f } else { f.scale(rule.weight) };
+                let f = if t > 0.0 { activate(f, t) } else { f };
+                let cs = fp.consequent_start.get(r..r + 2).unwrap_or(&[0, 0]);
+                for &c in fp.consequents.get(cs[0]..cs[1]).unwrap_or(&[]) {
+                    if let Some(a) = acc.get_mut(c) {
+                        if centre_of_sets {
+                            accumulate_sum(a, f);
+                        } else {
+                            accumulate_max(a, f);
                         }
                     }
-                    Op::And | Op::Or => {
-                        let (Some(b), Some(a)) = (stack.pop(), stack.pop()) else { break };
-                        stack.push(match op {
-                            Op::And => firing(self.plan.t_norm, a, b),
-                            Op::Or | Op::Load(_) | Op::Hedge(_) => {
-                                disjunction(self.plan.s_norm, a, b)
-                            }
-                        });
-                    }
                 }
             }
-            let f = stack.pop().unwrap_or(Interval::ZERO);
-            let f = if r.weight == 1.0 { f } else { f.scale(r.weight) };
-            let t = self.plan.activation_threshold;
-            rule_firing.push(if t > 0.0 { activate(f, t) } else { f });
         }
-        for ((op, y), concl) in self.plan.outputs.iter().zip(out.iter_mut()).zip(&self.conclusions)
-        {
-            // 3. Merged per consequent term, in rule order.
-            acc.clear();
-            acc.resize(op.n_terms, Interval::ZERO);
-            for &(r, term) in concl {
-                match self.plan.type_reduction {
-                    TypeReduction::CentreOfSets => accumulate_sum(&mut acc[term], rule_firing[r]),
-                    TypeReduction::Centroid => accumulate_max(&mut acc[term], rule_firing[r]),
-                }
-            }
+        for ((op, y), &off) in plan.outputs.iter().zip(out.iter_mut()).zip(&fp.output_offset) {
+            let acc = acc.get(off..off + op.n_terms).unwrap_or(&[]);
             // 4. Type reduction.
-            let alg = self.plan.algorithm;
-            let r = match self.plan.type_reduction {
+            let alg = plan.algorithm;
+            let r = match plan.type_reduction {
                 TypeReduction::CentreOfSets => {
                     gather(lo_l, up_l, acc, &op.order_l);
                     gather(lo_r, up_r, acc, &op.order_r);
@@ -285,8 +293,8 @@ impl Spec {
                     lo_l.resize(n, 0.0);
                     up_l.clear();
                     up_l.resize(n, 0.0);
-                    aggregate(self.plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
-                    match self.plan.defuzzifier {
+                    aggregate(plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
+                    match plan.defuzzifier {
                         Defuzzifier::Centroid => {
                             crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
                         }
@@ -299,6 +307,36 @@ impl Spec {
             *y = finish(r, op.default);
         }
         Ok(())
+    }
+
+    /// A rule condition's postfix program on the memberships `mu`: hedges,
+    /// `and` by the t-norm, `or` by the s-norm.
+    fn run_program(
+        &self,
+        stack: &mut Vec<Interval>,
+        mu: &[Interval],
+        r: &crate::plan::RulePlan,
+    ) -> Interval {
+        stack.clear();
+        stack.reserve(self.plan.stack_depth);
+        for op in self.plan.ops.get(r.start..r.end).unwrap_or(&[]) {
+            match *op {
+                Op::Load(k) => stack.push(mu.get(k).copied().unwrap_or(Interval::ZERO)),
+                Op::Hedge(h) => {
+                    if let Some(top) = stack.last_mut() {
+                        *top = h.apply_interval(*top);
+                    }
+                }
+                Op::And | Op::Or => {
+                    let (Some(b), Some(a)) = (stack.pop(), stack.pop()) else { break };
+                    stack.push(match op {
+                        Op::And => firing(self.plan.t_norm, a, b),
+                        Op::Or | Op::Load(_) | Op::Hedge(_) => disjunction(self.plan.s_norm, a, b),
+                    });
+                }
+            }
+        }
+        stack.pop().unwrap_or(Interval::ZERO)
     }
 }
 
