@@ -1,6 +1,6 @@
 //! A counting global allocator proves that generated inference allocates
 //! nothing: per call of `infer`, `infer_interval`, `infer_array` and per
-//! `infer_batch` over 1024 inputs, for every paper controller, including
+//! `infer_batch` and `infer_batch_simd` over 1024 inputs, for every paper controller, including
 //! NaN and infinite inputs; and that the interpreter's `eval_with` allocates
 //! only on its first call with a scratch. (Its own test binary: a `#[global_allocator]`
 //! is per binary.)
@@ -91,6 +91,9 @@ fn generated_inference_never_allocates() {
         assert_eq!(FlcRt::infer_batch(&d, &th, &mut rt), 1024);
         assert_eq!(FlcRo::infer_batch(&d, &th, &mut ro), 1024);
         assert_eq!(FlcRtCentroid::infer_batch(&d, &th, &mut rc), 1024);
+        assert_eq!(FlcRt::infer_batch_simd(&d, &th, &mut rt), 1024);
+        assert_eq!(FlcRo::infer_batch_simd(&d, &th, &mut ro), 1024);
+        assert_eq!(FlcRtCentroid::infer_batch_simd(&d, &th, &mut rc), 1024);
     });
     assert_eq!(n, 0, "allocations per batch");
     assert!(sink.is_finite());

@@ -15,6 +15,7 @@
 
 use fuzzy_dsl::Spec;
 use fuzzy_dsl::core::Interval;
+use fuzzy_dsl::core::lanes::{IntervalLanes, LANES, Lanes};
 use integration_tests::{FlcRo, FlcRt, FlcRtCentroid, interpreter, interpreter_with};
 
 // The same spec under the other algorithms (each compiled by the macro).
@@ -300,6 +301,71 @@ fn tipper_defuzzifiers_match_the_interpreter_bit_for_bit() {
     compare(&som, TipperSom::infer_array, 20_000);
     let lom = tipper(&[("defuzzifier", "largest_of_maximum"), ("activation_threshold", "0")]);
     compare(&lom, TipperLom::infer_array, 20_000);
+}
+
+/// `infer_lanes` of a two-input controller as a one-point function: the
+/// point goes into lane `k mod LANES` of call `k`, the other lanes hold
+/// fillers (in range, out of range, NaN), so that lanes are checked to be
+/// independent of each other.
+fn in_lanes<const M: usize>(
+    f: fn(Lanes, Lanes) -> [IntervalLanes; M],
+) -> impl Fn([f64; 2]) -> [Interval; M] {
+    let calls = std::cell::Cell::new(0usize);
+    move |x: [f64; 2]| {
+        let l = calls.get() % LANES;
+        calls.set(calls.get() + 1);
+        let mut a = [0.2, 7.0, f64::NAN, 0.9, -1.0, 1.2, 3.0, 0.05];
+        let mut b = [-0.3, 0.1, 2.0, f64::NAN, -9.0, 1.0, 0.6, -2.5];
+        (a[l], b[l]) = (x[0], x[1]);
+        f(a, b).map(|y| y.lane(l))
+    }
+}
+
+#[test]
+fn lanes_match_the_interpreter_bit_for_bit() {
+    let rt = |alg| interpreter_with("specs/flc_rt.fzl", &[("algorithm", alg)]);
+    compare(&interpreter("specs/flc_rt.fzl"), in_lanes(FlcRt::infer_lanes), 100_000);
+    compare(&interpreter("specs/flc_ro.fzl"), in_lanes(FlcRo::infer_lanes), 20_000);
+    let centroid = interpreter_with("specs/flc_rt.fzl", &[("type_reduction", "centroid")]);
+    compare(&centroid, in_lanes(FlcRtCentroid::infer_lanes), 20_000);
+    let exhaustive = integration_tests::FlcRtExhaustive::infer_lanes;
+    compare(&rt("exhaustive"), in_lanes(exhaustive), 100_000);
+    compare(&rt("nie_tan"), in_lanes(RtNt::infer_lanes), 20_000);
+    compare(&rt("eiasc"), in_lanes(RtEiasc::infer_lanes), 20_000);
+    let connectives = interpreter("specs/examples/connectives_it2.fzl");
+    compare(&connectives, in_lanes(Connectives::infer_lanes), 20_000);
+    let tipper = interpreter_with("specs/examples/tipper_t1.fzl", &[("defuzzifier", "bisector")]);
+    compare(&tipper, in_lanes(TipperBisector::infer_lanes), 20_000);
+}
+
+#[test]
+fn batch_simd_agrees_with_infer() {
+    use integration_tests::{FlcRtExhaustive, FlcRtExhaustiveOutput, FlcRtOutput};
+    // 2 chunks of LANES and a remainder, every special value somewhere.
+    let mut rng = Rng(7);
+    let n = 2 * LANES + 3;
+    let d: Vec<f64> = (0..n)
+        .map(|k| if k % 5 == 4 { SPECIAL[k % SPECIAL.len()] } else { rng.unit() * 7.0 - 0.5 })
+        .collect();
+    let th: Vec<f64> = (0..n)
+        .map(|k| if k % 7 == 6 { SPECIAL[k % SPECIAL.len()] } else { rng.unit() * 8.0 - 4.0 })
+        .collect();
+    let sentinel = FlcRtOutput { v_r: -1.0, v_l: -1.0 };
+    let mut out = vec![sentinel; n + 4];
+    assert_eq!(FlcRt::infer_batch_simd(&d, &th, &mut out), n);
+    let mut ex = vec![FlcRtExhaustiveOutput::default(); n];
+    assert_eq!(FlcRtExhaustive::infer_batch_simd(&d, &th, &mut ex), n);
+    for k in 0..n {
+        let (want, want_ex) = (FlcRt::infer(d[k], th[k]), FlcRtExhaustive::infer(d[k], th[k]));
+        assert_eq!(out[k].v_r.to_bits(), want.v_r.to_bits(), "{k}");
+        assert_eq!(out[k].v_l.to_bits(), want.v_l.to_bits(), "{k}");
+        assert_eq!(ex[k].v_r.to_bits(), want_ex.v_r.to_bits(), "{k}");
+        assert_eq!(ex[k].v_l.to_bits(), want_ex.v_l.to_bits(), "{k}");
+    }
+    assert!(out[n..].iter().all(|o| *o == sentinel));
+    // The common length: a shorter input slice bounds it.
+    assert_eq!(FlcRt::infer_batch_simd(&d[..LANES + 1], &th, &mut out), LANES + 1);
+    assert_eq!(FlcRt::infer_batch_simd(&[], &th, &mut out), 0);
 }
 
 #[test]

@@ -10,6 +10,8 @@
 //!   controller with `algorithm = exhaustive`;
 //! - `inference/flc_rt/batch1024{,_exhaustive}/generated`: `infer_batch`
 //!   over 1024 inputs (throughput reported per inference);
+//! - `inference/flc_rt/batch1024_simd{,_km}`: `infer_batch_simd` (8 lanes,
+//!   run-time AVX-512/AVX2 dispatch) of the exhaustive and the KM controller;
 //! - `inference/flc_rt/handwritten`: a plain hand-written Rust FLC-RT
 //!   (`handwritten.rs`), on the same 64 inputs as `inference/flc_rt/*`, so
 //!   that every run shows the generated code's ratio to it.
@@ -117,6 +119,16 @@ fn inference(c: &mut Criterion) {
     let mut out_exhaustive = vec![integration_tests::FlcRtExhaustiveOutput::default(); n];
     g.bench_function("batch1024_exhaustive/generated", |b| {
         b.iter(|| FlcRtExhaustive::infer_batch(black_box(&d), black_box(&th), &mut out_exhaustive))
+    });
+    // Lanes (`infer_batch_simd`, run-time CPU-feature dispatch): the
+    // exhaustive controller reduces in lanes, the KM one lane by lane.
+    g.bench_function("batch1024_simd", |b| {
+        b.iter(|| {
+            FlcRtExhaustive::infer_batch_simd(black_box(&d), black_box(&th), &mut out_exhaustive)
+        })
+    });
+    g.bench_function("batch1024_simd_km", |b| {
+        b.iter(|| FlcRt::infer_batch_simd(black_box(&d), black_box(&th), &mut out))
     });
     g.finish();
 }

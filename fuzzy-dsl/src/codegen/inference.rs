@@ -38,7 +38,8 @@ pub(super) fn infer_body(
     let mut outputs = Vec::with_capacity(model.outputs.len());
     for (o, op) in plan.outputs.iter().enumerate() {
         let name = &names.outputs[o];
-        let value = output(model, plan, o, op, sparse);
+        let mode = if sparse { Mode::Sparse } else { Mode::Dense };
+        let value = output(model, plan, o, op, mode);
         let doc = format!(
             " Output `{}`: {} rule(s), {} term(s).",
             model.outputs[o].name,
@@ -432,13 +433,25 @@ fn condition_with(a: &Antecedent, atom: &dyn Fn(usize, usize) -> TokenStream) ->
     }
 }
 
-/// Steps 3–5 for output `o` (step 3 already done into `__acc_{o}` when
-/// `sparse`).
-fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, sparse: bool) -> TokenStream {
+/// How the firings reach an output's type reduction.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Every rule's `__f_{r}` exists; merge them here.
+    Dense,
+    /// Sparse firing already merged them into `__acc_{o}`.
+    Sparse,
+    /// `__f_{r}` are [`crate::core::lanes::IntervalLanes`]; merge them here.
+    Lanes,
+}
+
+/// Steps 3–5 for output `o`.
+fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> TokenStream {
     let n_terms = index(op.n_terms);
-    let acc_fn = match plan.type_reduction {
-        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
-        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    let acc_fn = match (plan.type_reduction, mode) {
+        (TypeReduction::CentreOfSets, Mode::Lanes) => quote!(fz::lanes::accumulate_sum),
+        (TypeReduction::Centroid, Mode::Lanes) => quote!(fz::lanes::accumulate_max),
+        (TypeReduction::CentreOfSets, _) => quote!(fz::accumulate_sum),
+        (TypeReduction::Centroid, _) => quote!(fz::accumulate_max),
     };
     let accumulate = model.rules.iter().enumerate().filter_map(|(r, rule)| {
         let &(_, term) = rule.consequents.iter().find(|c| c.0 == o)?;
@@ -536,20 +549,190 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, sparse: bool) -
         }
     };
     let accumulate: Vec<TokenStream> = accumulate.collect();
-    let acc = if sparse {
+    let zero = if mode == Mode::Lanes {
+        quote!(fz::lanes::IntervalLanes::ZERO)
+    } else {
+        quote!(fz::Interval::ZERO)
+    };
+    let acc = if mode == Mode::Sparse {
         let a = acc_ident(o);
         quote!(let acc = #a;)
     } else if accumulate.is_empty() {
-        quote!(let acc = [fz::Interval::ZERO; #n_terms];)
+        quote!(let acc = [#zero; #n_terms];)
     } else {
-        quote!(let mut acc = [fz::Interval::ZERO; #n_terms];)
+        quote!(let mut acc = [#zero; #n_terms];)
     };
-    let accumulate = if sparse { Vec::new() } else { accumulate };
+    let accumulate = if mode == Mode::Sparse { Vec::new() } else { accumulate };
+    let reduce = match mode {
+        Mode::Dense | Mode::Sparse => reduce,
+        Mode::Lanes
+            if plan.type_reduction == TypeReduction::CentreOfSets
+                && crate::core::lanes::reduces_in_lanes(plan.algorithm) =>
+        {
+            lanes_reduce(model, o, op, &alg, &default)
+        }
+        Mode::Lanes => quote! {
+            // Type reduction per lane, by the scalar code of `infer_interval`.
+            fz::lanes::per_lane(|__l| {
+                let acc: [fz::Interval; #n_terms] = acc.map(|a| a.lane(__l));
+                #reduce
+            })
+        },
+    };
     quote! {{
         #acc
         #(#accumulate)*
         #reduce
     }}
+}
+
+/// Centre-of-sets type reduction of output `o` in lanes (a branch-free
+/// algorithm), from `acc: [IntervalLanes; n]`.
+fn lanes_reduce(
+    model: &Model,
+    o: usize,
+    op: &OutputPlan,
+    alg: &TokenStream,
+    default: &TokenStream,
+) -> TokenStream {
+    let n_terms = index(op.n_terms);
+    let cl = float_array(&op.cl_sorted);
+    let cr = float_array(&op.cr_sorted);
+    let gather = |order: &[usize], hi: bool| {
+        let items = order.iter().map(|&t| {
+            let t = index(t);
+            if hi { quote!(acc[#t].hi) } else { quote!(acc[#t].lo) }
+        });
+        quote!([#(#items),*])
+    };
+    let (lo_l, up_l) = (gather(&op.order_l, false), gather(&op.order_l, true));
+    let (lo_r, up_r) = (gather(&op.order_r, false), gather(&op.order_r, true));
+    let doc_c = format!(
+        " The left centroids `c_l`, ascending (terms {}).",
+        term_list(&model.outputs[o], &op.order_l)
+    );
+    let doc_r = format!(
+        " The right centroids `c_r`, ascending (terms {}).",
+        term_list(&model.outputs[o], &op.order_r)
+    );
+    quote! {
+        #[doc = #doc_c]
+        const __CL: [f64; #n_terms] = #cl;
+        #[doc = #doc_r]
+        const __CR: [f64; #n_terms] = #cr;
+        let (lo_l, up_l) = (#lo_l, #up_l);
+        let (lo_r, up_r) = (#lo_r, #up_r);
+        fz::lanes::finish(
+            fz::lanes::IntervalLanes {
+                lo: fz::lanes::reduce(#alg, fz::tr::Side::Left, &__CL, &lo_l, &up_l),
+                hi: fz::lanes::reduce(#alg, fz::tr::Side::Right, &__CR, &lo_r, &up_r),
+            },
+            #default,
+        )
+    }
+}
+
+/// The body of the generated `infer_lanes`: every term and rule evaluated
+/// (dense) on [`crate::core::lanes::LANES`] inputs per variable, ending in
+/// the array of each output's `IntervalLanes`.
+pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let krate = &names.krate;
+    let t = t_norm(plan.t_norm);
+    let t_used = plan.type_reduction == TypeReduction::Centroid
+        || model.rules.iter().any(|r| r.antecedent.uses_and());
+    let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
+    let s = s_norm(plan.s_norm);
+    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
+        quote!(const __S: fz::SNorm = #s;)
+    } else {
+        TokenStream::new()
+    };
+    let used = used_inputs(model);
+    let mut body = TokenStream::new();
+    for (i, var) in model.inputs.iter().enumerate() {
+        let x = &names.inputs[i];
+        if !used.contains(&i) {
+            body.extend(quote! { let _ = #x; });
+            continue;
+        }
+        let (mu, xi, nan) = (mu_ident(i), format_ident!("__x_{}", i), format_ident!("__nan_{}", i));
+        let n = index(var.terms.len());
+        let u = universe(var.universe);
+        let consts = var.terms.iter().enumerate().map(|(k, t)| {
+            let c = format_ident!("__S_{}_{}", i, k);
+            let set = it2_set(&t.set);
+            let doc = format!(" `{}` is `{}` = {}", var.name, t.name, t.source);
+            quote! {
+                #[doc = #doc]
+                const #c: fz::It2Set = #set;
+            }
+        });
+        let sets = (0..var.terms.len()).map(|k| {
+            let c = format_ident!("__S_{}_{}", i, k);
+            quote!(fz::lanes::eval(&#c, &#xi, &#nan))
+        });
+        let doc = format!(" Memberships of `{}` per lane (NaN lanes: `[0, 0]`).", var.name);
+        body.extend(quote! {
+            #(#consts)*
+            let (#xi, #nan) = fz::lanes::clamp(#u, &#x);
+            #[doc = #doc]
+            let #mu: [fz::lanes::IntervalLanes; #n] = [#(#sets),*];
+        });
+    }
+    for (r, rule) in model.rules.iter().enumerate() {
+        let f = firing_ident(r);
+        let mut expr = condition_lanes(&rule.antecedent);
+        if rule.weight != 1.0 {
+            let w = float(rule.weight);
+            expr = quote!(#expr.map(|f| f.scale(#w)));
+        }
+        let th = model.settings.activation_threshold;
+        if th > 0.0 {
+            let th = float(th);
+            expr = quote!(#expr.map(|f| fz::activate(f, #th)));
+        }
+        let doc = rule_doc(names, r, rule);
+        body.extend(quote! {
+            #[doc = #doc]
+            let #f: fz::lanes::IntervalLanes = #expr;
+        });
+    }
+    let outputs = plan.outputs.iter().enumerate().map(|(o, op)| {
+        let value = output(model, plan, o, op, Mode::Lanes);
+        let doc = format!(" Output `{}`.", model.outputs[o].name);
+        quote! { #[doc = #doc] #value }
+    });
+    quote! {
+        use #krate::core as fz;
+        #t
+        #s
+        #body
+        [#(#outputs),*]
+    }
+}
+
+/// A rule condition in lanes: the scalar connectives and hedges lane by
+/// lane, in the order of [`condition_with`].
+fn condition_lanes(a: &Antecedent) -> TokenStream {
+    match a {
+        Antecedent::Is { input, term, hedges } => {
+            let (mu, t) = (mu_ident(*input), index(*term));
+            let mut e = quote!(#mu[#t]);
+            for &h in hedges.iter().rev() {
+                let h = hedge(h);
+                e = quote!(#e.map(|m| #h.apply_interval(m)));
+            }
+            e
+        }
+        Antecedent::And(x, y) => {
+            let (x, y) = (condition_lanes(x), condition_lanes(y));
+            quote!(#x.zip(#y, |a, b| fz::firing(__T, a, b)))
+        }
+        Antecedent::Or(x, y) => {
+            let (x, y) = (condition_lanes(x), condition_lanes(y));
+            quote!(#x.zip(#y, |a, b| fz::disjunction(__S, a, b)))
+        }
+    }
 }
 
 /// Term names in the given order: `Z, UM, M, F`.

@@ -65,6 +65,7 @@ pub(super) fn items(
     options: &Options,
     names: &Names,
     body: TokenStream,
+    lanes_body: TokenStream,
 ) -> TokenStream {
     let Names { ty, output, interval, inputs, outputs, krate, .. } = names;
     let vis = &options.vis;
@@ -119,6 +120,7 @@ pub(super) fn items(
         docs::INPUT_HANDLING.join(" "),
     ]);
     let batch = batch(names);
+    let lanes = lanes(names, n_out.clone(), lanes_body);
     let array_pat = quote!([#(#inputs),*]);
 
     quote! {
@@ -208,6 +210,8 @@ pub(super) fn items(
             }
 
             #batch
+
+            #lanes
         }
     }
 }
@@ -240,6 +244,94 @@ fn batch(names: &Names) -> TokenStream {
             for #pat in #iter {
                 *o = Self::infer(#(#vars),*);
             }
+            n
+        }
+    }
+}
+
+/// `infer_lanes` and `infer_batch_simd`: the inference on
+/// `fuzzy_dsl::core::lanes::LANES` inputs side by side, and the batch over
+/// it with run-time CPU-feature dispatch.
+fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> TokenStream {
+    let Names { ty, output, inputs, outputs, krate, .. } = names;
+    let lanes = quote!(#krate::core::lanes);
+    let args = quote!(#(#inputs: #lanes::Lanes),*);
+    let slices = quote!(#(#inputs: &[f64]),*);
+    let chunks: Vec<Ident> =
+        (0..inputs.len()).map(|k| Ident::new(&format!("__c{k}"), Span::call_site())).collect();
+    let lens = inputs.iter().map(|x| quote!(.min(#x.len())));
+    let arrays: Vec<Ident> =
+        (0..inputs.len()).map(|k| Ident::new(&format!("__a{k}"), Span::call_site())).collect();
+    let mut iter = quote!((&mut __outs));
+    let mut pat = quote!(o);
+    for c in &chunks {
+        iter = quote!(#iter.zip(&mut #c));
+        pat = quote!((#pat, #c));
+    }
+    let mut rest_iter = quote!(__outs.into_remainder().iter_mut());
+    let mut rest_pat = quote!(o);
+    for (c, a) in chunks.iter().zip(&arrays) {
+        rest_iter = quote!(#rest_iter.zip(#c.remainder()));
+        rest_pat = quote!((#rest_pat, &#a));
+    }
+    let fields = outputs.iter().enumerate().map(|(k, f)| {
+        let k = super::literals::index(k);
+        quote!(#f: __y[#k].lane(l).midpoint())
+    });
+    quote! {
+        /// [`Self::infer_interval`] on `LANES` inputs per variable side by side
+        /// (`fuzzy_dsl::core::lanes`): every term and rule evaluated, lane by
+        /// lane, by the same core functions in the same order, so each lane is
+        /// bit for bit [`Self::infer_interval`] of its inputs. The intervals in
+        /// declaration order.
+        #[inline(always)]
+        #[must_use]
+        #[allow(unused_doc_comments, clippy::let_and_return)]
+        pub fn infer_lanes(#args) -> [#lanes::IntervalLanes; #n_out] {
+            #body
+        }
+
+        /// [`Self::infer_batch`] in lanes: `LANES` inputs at a time through
+        /// [`Self::infer_lanes`] (structure of arrays), the rest one by one,
+        /// compiled for the best instruction set the CPU has
+        /// (`fuzzy_dsl::core::lanes::dispatch`). The same results, bit for bit,
+        /// as [`Self::infer`] per element; the same contract as
+        /// [`Self::infer_batch`] (common length, never panics, never
+        /// allocates). Faster than [`Self::infer_batch`] when type reduction
+        /// runs in lanes (`algorithm = exhaustive` or `nie_tan`, centre of
+        /// sets); otherwise it reduces lane by lane.
+        #[inline]
+        pub fn infer_batch_simd(#slices, out: &mut [#output]) -> usize {
+            let n = out.len() #(#lens)*;
+            let ::core::option::Option::Some(out) = out.get_mut(..n) else { return 0 };
+            #(let #inputs = #inputs.get(..n).unwrap_or(&[]);)*
+            /// The batch, run by `dispatch` inside each CPU-feature variant.
+            struct __Batch<'a> {
+                #(#inputs: &'a [f64],)*
+                out: &'a mut [#output],
+            }
+            impl #lanes::Kernel for __Batch<'_> {
+                #[inline(always)]
+                fn run(&mut self) {
+                    let mut __outs = self.out.chunks_exact_mut(#lanes::LANES);
+                    #(let mut #chunks = self.#inputs.chunks_exact(#lanes::LANES);)*
+                    for #pat in #iter {
+                        #(
+                            let ::core::result::Result::Ok(#arrays) = <#lanes::Lanes>::try_from(#chunks) else {
+                                continue;
+                            };
+                        )*
+                        let __y = #ty::infer_lanes(#(#arrays),*);
+                        for (l, o) in o.iter_mut().enumerate() {
+                            *o = #output { #(#fields),* };
+                        }
+                    }
+                    for #rest_pat in #rest_iter {
+                        *o = #ty::infer(#(#arrays),*);
+                    }
+                }
+            }
+            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
             n
         }
     }

@@ -137,7 +137,8 @@ pub fn generate(model: &Model, options: &Options) -> Result<TokenStream, Codegen
     let names = items::Names::new(model, options)?;
     let plan = Plan::new(model);
     let body = inference::infer_body(model, &plan, &names)?;
-    Ok(items::items(model, &plan, options, &names, body))
+    let lanes = inference::lanes_body(model, &plan, &names);
+    Ok(items::items(model, &plan, options, &names, body, lanes))
 }
 
 /// [`generate`], parsed with syn and formatted with prettyplease: the

@@ -30,6 +30,10 @@ mod hedge;
 mod infer;
 mod input;
 mod interval;
+// Indices there are loop variables over `0..LANES` or `0..N` on arrays of
+// exactly that length.
+#[allow(clippy::indexing_slicing)]
+pub mod lanes;
 mod mf;
 mod snorm;
 mod tnorm;
