@@ -95,6 +95,29 @@ impl Sampling {
     }
 }
 
+/// The floating-point type of generated code (`precision = f64 | f32`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Precision {
+    /// `f64` (the interpreter always computes in `f64`).
+    F64,
+    /// `f32`: inputs, outputs and the whole numeric core in single
+    /// precision, for microcontrollers with a single-precision FPU.
+    F32,
+}
+
+impl Precision {
+    /// Both, in documentation order.
+    pub const ALL: [Precision; 2] = [Precision::F64, Precision::F32];
+
+    /// The spelling used in `.fzl` files.
+    pub const fn keyword(self) -> &'static str {
+        match self {
+            Precision::F64 => "f64",
+            Precision::F32 => "f32",
+        }
+    }
+}
+
 /// Inference settings of a controller.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -122,6 +145,9 @@ pub struct Settings {
     /// firing is below `t` does not fire ([`crate::core::activate`]).
     /// FuzzyLite's `General` activation is `t = 1e-6` (its `macheps`).
     pub activation_threshold: f64,
+    /// `precision = f64 | f32` (default `f64`): the float type of generated
+    /// code.
+    pub precision: Precision,
 }
 
 impl Default for Settings {
@@ -136,6 +162,7 @@ impl Default for Settings {
             sampling: Sampling::Endpoints,
             defuzzifier: crate::core::Defuzzifier::Centroid,
             activation_threshold: 0.0,
+            precision: Precision::F64,
         }
     }
 }

@@ -6,7 +6,7 @@
 //! monotone increasing, so `[h(l), h(u)]` stays ordered; `not` is
 //! decreasing, so the ends swap: `not [l, u] = [1 − u, 1 − l]`.
 
-use super::Interval;
+use super::{Float, Interval};
 
 /// A modifier of a membership degree, written between `is` and the term.
 ///
@@ -39,24 +39,25 @@ impl Hedge {
 
     /// The degree `μ ∈ [0, 1]` modified.
     #[inline(always)]
-    pub fn apply(self, x: f64) -> f64 {
+    pub fn apply<F: Float>(self, x: F) -> F {
+        let (half, two) = (F::lit(0.5), F::lit(2.0));
         match self {
-            Hedge::Not => 1.0 - x,
+            Hedge::Not => F::ONE - x,
             Hedge::Very => x * x,
-            Hedge::Somewhat => libm::sqrt(x),
+            Hedge::Somewhat => F::sqrt(x),
             Hedge::Extremely => {
-                if x <= 0.5 {
-                    2.0 * x * x
+                if x <= half {
+                    two * x * x
                 } else {
-                    let y = 1.0 - x;
-                    1.0 - 2.0 * y * y
+                    let y = F::ONE - x;
+                    F::ONE - two * y * y
                 }
             }
             Hedge::Seldom => {
-                if x <= 0.5 {
-                    libm::sqrt(x / 2.0)
+                if x <= half {
+                    F::sqrt(x / two)
                 } else {
-                    1.0 - libm::sqrt((1.0 - x) / 2.0)
+                    F::ONE - F::sqrt((F::ONE - x) / two)
                 }
             }
         }
@@ -70,7 +71,7 @@ impl Hedge {
     /// assert_eq!(Hedge::Very.apply_interval(Interval::new(0.25, 0.5)), Interval::new(0.0625, 0.25));
     /// ```
     #[inline(always)]
-    pub fn apply_interval(self, m: Interval) -> Interval {
+    pub fn apply_interval<F: Float>(self, m: Interval<F>) -> Interval<F> {
         match self {
             Hedge::Not => Interval { lo: self.apply(m.hi), hi: self.apply(m.lo) },
             Hedge::Very | Hedge::Somewhat | Hedge::Extremely | Hedge::Seldom => {

@@ -1,6 +1,6 @@
 //! The inference steps between membership evaluation and type reduction.
 
-use super::{Interval, TNorm};
+use super::{Float, Interval, TNorm};
 
 /// A rule's firing interval from two membership intervals: `[T(a̲, b̲), T(ā, b̄)]`.
 /// Rules with more antecedents fold this left to right.
@@ -11,7 +11,7 @@ use super::{Interval, TNorm};
 /// assert_eq!(f, Interval::new(0.2, 0.5));
 /// ```
 #[inline(always)]
-pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
+pub fn firing<F: Float>(t: TNorm, a: Interval<F>, b: Interval<F>) -> Interval<F> {
     Interval { lo: t.apply(a.lo, b.lo), hi: t.apply(a.hi, b.hi) }
 }
 
@@ -25,7 +25,7 @@ pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
 /// assert_eq!(activate(Interval::new(0.0, 1e-6), 1e-6), Interval::new(0.0, 1e-6));
 /// ```
 #[inline(always)]
-pub fn activate(f: Interval, t: f64) -> Interval {
+pub fn activate<F: Float>(f: Interval<F>, t: F) -> Interval<F> {
     if f.hi < t { Interval::ZERO } else { f }
 }
 
@@ -33,7 +33,7 @@ pub fn activate(f: Interval, t: f64) -> Interval {
 /// centroid, so their firing intervals add (exact: `Σ x w` over equal `x` is
 /// `x Σ w`).
 #[inline(always)]
-pub fn accumulate_sum(acc: &mut Interval, f: Interval) {
+pub fn accumulate_sum<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
     acc.lo += f.lo;
     acc.hi += f.hi;
 }
@@ -42,7 +42,7 @@ pub fn accumulate_sum(acc: &mut Interval, f: Interval) {
 /// monotone t-norm, so rules with the same consequent term merge by the
 /// maximum of their firing intervals (exact).
 #[inline(always)]
-pub fn accumulate_max(acc: &mut Interval, f: Interval) {
+pub fn accumulate_max<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
     if f.lo > acc.lo {
         acc.lo = f.lo;
     }
@@ -71,13 +71,13 @@ pub fn accumulate_max(acc: &mut Interval, f: Interval) {
 /// assert_eq!(up, [0.5, 0.5, 0.5]);
 /// ```
 #[inline]
-pub fn aggregate(
+pub fn aggregate<F: Float>(
     t: TNorm,
-    term_firing: &[Interval],
-    lower: &[f64],
-    upper: &[f64],
-    out_lo: &mut [f64],
-    out_up: &mut [f64],
+    term_firing: &[Interval<F>],
+    lower: &[F],
+    upper: &[F],
+    out_lo: &mut [F],
+    out_up: &mut [F],
 ) {
     // One loop per t-norm, so that the inner loop has no match in it.
     match t {
@@ -94,22 +94,22 @@ pub fn aggregate(
 }
 
 #[inline(always)]
-fn aggregate_with(
-    t: impl Fn(f64, f64) -> f64,
-    term_firing: &[Interval],
-    lower: &[f64],
-    upper: &[f64],
-    out_lo: &mut [f64],
-    out_up: &mut [f64],
+fn aggregate_with<F: Float>(
+    t: impl Fn(F, F) -> F,
+    term_firing: &[Interval<F>],
+    lower: &[F],
+    upper: &[F],
+    out_lo: &mut [F],
+    out_up: &mut [F],
 ) {
     let n = out_lo.len().min(out_up.len());
     let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(..n), out_up.get_mut(..n)) else {
         return;
     };
-    out_lo.fill(0.0);
-    out_up.fill(0.0);
+    out_lo.fill(F::ZERO);
+    out_up.fill(F::ZERO);
     for (ti, f) in term_firing.iter().enumerate() {
-        if !(f.hi > 0.0) {
+        if !(f.hi > F::ZERO) {
             continue;
         }
         // Row `ti` of the sampled MFs; a table too short for the terms (or
@@ -138,7 +138,7 @@ fn aggregate_with(
 /// The type-reduced interval, or `[default, default]` when no rule fired
 /// (the reduction returned NaN).
 #[inline(always)]
-pub fn finish(y: Interval, default: f64) -> Interval {
+pub fn finish<F: Float>(y: Interval<F>, default: F) -> Interval<F> {
     if y.lo.is_nan() || y.hi.is_nan() { Interval::point(default) } else { y }
 }
 
@@ -156,15 +156,15 @@ pub fn finish(y: Interval, default: f64) -> Interval {
 /// assert!((y.lo - 1.0 / 3.0).abs() < 1e-15 && (y.hi - 2.0 / 3.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
-pub fn reduce_interval(
+pub fn reduce_interval<F: Float>(
     alg: super::TrAlgorithm,
-    xl: &[f64],
-    lo_l: &[f64],
-    up_l: &[f64],
-    xr: &[f64],
-    lo_r: &[f64],
-    up_r: &[f64],
-) -> Interval {
+    xl: &[F],
+    lo_l: &[F],
+    up_l: &[F],
+    xr: &[F],
+    lo_r: &[F],
+    up_r: &[F],
+) -> Interval<F> {
     Interval {
         lo: super::tr::reduce(alg, super::Side::Left, xl, lo_l, up_l),
         hi: super::tr::reduce(alg, super::Side::Right, xr, lo_r, up_r),

@@ -1,6 +1,8 @@
 //! Crisp inputs: universes of discourse and the handling of out-of-range,
 //! infinite and NaN values.
 
+use super::Float;
+
 /// A universe of discourse `[lo, hi]` of an input or output variable.
 ///
 /// ```
@@ -29,13 +31,14 @@ impl Universe {
     /// the inference treats as "no information": every membership of that
     /// input is `[0, 0]`, so the rules that use it do not fire.
     #[inline]
-    pub fn clamp(self, x: f64) -> Option<f64> {
+    pub fn clamp<F: Float>(self, x: F) -> Option<F> {
+        let (lo, hi) = (F::lit(self.lo), F::lit(self.hi));
         if x.is_nan() {
             None
-        } else if x < self.lo {
-            Some(self.lo)
-        } else if x > self.hi {
-            Some(self.hi)
+        } else if x < lo {
+            Some(lo)
+        } else if x > hi {
+            Some(hi)
         } else {
             Some(x)
         }
@@ -90,7 +93,7 @@ impl Universe {
 /// assert_eq!(segment(5.0, &cuts), 3);
 /// ```
 #[inline(always)]
-pub fn segment(x: f64, cuts: &[f64]) -> usize {
+pub fn segment<F: Float>(x: F, cuts: &[F]) -> usize {
     let mut k = 0;
     for &c in cuts {
         k += (x > c) as usize;

@@ -1,6 +1,8 @@
 //! Closed intervals `[lo, hi]`: firing intervals `[f̲, f̄]` and type-reduced
 //! outputs `[y_l, y_r]`.
 
+use super::Float;
+
 /// A closed interval of reals.
 ///
 /// For a rule's firing strength it is `[f̲, f̄]` (lower and upper firing);
@@ -12,34 +14,34 @@
 /// assert_eq!(i.midpoint(), 0.4);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Interval {
+pub struct Interval<F = f64> {
     /// Lower end.
-    pub lo: f64,
+    pub lo: F,
     /// Upper end.
-    pub hi: f64,
+    pub hi: F,
 }
 
-impl Interval {
+impl<F: Float> Interval<F> {
     /// The empty firing `[0, 0]`.
-    pub const ZERO: Interval = Interval { lo: 0.0, hi: 0.0 };
+    pub const ZERO: Interval<F> = Interval { lo: F::ZERO, hi: F::ZERO };
 
     /// `[lo, hi]`.
-    pub const fn new(lo: f64, hi: f64) -> Self {
+    pub const fn new(lo: F, hi: F) -> Self {
         Interval { lo, hi }
     }
 
     /// The degenerate interval `[x, x]`.
-    pub const fn point(x: f64) -> Self {
+    pub const fn point(x: F) -> Self {
         Interval { lo: x, hi: x }
     }
 
     /// `(lo + hi) / 2`: the crisp output of an IT2 system.
-    pub fn midpoint(self) -> f64 {
-        (self.lo + self.hi) / 2.0
+    pub fn midpoint(self) -> F {
+        (self.lo + self.hi) / F::lit(2.0)
     }
 
     /// Both ends multiplied by `w` (a rule weight).
-    pub fn scale(self, w: f64) -> Self {
+    pub fn scale(self, w: F) -> Self {
         Interval { lo: self.lo * w, hi: self.hi * w }
     }
 }

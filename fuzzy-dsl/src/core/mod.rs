@@ -26,6 +26,7 @@
 #![deny(clippy::indexing_slicing)]
 
 pub mod defuzz;
+mod float;
 mod hedge;
 mod infer;
 mod input;
@@ -45,6 +46,7 @@ pub use infer::{
     accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
 };
 pub use input::{Universe, segment};
+pub use float::Float;
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};
 pub use snorm::{SNorm, disjunction};

@@ -1,7 +1,7 @@
 //! S-norms: the fuzzy OR of antecedents (`or = max | probabilistic | bounded`,
 //! FuzzyLite's `Maximum`, `AlgebraicSum`, `BoundedSum`).
 
-use super::Interval;
+use super::{Float, Interval};
 
 /// The s-norm used for OR.
 ///
@@ -27,7 +27,7 @@ impl SNorm {
 
     /// `S(a, b)`.
     #[inline(always)]
-    pub fn apply(self, a: f64, b: f64) -> f64 {
+    pub fn apply<F: Float>(self, a: F, b: F) -> F {
         match self {
             SNorm::Max => {
                 if a > b {
@@ -39,7 +39,7 @@ impl SNorm {
             SNorm::Probabilistic => a + b - a * b,
             SNorm::Bounded => {
                 let s = a + b;
-                if s < 1.0 { s } else { 1.0 }
+                if s < F::ONE { s } else { F::ONE }
             }
         }
     }
@@ -63,6 +63,6 @@ impl SNorm {
 /// assert_eq!(f, Interval::new(0.4, 0.9));
 /// ```
 #[inline(always)]
-pub fn disjunction(s: SNorm, a: Interval, b: Interval) -> Interval {
+pub fn disjunction<F: Float>(s: SNorm, a: Interval<F>, b: Interval<F>) -> Interval<F> {
     Interval { lo: s.apply(a.lo, b.lo), hi: s.apply(a.hi, b.hi) }
 }

@@ -1,5 +1,7 @@
 //! T-norms: the fuzzy AND of antecedents and the implication of Mamdani rules.
 
+use super::Float;
+
 /// The t-norm used for AND and, in centroid type reduction, for implication
 /// (the textbook definition that MATLAB and PyIT2FLS use).
 ///
@@ -19,7 +21,7 @@ pub enum TNorm {
 impl TNorm {
     /// `T(a, b)`.
     #[inline(always)]
-    pub fn apply(self, a: f64, b: f64) -> f64 {
+    pub fn apply<F: Float>(self, a: F, b: F) -> F {
         match self {
             TNorm::Min => {
                 if a < b {

@@ -8,7 +8,7 @@ use std::collections::HashMap;
 
 use super::{Ctx, names, num};
 use crate::core::{Defuzzifier, SNorm, TNorm, TrAlgorithm};
-use crate::model::{Coverage, Sampling, Settings, TypeReduction};
+use crate::model::{Coverage, Precision, Sampling, Settings, TypeReduction};
 use crate::syntax::ast::{Item, SettingValue, Span};
 
 /// Largest accepted `resolution`.
@@ -35,11 +35,13 @@ pub enum SettingKey {
     Defuzzifier,
     /// `activation_threshold = t` with `0 ≤ t ≤ 1`.
     ActivationThreshold,
+    /// `precision = f64 | f32`.
+    Precision,
 }
 
 impl SettingKey {
     /// Every setting, in documentation order.
-    pub const ALL: [SettingKey; 9] = [
+    pub const ALL: [SettingKey; 10] = [
         SettingKey::And,
         SettingKey::Or,
         SettingKey::TypeReduction,
@@ -49,6 +51,7 @@ impl SettingKey {
         SettingKey::Defuzzifier,
         SettingKey::Coverage,
         SettingKey::ActivationThreshold,
+        SettingKey::Precision,
     ];
 
     /// The name written in `.fzl` files.
@@ -63,6 +66,7 @@ impl SettingKey {
             SettingKey::Sampling => "sampling",
             SettingKey::Defuzzifier => "defuzzifier",
             SettingKey::ActivationThreshold => "activation_threshold",
+            SettingKey::Precision => "precision",
         }
     }
 
@@ -103,6 +107,10 @@ impl SettingKey {
                 settings.defuzzifier = keyword(self, value, &table)?;
             }
             SettingKey::ActivationThreshold => settings.activation_threshold = threshold(value)?,
+            SettingKey::Precision => {
+                let table = Precision::ALL.map(|v| (v.keyword(), v));
+                settings.precision = keyword(self, value, &table)?;
+            }
         }
         Ok(())
     }
@@ -119,6 +127,7 @@ impl SettingKey {
             SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
             SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
             SettingKey::ActivationThreshold => Vec::new(),
+            SettingKey::Precision => Precision::ALL.map(Precision::keyword).to_vec(),
         }
     }
 
@@ -134,6 +143,7 @@ impl SettingKey {
             SettingKey::Sampling => "sampling",
             SettingKey::Defuzzifier => "defuzzifier",
             SettingKey::ActivationThreshold => "activation threshold",
+            SettingKey::Precision => "precision",
         }
     }
 }

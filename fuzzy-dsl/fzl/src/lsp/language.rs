@@ -5,7 +5,7 @@
 //! core's [`Hedge::ALL`].
 
 use fuzzy_dsl::core::{Defuzzifier, Hedge, SNorm, TNorm, TrAlgorithm};
-use fuzzy_dsl::model::{Coverage, Sampling, TypeReduction};
+use fuzzy_dsl::model::{Coverage, Precision, Sampling, TypeReduction};
 use fuzzy_dsl::validate::settings::{MAX_RESOLUTION, SettingKey};
 use fuzzy_dsl::validate::shapes::{Form, ShapeKind};
 
@@ -77,6 +77,10 @@ pub fn setting_meaning(key: SettingKey) -> &'static str {
             "A rule whose weighted upper firing is below this threshold does not fire \
              (default 0; FuzzyLite's `General` activation is 1e-6)."
         }
+        SettingKey::Precision => {
+            "The float type of the code `controller!` generates: `f64`, or `f32` for \
+             single-precision FPUs (default `f64`; the interpreter computes in `f64`)."
+        }
     }
 }
 
@@ -90,6 +94,7 @@ pub fn setting_values(key: SettingKey) -> Vec<&'static str> {
         SettingKey::Coverage => Coverage::ALL.map(Coverage::keyword).to_vec(),
         SettingKey::Sampling => Sampling::ALL.map(Sampling::keyword).to_vec(),
         SettingKey::Defuzzifier => Defuzzifier::ALL.map(Defuzzifier::keyword).to_vec(),
+        SettingKey::Precision => Precision::ALL.map(Precision::keyword).to_vec(),
         SettingKey::Resolution | SettingKey::ActivationThreshold => Vec::new(),
     }
 }

@@ -1,9 +1,11 @@
 //! The generalised bell `bell(center, width, slope)` (FuzzyLite's `Bell`,
 //! MATLAB's `gbellmf`).
 
+use crate::core::Float;
+
 /// `h / (1 + |(x − center) / width|^(2 · slope))`: `h` at the centre, `h/2`
 /// at `center ± width`.
 #[inline(always)]
-pub(super) fn eval(x: f64, center: f64, width: f64, slope: f64, h: f64) -> f64 {
-    h * (1.0 / (1.0 + libm::pow(libm::fabs((x - center) / width), 2.0 * slope)))
+pub(super) fn eval<F: Float>(x: F, center: F, width: F, slope: F, h: F) -> F {
+    h * (F::ONE / (F::ONE + F::pow(F::abs((x - center) / width), F::lit(2.0) * slope)))
 }

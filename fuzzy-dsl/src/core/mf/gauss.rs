@@ -1,14 +1,16 @@
 //! The Gaussian `gauss(mean, sigma)`.
 
+use crate::core::Float;
+
 /// The unit Gaussian `exp(−(x − mean)² / (2σ²))`.
 #[inline(always)]
-pub(super) fn unit(x: f64, mean: f64, sigma: f64) -> f64 {
+pub(super) fn unit<F: Float>(x: F, mean: F, sigma: F) -> F {
     let z = (x - mean) / sigma;
-    libm::exp(-0.5 * z * z)
+    F::exp(-F::lit(0.5) * z * z)
 }
 
 /// `h · exp(−(x − mean)² / (2σ²))`.
 #[inline(always)]
-pub(super) fn eval(x: f64, mean: f64, sigma: f64, h: f64) -> f64 {
+pub(super) fn eval<F: Float>(x: F, mean: F, sigma: F, h: F) -> F {
     h * unit(x, mean, sigma)
 }

@@ -4,7 +4,7 @@
 //! (FOU): an upper membership function (UMF) and a lower one (LMF) with
 //! `0 ≤ LMF(x) ≤ UMF(x) ≤ 1`. A type-1 set is the special case LMF = UMF.
 
-use super::Interval;
+use super::{Float, Interval};
 
 // One file per shape: its evaluation (and slopes where it has edges). A new
 // shape is a new variant of [`Mf`] plus its file; every `match` below (and in
@@ -255,8 +255,8 @@ pub enum Mf {
 impl Mf {
     /// The membership degree of `x` (0 for NaN).
     #[inline(always)]
-    pub fn eval(&self, x: f64) -> f64 {
-        self.eval_with_slopes(x, self.slopes())
+    pub fn eval<F: Float>(&self, x: F) -> F {
+        self.eval_with_slopes(x, self.slopes().map(F::lit))
     }
 
     /// The reciprocals of the rising and falling edges' widths of a
@@ -295,36 +295,36 @@ impl Mf {
     /// assert_eq!(m.eval_with_slopes(0.3, s).to_bits(), m.eval(0.3).to_bits());
     /// ```
     #[inline(always)]
-    pub fn eval_with_slopes(&self, x: f64, slopes: [f64; 2]) -> f64 {
+    pub fn eval_with_slopes<F: Float>(&self, x: F, slopes: [F; 2]) -> F {
         if x.is_nan() {
-            return 0.0;
+            return F::ZERO;
         }
         match *self {
-            Mf::Tri { a, b, c, h } => tri::eval(x, a, b, c, h, slopes),
-            Mf::Trap { a, b, c, d, h } => trap::eval(x, a, b, c, d, h, slopes),
-            Mf::Gauss { mean, sigma, h } => gauss::eval(x, mean, sigma, h),
-            Mf::GaussPlateau { m1, m2, sigma, h } => gauss_plateau::eval(x, m1, m2, sigma, h),
-            Mf::GaussValley { m1, m2, sigma, h } => gauss_valley::eval(x, m1, m2, sigma, h),
-            Mf::Bell { center, width, slope, h } => bell::eval(x, center, width, slope, h),
-            Mf::Ramp { start, end, h } => ramp::eval(x, start, end, h),
-            Mf::Rectangle { start, end, h } => rectangle::eval(x, start, end, h),
-            Mf::Sigmoid { inflection, slope, h } => sigmoid::eval(x, inflection, slope, h),
-            Mf::Spike { center, width, h } => spike::eval(x, center, width, h),
-            Mf::Cosine { center, width, h } => cosine::eval(x, center, width, h),
-            Mf::SShape { start, end, h } => s_shape::eval(x, start, end, h),
-            Mf::ZShape { start, end, h } => z_shape::eval(x, start, end, h),
-            Mf::Concave { inflection, end, h } => concave::eval(x, inflection, end, h),
+            Mf::Tri { a, b, c, h } => tri::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(h), slopes),
+            Mf::Trap { a, b, c, d, h } => trap::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(d), F::lit(h), slopes),
+            Mf::Gauss { mean, sigma, h } => gauss::eval(x, F::lit(mean), F::lit(sigma), F::lit(h)),
+            Mf::GaussPlateau { m1, m2, sigma, h } => gauss_plateau::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h)),
+            Mf::GaussValley { m1, m2, sigma, h } => gauss_valley::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h)),
+            Mf::Bell { center, width, slope, h } => bell::eval(x, F::lit(center), F::lit(width), F::lit(slope), F::lit(h)),
+            Mf::Ramp { start, end, h } => ramp::eval(x, F::lit(start), F::lit(end), F::lit(h)),
+            Mf::Rectangle { start, end, h } => rectangle::eval(x, F::lit(start), F::lit(end), F::lit(h)),
+            Mf::Sigmoid { inflection, slope, h } => sigmoid::eval(x, F::lit(inflection), F::lit(slope), F::lit(h)),
+            Mf::Spike { center, width, h } => spike::eval(x, F::lit(center), F::lit(width), F::lit(h)),
+            Mf::Cosine { center, width, h } => cosine::eval(x, F::lit(center), F::lit(width), F::lit(h)),
+            Mf::SShape { start, end, h } => s_shape::eval(x, F::lit(start), F::lit(end), F::lit(h)),
+            Mf::ZShape { start, end, h } => z_shape::eval(x, F::lit(start), F::lit(end), F::lit(h)),
+            Mf::Concave { inflection, end, h } => concave::eval(x, F::lit(inflection), F::lit(end), F::lit(h)),
             Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
-                pi_shape::eval(x, bottom_left, top_left, top_right, bottom_right, h)
+                pi_shape::eval(x, F::lit(bottom_left), F::lit(top_left), F::lit(top_right), F::lit(bottom_right), F::lit(h))
             }
             Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
-                gauss_product::eval(x, mean_a, sigma_a, mean_b, sigma_b, h)
+                gauss_product::eval(x, F::lit(mean_a), F::lit(sigma_a), F::lit(mean_b), F::lit(sigma_b), F::lit(h))
             }
             Mf::SigmoidProduct { left, rising, falling, right, h } => {
-                sigmoid_product::eval(x, left, rising, falling, right, h)
+                sigmoid_product::eval(x, F::lit(left), F::lit(rising), F::lit(falling), F::lit(right), F::lit(h))
             }
             Mf::SigmoidDifference { left, rising, falling, right, h } => {
-                sigmoid_difference::eval(x, left, rising, falling, right, h)
+                sigmoid_difference::eval(x, F::lit(left), F::lit(rising), F::lit(falling), F::lit(right), F::lit(h))
             }
         }
     }
@@ -452,14 +452,14 @@ impl It2Set {
 
     /// The membership interval `[LMF(x), UMF(x)]` (`[0, 0]` for NaN).
     #[inline(always)]
-    pub fn eval(&self, x: f64) -> Interval {
+    pub fn eval<F: Float>(&self, x: F) -> Interval<F> {
         Interval { lo: self.lower.eval(x), hi: self.upper.eval(x) }
     }
 
     /// [`It2Set::eval`] with the slopes of the upper and lower MF
     /// precomputed ([`It2Set::slopes`]).
     #[inline(always)]
-    pub fn eval_with_slopes(&self, x: f64, slopes: &[[f64; 2]; 2]) -> Interval {
+    pub fn eval_with_slopes<F: Float>(&self, x: F, slopes: &[[F; 2]; 2]) -> Interval<F> {
         Interval {
             lo: self.lower.eval_with_slopes(x, slopes[1]),
             hi: self.upper.eval_with_slopes(x, slopes[0]),

@@ -1,12 +1,14 @@
 //! The ramp `ramp(start, end)` (FuzzyLite's `Ramp`): 0 at `start`, `h` at
 //! `end`, rising if `start < end` and falling if `start > end`.
 
+use crate::core::Float;
+
 /// Linear from 0 at `start` to `h` at `end`, constant beyond either.
 #[inline(always)]
-pub(super) fn eval(x: f64, start: f64, end: f64, h: f64) -> f64 {
+pub(super) fn eval<F: Float>(x: F, start: F, end: F, h: F) -> F {
     if start < end {
         if x <= start {
-            0.0
+            F::ZERO
         } else if x >= end {
             h
         } else {
@@ -14,13 +16,13 @@ pub(super) fn eval(x: f64, start: f64, end: f64, h: f64) -> f64 {
         }
     } else if start > end {
         if x >= start {
-            0.0
+            F::ZERO
         } else if x <= end {
             h
         } else {
             h * (start - x) / (start - end)
         }
     } else {
-        0.0
+        F::ZERO
     }
 }

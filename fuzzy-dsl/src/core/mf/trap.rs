@@ -1,6 +1,8 @@
 //! The trapezoid `trap(a, b, c, d)` and the unit trapezoid that the triangle
 //! shares.
 
+use crate::core::Float;
+
 /// The unit trapezoid: the smaller of the rising and the falling edge,
 /// clamped to [0, 1], without branches on `x`. Each slope is a
 /// multiplication by its reciprocal `inv_rise = 1 / (b − a)`,
@@ -11,40 +13,40 @@
 /// including the edge point (its infinite reciprocal is never used).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn unit(x: f64, a: f64, b: f64, c: f64, d: f64, inv_rise: f64, inv_fall: f64) -> f64 {
+pub(super) fn unit<F: Float>(x: F, a: F, b: F, c: F, d: F, inv_rise: F, inv_fall: F) -> F {
     let rise = if b > a {
         (x - a) * inv_rise
     } else if x >= a {
-        1.0
+        F::ONE
     } else {
-        0.0
+        F::ZERO
     };
     let fall = if d > c {
         (d - x) * inv_fall
     } else if x <= d {
-        1.0
+        F::ONE
     } else {
-        0.0
+        F::ZERO
     };
     let m = if rise < fall { rise } else { fall };
-    if m >= 1.0 {
-        1.0
-    } else if m > 0.0 {
+    if m >= F::ONE {
+        F::ONE
+    } else if m > F::ZERO {
         m
     } else {
-        0.0
+        F::ZERO
     }
 }
 
 /// `h` times the unit trapezoid on `(a, b, c, d)`.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn eval(x: f64, a: f64, b: f64, c: f64, d: f64, h: f64, [r, f]: [f64; 2]) -> f64 {
+pub(super) fn eval<F: Float>(x: F, a: F, b: F, c: F, d: F, h: F, [r, f]: [F; 2]) -> F {
     h * unit(x, a, b, c, d, r, f)
 }
 
 /// `[1/(b − a), 1/(d − c)]`.
 #[inline(always)]
-pub(super) fn slopes(a: f64, b: f64, c: f64, d: f64) -> [f64; 2] {
-    [1.0 / (b - a), 1.0 / (d - c)]
+pub(super) fn slopes<F: Float>(a: F, b: F, c: F, d: F) -> [F; 2] {
+    [F::ONE / (b - a), F::ONE / (d - c)]
 }

@@ -2,6 +2,8 @@
 //! "Comparison and practical implementation of type-reduction algorithms for
 //! type-2 fuzzy sets and systems", FUZZ-IEEE 2011).
 
+use crate::core::Float;
+
 use super::{Side, Sums};
 
 /// One end of the type-reduced interval by EIASC.
@@ -12,13 +14,13 @@ use super::{Side, Sums};
 /// The stop test is `a ≤ x_{l+1} · b` (no division until the end); returns
 /// NaN when `Σ up = 0`.
 #[inline]
-pub fn eiasc(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn eiasc<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     eiasc_with(side, x, lo, up, &Sums::of(x, lo, up))
 }
 
 /// [`eiasc`] with the sums of the problem given ([`super::reduce_both`]).
 #[inline]
-pub fn eiasc_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
+pub fn eiasc_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -> F {
     let n = x.len();
     let (mut a, mut b) = (s.x_lo, s.lo);
     match side {
@@ -27,7 +29,7 @@ pub fn eiasc_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f6
                 let d = up[l] - lo[l];
                 a += x[l] * d;
                 b += d;
-                if b > 0.0 && a <= x[l + 1] * b {
+                if b > F::ZERO && a <= x[l + 1] * b {
                     return a / b;
                 }
             }
@@ -39,7 +41,7 @@ pub fn eiasc_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f6
                 let d = up[r] - lo[r];
                 a += x[r] * d;
                 b += d;
-                if b > 0.0 && a >= x[r - 1] * b {
+                if b > F::ZERO && a >= x[r - 1] * b {
                     return a / b;
                 }
             }

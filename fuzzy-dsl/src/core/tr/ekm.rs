@@ -1,6 +1,8 @@
 //! The enhanced Karnik–Mendel algorithm (Wu & Mendel, "Enhanced Karnik–Mendel
 //! algorithms", IEEE TFS 17(4), 2009).
 
+use crate::core::Float;
+
 use super::{Side, iterate, km::km, switched_sums};
 
 /// One end of the type-reduced interval by EKM.
@@ -11,7 +13,7 @@ use super::{Side, iterate, km::km, switched_sums};
 /// `x_i · den ≤ num` instead of dividing. Exact: it stops at the same switch
 /// point as KM, so the result equals KM's up to rounding.
 #[inline]
-pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn ekm<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     let n = x.len();
     let start = match side {
         Side::Left => n as f64 / 2.4,
@@ -19,7 +21,7 @@ pub fn ekm(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
     };
     let k = (libm::round(start) as usize).clamp(1, n);
     let (a, b) = switched_sums(side, x, lo, up, k);
-    if !(b > 0.0) {
+    if !(b > F::ZERO) {
         // The starting switch point puts zero weight everywhere (possible
         // with sparse firing): KM's start never does.
         return km(side, x, lo, up);

@@ -1,5 +1,7 @@
 //! Exact type reduction by enumerating every switch point, in one pass.
 
+use crate::core::Float;
+
 use super::{Side, Sums};
 
 /// One end of the type-reduced interval by evaluating all `n + 1` switch
@@ -23,25 +25,25 @@ use super::{Side, Sums};
 /// assert!((y - 9.0 / 28.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
-pub fn exhaustive(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn exhaustive<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     exhaustive_with(side, x, lo, up, &Sums::of(x, lo, up))
 }
 
 /// [`exhaustive`] with the sums of the problem given ([`super::reduce_both`]).
 #[inline(always)]
-pub fn exhaustive_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
+pub fn exhaustive_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -> F {
     let n = x.len().min(lo.len()).min(up.len());
     // Switch point 0 (left) / n (right): every point at its lower weight.
     let (mut num, mut den) = (s.x_lo, s.lo);
     let (mut best_n, mut best_d) = (num, den);
-    let mut consider = |i: usize, better: fn(f64, f64) -> bool| {
+    let mut consider = |i: usize, better: fn(F, F) -> bool| {
         let d = up[i] - lo[i];
         num += x[i] * d;
         den += d;
         // A candidate with no weight is no candidate; the first one with
         // weight always is. `&` and `|`, not `&&` and `||`: no branches, so
         // the selects below compile to conditional moves.
-        let take = (den > 0.0) & (!(best_d > 0.0) | better(num * best_d, best_n * den));
+        let take = (den > F::ZERO) & (!(best_d > F::ZERO) | better(num * best_d, best_n * den));
         best_n = if take { num } else { best_n };
         best_d = if take { den } else { best_d };
     };

@@ -18,6 +18,8 @@
 //!   Systems*, 2nd ed., §7.3: the switch point lies between `x₁` and `x₂`);
 //! - more: KM iterations ([`super::km::km`]).
 
+use crate::core::Float;
+
 use super::{Side, km::km};
 
 /// The most points compacted on the stack; longer problems go to KM as they
@@ -28,32 +30,32 @@ const MAX_POINTS: usize = 8;
 /// two-point closed forms. Same contract as [`km`]: `x` ascending, NaN when
 /// `Σ up = 0`.
 #[inline(always)]
-pub fn km_few(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     let n = x.len();
     if n > MAX_POINTS {
         return km(side, x, lo, up);
     }
     // Branch-free compaction: every point is written at `m`, which moves on
     // only past a point with weight (m ≤ i, so in bounds).
-    let (mut cx, mut cl, mut cu) = ([0.0; MAX_POINTS], [0.0; MAX_POINTS], [0.0; MAX_POINTS]);
+    let (mut cx, mut cl, mut cu) = ([F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS]);
     let mut m = 0;
     for i in 0..n {
         cx[m] = x[i];
         cl[m] = lo[i];
         cu[m] = up[i];
-        m += ((up[i] > 0.0) | (lo[i] != 0.0)) as usize;
+        m += ((up[i] > F::ZERO) | (lo[i] != F::ZERO)) as usize;
     }
     match m {
-        0 => f64::NAN,
+        0 => F::NAN,
         // `x u / u`, not `x`: a type-1 problem (lo = up) keeps its classic
         // `Σ x w / Σ w` bit for bit.
-        1 if cu[0] > 0.0 => cx[0] * cu[0] / cu[0],
+        1 if cu[0] > F::ZERO => cx[0] * cu[0] / cu[0],
         2 => {
             let (num, den) = match side {
                 Side::Left => (cx[0] * cu[0] + cx[1] * cl[1], cu[0] + cl[1]),
                 Side::Right => (cx[0] * cl[0] + cx[1] * cu[1], cl[0] + cu[1]),
             };
-            if den > 0.0 { num / den } else { km(side, &cx[..2], &cl[..2], &cu[..2]) }
+            if den > F::ZERO { num / den } else { km(side, &cx[..2], &cl[..2], &cu[..2]) }
         }
         _ => km(side, &cx[..m], &cl[..m], &cu[..m]),
     }

@@ -1,6 +1,8 @@
 //! The Karnik–Mendel algorithm (Karnik & Mendel 2001; Mendel, *Uncertain
 //! Rule-Based Fuzzy Systems*, 2nd ed., §7.3).
 
+use crate::core::Float;
+
 use super::{Side, Sums, delta_sums, iterate, switch_count};
 
 /// One end of the type-reduced interval by KM iterations.
@@ -20,17 +22,17 @@ use super::{Side, Sums, delta_sums, iterate, switch_count};
 ///
 /// Requires `x` ascending; returns NaN when `Σ up = 0`.
 #[inline(always)]
-pub fn km(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn km<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     km_with(side, x, lo, up, &Sums::of(x, lo, up))
 }
 
 /// [`km`] with the sums of the problem given ([`super::reduce_both`]).
 #[inline(always)]
-pub fn km_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
+pub fn km_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -> F {
     let n = x.len();
     let (slx, sl, sux, su) = (s.x_lo, s.lo, s.x_up, s.up);
-    if !(su > 0.0) {
-        return f64::NAN;
+    if !(su > F::ZERO) {
+        return F::NAN;
     }
     // The start: weights lo + up (the halving cancels in the ratio).
     let k = switch_count(x, slx + sux, sl + su);
@@ -41,7 +43,7 @@ pub fn km_with(side: Side, x: &[f64], lo: &[f64], up: &[f64], s: &Sums) -> f64 {
         Side::Right => delta_sums(x, lo, up, k, n),
     };
     let (num, den) = (slx + ux, sl + ud);
-    if !(den > 0.0) {
+    if !(den > F::ZERO) {
         // Right end only: no weight right of the start mean, which is then
         // the largest weighted point and the answer.
         return (slx + sux) / (sl + su);

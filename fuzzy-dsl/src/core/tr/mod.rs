@@ -30,6 +30,8 @@
 // guarantee `x.len() == lo.len() == up.len() == n ≥ 1`, and every index they
 // form is `< n` (loop ranges over `0..n`, switch counts `≤ n` used as range
 // ends, `n − 1` with `n ≥ 1`).
+use super::Float;
+
 #[allow(clippy::indexing_slicing)]
 mod eiasc;
 #[allow(clippy::indexing_slicing)]
@@ -58,12 +60,12 @@ mod wu_mendel;
 /// assert!(b.lo <= y && y <= b.hi);
 /// assert_eq!(wu_mendel_bounds(Side::Left, &[], &[], &[]), None);
 /// ```
-pub fn wu_mendel_bounds(
+pub fn wu_mendel_bounds<F: Float>(
     side: Side,
-    x: &[f64],
-    lo: &[f64],
-    up: &[f64],
-) -> Option<crate::core::Interval> {
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> Option<crate::core::Interval<F>> {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
         return None;
@@ -143,10 +145,10 @@ impl TrAlgorithm {
 /// assert!((yl - 1.0 / 3.0).abs() < 1e-15 && (yr - 2.0 / 3.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
-pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn reduce<F: Float>(alg: TrAlgorithm, side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
-        return f64::NAN;
+        return F::NAN;
     }
     // Each algorithm returns NaN itself when Σ up = 0 (nothing fired).
     match alg {
@@ -163,22 +165,22 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
 /// one problem (left to right). Centroid type reduction reduces both ends
 /// over the same points and weights, so [`reduce_both`] computes them once.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sums {
+pub struct Sums<F = f64> {
     /// `Σ x_i lo_i`.
-    pub x_lo: f64,
+    pub x_lo: F,
     /// `Σ lo_i`.
-    pub lo: f64,
+    pub lo: F,
     /// `Σ x_i up_i`.
-    pub x_up: f64,
+    pub x_up: F,
     /// `Σ up_i`.
-    pub up: f64,
+    pub up: F,
 }
 
-impl Sums {
+impl<F: Float> Sums<F> {
     /// The four sums, in one pass.
     #[inline(always)]
-    pub fn of(x: &[f64], lo: &[f64], up: &[f64]) -> Sums {
-        let mut s = Sums { x_lo: 0.0, lo: 0.0, x_up: 0.0, up: 0.0 };
+    pub fn of(x: &[F], lo: &[F], up: &[F]) -> Sums<F> {
+        let mut s = Sums { x_lo: F::ZERO, lo: F::ZERO, x_up: F::ZERO, up: F::ZERO };
         for ((&xi, &l), &u) in x.iter().zip(lo).zip(up) {
             s.x_lo += xi * l;
             s.lo += l;
@@ -190,7 +192,7 @@ impl Sums {
 }
 
 /// One end of an algorithm given the problem's [`Sums`].
-type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
+type EndWithSums<F> = fn(Side, &[F], &[F], &[F], &Sums<F>) -> F;
 
 /// Both ends `[y_l, y_r]` over the same points and weights (centroid type
 /// reduction), sharing the sums of [`Sums::of`] between the two ends where
@@ -207,12 +209,12 @@ type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
 /// }
 /// ```
 #[inline(always)]
-pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate::core::Interval {
+pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> crate::core::Interval<F> {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
-        return crate::core::Interval::new(f64::NAN, f64::NAN);
+        return crate::core::Interval::new(F::NAN, F::NAN);
     }
-    let both = |f: EndWithSums| {
+    let both = |f: EndWithSums<F>| {
         let s = Sums::of(x, lo, up);
         crate::core::Interval::new(f(Side::Left, x, lo, up, &s), f(Side::Right, x, lo, up, &s))
     };
@@ -231,7 +233,7 @@ pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
 #[inline(always)]
-pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
+pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
     if x.len() <= 16 {
         // Branch-free count: small n (centre of sets) is the common case.
         let mut k = 0;
@@ -250,9 +252,9 @@ pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
 /// their upper one. Callers keep `from ≤ to ≤ n` (switch counts).
 #[inline(always)]
 #[allow(clippy::indexing_slicing)]
-pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usize) -> (f64, f64) {
-    let mut a = 0.0;
-    let mut b = 0.0;
+pub(crate) fn delta_sums<F: Float>(x: &[F], lo: &[F], up: &[F], from: usize, to: usize) -> (F, F) {
+    let mut a = F::ZERO;
+    let mut b = F::ZERO;
     for i in from..to {
         let d = up[i] - lo[i];
         a += x[i] * d;
@@ -269,15 +271,15 @@ pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usi
 /// mean carries weight, and then the mean already is the answer: the last
 /// configuration with weight is kept.
 #[inline(always)]
-pub(crate) fn iterate(
+pub(crate) fn iterate<F: Float>(
     side: Side,
-    x: &[f64],
-    lo: &[f64],
-    up: &[f64],
+    x: &[F],
+    lo: &[F],
+    up: &[F],
     mut k: usize,
-    mut num: f64,
-    mut den: f64,
-) -> (f64, f64) {
+    mut num: F,
+    mut den: F,
+) -> (F, F) {
     for _ in 0..x.len() + 2 {
         let k_new = switch_count(x, num, den);
         if k_new == k {
@@ -292,7 +294,7 @@ pub(crate) fn iterate(
         } else {
             (num - dx, den - dd)
         };
-        if !(d2 > 0.0) {
+        if !(d2 > F::ZERO) {
             break;
         }
         (k, num, den) = (k_new, n2, d2);
@@ -305,13 +307,13 @@ pub(crate) fn iterate(
 /// Returns `(Σ x w, Σ w)`, summed left to right. Callers pass three slices
 /// of the same length.
 #[allow(clippy::indexing_slicing)]
-pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: usize) -> (f64, f64) {
+pub(crate) fn switched_sums<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], k: usize) -> (F, F) {
     let (first, rest) = match side {
         Side::Left => (up, lo),
         Side::Right => (lo, up),
     };
-    let mut num = 0.0;
-    let mut den = 0.0;
+    let mut num = F::ZERO;
+    let mut den = F::ZERO;
     for i in 0..x.len() {
         let w = if i < k { first[i] } else { rest[i] };
         num += x[i] * w;

@@ -1,6 +1,8 @@
 //! The Nie–Tan closed form (Nie & Tan, "Towards an efficient type-reduction
 //! method for interval type-2 fuzzy logic systems", FUZZ-IEEE 2008).
 
+use crate::core::Float;
+
 /// `Σ x_i (lo_i + up_i) / Σ (lo_i + up_i)`.
 ///
 /// Nie–Tan is crisp: it takes the vertical midpoint of the FOU. Applied to
@@ -10,9 +12,9 @@
 /// sums share the denominator). Under centroid type reduction both ends are
 /// the same number.
 #[inline]
-pub fn nie_tan(x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
-    let mut num = 0.0;
-    let mut den = 0.0;
+pub fn nie_tan<F: Float>(x: &[F], lo: &[F], up: &[F]) -> F {
+    let mut num = F::ZERO;
+    let mut den = F::ZERO;
     for i in 0..x.len() {
         let w = lo[i] + up[i];
         num += x[i] * w;

@@ -2,6 +2,8 @@
 //! use in the design of interval type-2 fuzzy logic systems", IEEE TFS 10(5),
 //! 2002).
 
+use crate::core::Float;
+
 use super::{Side, km::km};
 use crate::core::Interval;
 
@@ -27,7 +29,7 @@ use crate::core::Interval;
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
 /// is returned instead.
 #[inline]
-pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn wu_mendel<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     match bounds(side, x, lo, up) {
         Some(b) => b.midpoint(),
         None => km(side, x, lo, up),
@@ -38,9 +40,9 @@ pub fn wu_mendel(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
 /// [`Side::Left`], `[y̲_r, ȳ_r]` for [`Side::Right`]. The exact end lies
 /// inside (Wu & Mendel 2002, Theorem 1). `None` when `Σ lo = 0`. Public as
 /// [`super::wu_mendel_bounds`], which checks the slices first.
-pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval> {
+pub fn bounds<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> Option<Interval<F>> {
     let n = x.len();
-    let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) = (F::ZERO, F::ZERO, F::ZERO, F::ZERO, F::ZERO);
     for i in 0..n {
         s_lo += lo[i];
         s_up += up[i];
@@ -48,7 +50,7 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
         xu += x[i] * up[i];
         s_d += up[i] - lo[i];
     }
-    if !(s_lo > 0.0 && s_up > 0.0) {
+    if !(s_lo > F::ZERO && s_up > F::ZERO) {
         return None;
     }
     let y0 = xl / s_lo;
@@ -57,10 +59,10 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
     // y¹ and yᴹ are the extreme points that carry weight: points with
     // up = 0 take no part (PyIT2FLS trims them too).
     let (mut i0, mut i1) = (0, n - 1);
-    while i0 < i1 && !(up[i0] > 0.0) {
+    while i0 < i1 && !(up[i0] > F::ZERO) {
         i0 += 1;
     }
-    while i1 > i0 && !(up[i1] > 0.0) {
+    while i1 > i0 && !(up[i1] > F::ZERO) {
         i1 -= 1;
     }
     let (first, last) = (x[i0], x[i1]);
@@ -68,13 +70,13 @@ pub fn bounds(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> Option<Interval>
         Side::Left => (lo, up),
         Side::Right => (up, lo),
     };
-    let mut a = 0.0;
-    let mut b = 0.0;
+    let mut a = F::ZERO;
+    let mut b = F::ZERO;
     for i in i0..=i1 {
         a += wa[i] * (x[i] - first);
         b += wb[i] * (last - x[i]);
     }
-    let corr = if a + b > 0.0 { c * (a * b) / (a + b) } else { 0.0 };
+    let corr = if a + b > F::ZERO { c * (a * b) / (a + b) } else { F::ZERO };
     Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
