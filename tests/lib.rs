@@ -25,6 +25,8 @@ fuzzy_macros::controller!(
     algorithm = exhaustive
 );
 
+fuzzy_macros::controller!(pub FlcRtF32 = "../specs/flc_rt.fzl", precision = f32);
+
 /// The workspace root (the parent of this crate's directory).
 pub fn workspace_root() -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));

@@ -12,6 +12,7 @@
 //!   over 1024 inputs (throughput reported per inference);
 //! - `inference/flc_rt/batch1024_simd{,_km}`: `infer_batch_simd` (8 lanes,
 //!   run-time AVX-512/AVX2 dispatch) of the exhaustive and the KM controller;
+//! - `inference/flc_rt/f32`: the same controller with `precision = f32`;
 //! - `inference/flc_rt/handwritten`: a plain hand-written Rust FLC-RT
 //!   (`handwritten.rs`), on the same 64 inputs as `inference/flc_rt/*`, so
 //!   that every run shows the generated code's ratio to it.
@@ -25,7 +26,8 @@ use std::time::Duration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fuzzy_dsl::core::Interval;
 use integration_tests::{
-    FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtOutput, interpreter, interpreter_with,
+    FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtF32, FlcRtOutput, interpreter,
+    interpreter_with,
 };
 
 /// 64 inputs spread over the universes (deterministic).
@@ -91,6 +93,14 @@ fn inference(c: &mut Criterion) {
         let mut g = c.benchmark_group("inference/flc_rt");
         g.throughput(Throughput::Elements(1));
         let mut k = 0;
+        let xs32: Vec<[f32; 2]> = xs.iter().map(|x| [x[0] as f32, x[1] as f32]).collect();
+        let mut k32 = 0;
+        g.bench_function("f32", |b| {
+            b.iter(|| {
+                k32 = (k32 + 1) & 63;
+                FlcRtF32::infer_array(black_box(xs32[k32]))
+            })
+        });
         g.bench_function("handwritten", |b| {
             b.iter(|| {
                 k = (k + 1) & 63;

@@ -7,7 +7,8 @@ use quote::{format_ident, quote};
 use super::CodegenError;
 use super::items::Names;
 use super::literals::{
-    algorithm, defuzzifier, float, float_array, hedge, index, it2_set, s_norm, t_norm, universe,
+    algorithm, defuzzifier, float, float_array, float_array_in, float_in, hedge, index, it2_set,
+    s_norm, t_norm, universe,
 };
 use crate::core::Defuzzifier;
 use crate::model::{Antecedent, Model, TypeReduction};
@@ -29,6 +30,7 @@ pub(super) fn infer_body(
     names: &Names,
 ) -> Result<TokenStream, CodegenError> {
     let t = t_norm(plan.t_norm);
+    let ftp = &names.ftp;
     let sparse = sparse_arms(model, plan).is_some();
     let (memberships, rules) = if sparse {
         (sparse_firing(model, plan, names), TokenStream::new())
@@ -48,7 +50,7 @@ pub(super) fn infer_body(
         );
         outputs.push(quote! {
             #[doc = #doc]
-            let #name: fz::Interval = #value;
+            let #name: fz::Interval #ftp = #value;
         });
     }
     let interval = &names.interval;
@@ -178,7 +180,8 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
             });
         }
         let (xi, seg) = (format_ident!("__x_{}", i), format_ident!("__seg_{}", i));
-        let cuts = float_array(&segs.cuts);
+        let cuts = float_array_in(&segs.cuts, names.precision);
+        let ft = &names.ft;
         let n_cuts = index(segs.cuts.len());
         let nan = index(segs.nan());
         let doc = format!(
@@ -191,13 +194,13 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
             quote!((x, 0))
         } else {
             quote! {{
-                const __CUTS: [f64; #n_cuts] = #cuts;
+                const __CUTS: [#ft; #n_cuts] = #cuts;
                 (x, fz::segment(x, &__CUTS))
             }}
         };
         out.extend(quote! {
             #[doc = #doc]
-            let (#xi, #seg): (f64, usize) = match #u.clamp(#x) {
+            let (#xi, #seg): (#ft, usize) = match #u.clamp(#x) {
                 ::core::option::Option::Some(x) => #some,
                 ::core::option::Option::None => (0.0, #nan),
             };
@@ -211,9 +214,10 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
         let acc = acc_ident(o);
         let n = index(op.n_terms);
         let doc = format!(" The merged firing of each term of `{}`.", model.outputs[o].name);
+        let ftp = &names.ftp;
         out.extend(quote! {
             #[doc = #doc]
-            let mut #acc = [fz::Interval::ZERO; #n];
+            let mut #acc: [fz::Interval #ftp; #n] = [fz::Interval::ZERO; #n];
         });
     }
     let Some(arms) = sparse_arms(model, plan) else {
@@ -240,13 +244,14 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
         for &(i, t) in &arm.terms {
             let (mu, c, xi) =
                 (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
-            body.extend(quote!(let #mu: fz::Interval = #c.eval(#xi);));
+            let ftp = &names.ftp;
+            body.extend(quote!(let #mu: fz::Interval #ftp = #c.eval(#xi);));
         }
         for &r in &arm.rules {
             let rule = &model.rules[r];
             let f = firing_ident(r);
             let live = |i: usize, t: usize| arm.terms.contains(&(i, t));
-            let expr = rule_expr(model, rule, &|i, t| {
+            let expr = rule_expr(model, names, rule, &|i, t| {
                 if live(i, t) {
                     let mu = mu_term_ident(i, t);
                     quote!(#mu)
@@ -255,13 +260,14 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
                 }
             });
             let doc = rule_doc(names, r, rule);
+            let ftp = &names.ftp;
             let merges = rule.consequents.iter().map(|&(o, term)| {
                 let (acc, term) = (acc_ident(o), index(term));
                 quote!(#acc_fn(&mut #acc[#term], #f);)
             });
             body.extend(quote! {
                 #[doc = #doc]
-                let #f: fz::Interval = #expr;
+                let #f: fz::Interval #ftp = #expr;
                 #(#merges)*
             });
         }
@@ -328,17 +334,18 @@ fn rule_doc(names: &Names, r: usize, rule: &crate::model::Rule) -> String {
 /// term)` for each clause's membership.
 fn rule_expr(
     model: &Model,
+    names: &Names,
     rule: &crate::model::Rule,
     atom: &dyn Fn(usize, usize) -> TokenStream,
 ) -> TokenStream {
     let mut expr = condition_with(&rule.antecedent, atom);
     if rule.weight != 1.0 {
-        let w = float(rule.weight);
+        let w = float_in(rule.weight, names.precision);
         expr = quote!(#expr.scale(#w));
     }
     let t = model.settings.activation_threshold;
     if t > 0.0 {
-        let t = float(t);
+        let t = float_in(t, names.precision);
         expr = quote!(fz::activate(#expr, #t));
     }
     expr
@@ -346,6 +353,7 @@ fn rule_expr(
 
 /// Step 1: clamp each used input and evaluate its terms.
 fn memberships(model: &Model, names: &Names) -> TokenStream {
+    let ftp = &names.ftp;
     let mut out = TokenStream::new();
     for (i, var) in model.inputs.iter().enumerate() {
         let x = &names.inputs[i];
@@ -382,7 +390,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         out.extend(quote! {
             #(#consts)*
             #[doc = #doc]
-            let #mu: [fz::Interval; #n] = match #u.clamp(#x) {
+            let #mu: [fz::Interval #ftp; #n] = match #u.clamp(#x) {
                 ::core::option::Option::Some(x) => [#(#sets),*],
                 ::core::option::Option::None => [fz::Interval::ZERO; #n],
             };
@@ -393,17 +401,18 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
 
 /// Step 2: each rule's (weighted) firing interval, once for all outputs.
 fn rule_firings(model: &Model, names: &Names) -> TokenStream {
+    let ftp = &names.ftp;
     let mut out = TokenStream::new();
     for (r, rule) in model.rules.iter().enumerate() {
         let f = firing_ident(r);
-        let expr = rule_expr(model, rule, &|i, t| {
+        let expr = rule_expr(model, names, rule, &|i, t| {
             let (mu, t) = (mu_ident(i), index(t));
             quote!(#mu[#t])
         });
         let doc = rule_doc(names, r, rule);
         out.extend(quote! {
             #[doc = #doc]
-            let #f: fz::Interval = #expr;
+            let #f: fz::Interval #ftp = #expr;
         });
     }
     out
@@ -459,11 +468,16 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
         Some(quote!(#acc_fn(&mut acc[#term], #f);))
     });
     let alg = algorithm(plan.algorithm);
-    let default = float(op.default);
+    let p = model.settings.precision;
+    let ft = match p {
+        crate::model::Precision::F64 => quote!(f64),
+        crate::model::Precision::F32 => quote!(f32),
+    };
+    let default = float_in(op.default, p);
     let reduce = match plan.type_reduction {
         TypeReduction::CentreOfSets => {
-            let cl = float_array(&op.cl_sorted);
-            let cr = float_array(&op.cr_sorted);
+            let cl = float_array_in(&op.cl_sorted, p);
+            let cr = float_array_in(&op.cr_sorted, p);
             let gather = |order: &[usize], hi: bool| {
                 let items = order.iter().map(|&t| {
                     let t = index(t);
@@ -489,9 +503,9 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
             );
             quote! {
                 #[doc = #doc_c]
-                const __CL: [f64; #n_terms] = #cl;
+                const __CL: [#ft; #n_terms] = #cl;
                 #[doc = #doc_r]
-                const __CR: [f64; #n_terms] = #cr;
+                const __CR: [#ft; #n_terms] = #cr;
                 let lo_l = #lo_l;
                 let up_l = #up_l;
                 let lo_r = #lo_r;
@@ -505,9 +519,9 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
         TypeReduction::Centroid => {
             let n = index(op.samples.len());
             let nt = index(op.samples.len() * op.n_terms);
-            let samples = float_array(&op.samples);
-            let lower = float_array(&op.lower);
-            let upper = float_array(&op.upper);
+            let samples = float_array_in(&op.samples, p);
+            let lower = float_array_in(&op.lower, p);
+            let upper = float_array_in(&op.upper, p);
             let doc = match model.settings.sampling {
                 crate::model::Sampling::Endpoints => format!(
                     " `linspace({:?}, {:?}, {})`.",
@@ -536,31 +550,35 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
             };
             quote! {
                 #[doc = #doc]
-                static __Y: [f64; #n] = #samples;
+                static __Y: [#ft; #n] = #samples;
                 /// `LMF_t(y_k)` at `t * N + k`.
-                static __LOWER: [f64; #nt] = #lower;
+                static __LOWER: [#ft; #nt] = #lower;
                 /// `UMF_t(y_k)` at `t * N + k`.
-                static __UPPER: [f64; #nt] = #upper;
-                let mut lo = [0.0f64; #n];
-                let mut up = [0.0f64; #n];
+                static __UPPER: [#ft; #nt] = #upper;
+                let mut lo: [#ft; #n] = [0.0; #n];
+                let mut up: [#ft; #n] = [0.0; #n];
                 fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &mut lo, &mut up);
                 #reduced
             }
         }
     };
     let accumulate: Vec<TokenStream> = accumulate.collect();
-    let zero = if mode == Mode::Lanes {
-        quote!(fz::lanes::IntervalLanes::ZERO)
-    } else {
-        quote!(fz::Interval::ZERO)
+    let (zero, ty) = match (mode, p) {
+        (Mode::Lanes, _) => {
+            (quote!(fz::lanes::IntervalLanes::ZERO), quote!(fz::lanes::IntervalLanes))
+        }
+        (_, crate::model::Precision::F64) => (quote!(fz::Interval::ZERO), quote!(fz::Interval)),
+        (_, crate::model::Precision::F32) => {
+            (quote!(fz::Interval::ZERO), quote!(fz::Interval<f32>))
+        }
     };
     let acc = if mode == Mode::Sparse {
         let a = acc_ident(o);
         quote!(let acc = #a;)
     } else if accumulate.is_empty() {
-        quote!(let acc = [#zero; #n_terms];)
+        quote!(let acc: [#ty; #n_terms] = [#zero; #n_terms];)
     } else {
-        quote!(let mut acc = [#zero; #n_terms];)
+        quote!(let mut acc: [#ty; #n_terms] = [#zero; #n_terms];)
     };
     let accumulate = if mode == Mode::Sparse { Vec::new() } else { accumulate };
     let reduce = match mode {

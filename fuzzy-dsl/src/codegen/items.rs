@@ -5,7 +5,7 @@ use proc_macro2::{Ident, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::docs;
-use super::literals::{float, index, universe};
+use super::literals::{index, universe};
 use super::{CodegenError, Options, ident};
 use crate::model::Model;
 use crate::plan::Plan;
@@ -26,6 +26,12 @@ pub(super) struct Names {
     pub krate: TokenStream,
     /// The spec path for docs and comments.
     pub spec_path: String,
+    /// The float type of inputs, outputs and the computation.
+    pub precision: crate::model::Precision,
+    /// `f64` or `f32`.
+    pub ft: TokenStream,
+    /// The type argument of `Interval` (`<f32>`; empty for the default `f64`).
+    pub ftp: TokenStream,
 }
 
 impl Names {
@@ -43,6 +49,15 @@ impl Names {
             outputs,
             krate: options.krate.clone(),
             spec_path: options.spec_path.clone(),
+            precision: model.settings.precision,
+            ft: match model.settings.precision {
+                crate::model::Precision::F64 => quote!(f64),
+                crate::model::Precision::F32 => quote!(f32),
+            },
+            ftp: match model.settings.precision {
+                crate::model::Precision::F64 => TokenStream::new(),
+                crate::model::Precision::F32 => quote!(<f32>),
+            },
         })
     }
 }
@@ -67,10 +82,10 @@ pub(super) fn items(
     body: TokenStream,
     lanes_body: TokenStream,
 ) -> TokenStream {
-    let Names { ty, output, interval, inputs, outputs, krate, .. } = names;
+    let Names { ty, output, interval, inputs, outputs, krate, ft, ftp, precision, .. } = names;
     let vis = &options.vis;
     let (n_in, n_out) = (index(inputs.len()), index(outputs.len()));
-    let iv = quote!(#krate::Interval);
+    let iv = quote!(#krate::Interval #ftp);
     let uv = quote!(#krate::Universe);
 
     let ty_doc = docs::attrs(&docs::controller(model, &options.spec_path));
@@ -82,7 +97,7 @@ pub(super) fn items(
     )]);
     let out_fields = model.outputs.iter().zip(outputs).map(|(v, f)| {
         let doc = format!(" {}", docs::output_field(v, "(crisp)"));
-        quote!(#[doc = #doc] pub #f: f64,)
+        quote!(#[doc = #doc] pub #f: #ft,)
     });
     let int_fields = model.outputs.iter().zip(outputs).map(|(v, f)| {
         let doc = format!(" {}", docs::output_field(v, "as `[y_l, y_r]`"));
@@ -107,20 +122,24 @@ pub(super) fn items(
     let (in_names, out_names) = (strs(&model.inputs), strs(&model.outputs));
     let (in_units, out_units) = (units(&model.inputs), units(&model.outputs));
     let (in_univ, out_univ) = (universes(&model.inputs), universes(&model.outputs));
-    let defaults = plan.outputs.iter().map(|o| float(o.default));
+    let defaults = plan.outputs.iter().map(|o| super::literals::float_in(o.default, *precision));
     let name = &model.name;
     let spec_path = &options.spec_path;
     let n_rules = index(model.rules.len());
     let include = include(options);
 
-    let args = quote!(#(#inputs: f64),*);
+    let args = quote!(#(#inputs: #ft),*);
     let arg_doc = docs::attrs(&[
         format!("Inputs: {}.", docs::input_list(model)),
         String::new(),
         docs::INPUT_HANDLING.join(" "),
     ]);
     let batch = batch(names);
-    let lanes = lanes(names, n_out.clone(), lanes_body);
+    // Lanes are `f64` only.
+    let lanes = match precision {
+        crate::model::Precision::F64 => lanes(names, n_out.clone(), lanes_body),
+        crate::model::Precision::F32 => TokenStream::new(),
+    };
     let array_pat = quote!([#(#inputs),*]);
 
     quote! {
@@ -142,7 +161,7 @@ pub(super) fn items(
             /// The outputs in declaration order (as in [`Self`]'s fields).
             #[inline]
             #[must_use]
-            pub const fn to_array(self) -> [f64; #n_out] { [#(self.#outputs),*] }
+            pub const fn to_array(self) -> [#ft; #n_out] { [#(self.#outputs),*] }
         }
 
         impl #interval {
@@ -176,7 +195,7 @@ pub(super) fn items(
             /// Output universes, in declaration order.
             pub const OUTPUT_UNIVERSES: [#uv; #n_out] = #out_univ;
             /// The value of each output when none of its rules fires.
-            pub const OUTPUT_DEFAULTS: [f64; #n_out] = [#(#defaults),*];
+            pub const OUTPUT_DEFAULTS: [#ft; #n_out] = [#(#defaults),*];
             /// The number of rules.
             pub const RULES: usize = #n_rules;
 
@@ -204,7 +223,7 @@ pub(super) fn items(
             /// `fuzzy_dsl::Spec::eval_interval`).
             #[inline]
             #[must_use]
-            pub fn infer_array(inputs: [f64; #n_in]) -> [#iv; #n_out] {
+            pub fn infer_array(inputs: [#ft; #n_in]) -> [#iv; #n_out] {
                 let #array_pat = inputs;
                 Self::infer_interval(#(#inputs),*).to_array()
             }
@@ -219,7 +238,7 @@ pub(super) fn items(
 /// `infer_batch`: one slice per input, zipped (no indexing, no bounds
 /// checks), over the common length.
 fn batch(names: &Names) -> TokenStream {
-    let Names { output, inputs, .. } = names;
+    let Names { output, inputs, ft, .. } = names;
     let mut iter = quote!(out.iter_mut());
     let mut pat = quote!(o);
     for (k, x) in inputs.iter().enumerate() {
@@ -229,7 +248,7 @@ fn batch(names: &Names) -> TokenStream {
     }
     let vars = (0..inputs.len()).map(|k| Ident::new(&format!("__x{k}"), Span::call_site()));
     let lens = inputs.iter().map(|x| quote!(.min(#x.len())));
-    let args = quote!(#(#inputs: &[f64]),*);
+    let args = quote!(#(#inputs: &[#ft]),*);
     quote! {
         /// [`Self::infer`] over slices: `out[k]` receives the outputs for the
         /// `k`-th element of every input slice.

@@ -9,6 +9,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::core::{Defuzzifier, Hedge, It2Set, Mf, SNorm, TNorm, TrAlgorithm, Universe};
+use crate::model::Precision;
 
 /// The text of a finite, non-negative `f64` literal that parses back to
 /// `v` exactly: Rust's shortest round-trip representation plus `f64`.
@@ -52,6 +53,37 @@ pub fn float(v: f64) -> TokenStream {
         }
     };
     if neg { quote!(-#mag) } else { mag }
+}
+
+/// The tokens of a literal of the generated code's float type equal to
+/// `v` (`f64`: bit for bit, [`float`]; `f32`: `v` rounded to nearest, as
+/// `Float::lit` does).
+pub fn float_in(v: f64, p: Precision) -> TokenStream {
+    match p {
+        Precision::F64 => float(v),
+        Precision::F32 => {
+            let v = v as f32;
+            if !v.is_finite() {
+                let bits = Literal::u32_suffixed(v.to_bits());
+                return quote!(f32::from_bits(#bits));
+            }
+            let lit = format!("{:?}f32", v.abs()).parse::<Literal>();
+            let mag = match lit {
+                Ok(lit) => quote!(#lit),
+                Err(_) => {
+                    let bits = Literal::u32_suffixed(v.abs().to_bits());
+                    quote!(f32::from_bits(#bits))
+                }
+            };
+            if v.is_sign_negative() { quote!(-#mag) } else { mag }
+        }
+    }
+}
+
+/// `[a, b, …]` of [`float_in`] literals.
+pub fn float_array_in(vs: &[f64], p: Precision) -> TokenStream {
+    let items = vs.iter().map(|&v| float_in(v, p));
+    quote!([#(#items),*])
 }
 
 /// `[a, b, …]` of `f64` expressions.

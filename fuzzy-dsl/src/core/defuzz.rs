@@ -13,6 +13,8 @@
 /// FuzzyLite's default tolerance of `Op::isEq` (`fuzzylite::macheps`).
 pub const MACHEPS: f64 = 1e-6;
 
+use super::Float;
+
 /// The defuzzifier of a type-1 controller (`defuzzifier = …`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Defuzzifier {
@@ -50,17 +52,17 @@ impl Defuzzifier {
     }
 }
 
-fn is_eq(a: f64, b: f64) -> bool {
-    a == b || (a - b).abs() < MACHEPS
+fn is_eq<F: Float>(a: F, b: F) -> bool {
+    a == b || (a - b).abs() < F::lit(MACHEPS)
 }
 
-fn is_gt(a: f64, b: f64) -> bool {
+fn is_gt<F: Float>(a: F, b: F) -> bool {
     !is_eq(a, b) && a > b
 }
 
 /// Whether the problem is well formed and the set non-empty.
-fn valid(x: &[f64], mu: &[f64]) -> bool {
-    !x.is_empty() && x.len() == mu.len() && mu.iter().any(|&m| m > 0.0)
+fn valid<F: Float>(x: &[F], mu: &[F]) -> bool {
+    !x.is_empty() && x.len() == mu.len() && mu.iter().any(|&m| m > F::ZERO)
 }
 
 /// The bisector, as FuzzyLite computes it: areas are accumulated from both
@@ -73,12 +75,12 @@ fn valid(x: &[f64], mu: &[f64]) -> bool {
 /// // (2·x[1] + 2·x[2]) / 4 = 1.5.
 /// assert_eq!(bisector(&[0.0, 1.0, 2.0, 3.0], &[1.0; 4]), 1.5);
 /// ```
-pub fn bisector(x: &[f64], mu: &[f64]) -> f64 {
+pub fn bisector<F: Float>(x: &[F], mu: &[F]) -> F {
     if !valid(x, mu) {
-        return f64::NAN;
+        return F::NAN;
     }
-    let (mut left_area, mut right_area) = (0.0, 0.0);
-    let (mut x_left, mut x_right) = (f64::NAN, f64::NAN);
+    let (mut left_area, mut right_area) = (F::ZERO, F::ZERO);
+    let (mut x_left, mut x_right) = (F::NAN, F::NAN);
     let mut left = x.iter().zip(mu);
     let mut right = x.iter().zip(mu).rev();
     for _ in 0..x.len() {
@@ -112,12 +114,12 @@ pub fn bisector(x: &[f64], mu: &[f64]) -> f64 {
 /// use fuzzy_dsl::core::defuzz::mean_of_maximum;
 /// assert_eq!(mean_of_maximum(&[0.0, 1.0, 2.0, 3.0], &[0.2, 0.8, 0.8, 0.1]), 1.5);
 /// ```
-pub fn mean_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
+pub fn mean_of_maximum<F: Float>(x: &[F], mu: &[F]) -> F {
     if !valid(x, mu) {
-        return f64::NAN;
+        return F::NAN;
     }
-    let mut y_max = -1.0;
-    let (mut smallest, mut largest) = (f64::NAN, f64::NAN);
+    let mut y_max = -F::ONE;
+    let (mut smallest, mut largest) = (F::NAN, F::NAN);
     let mut same_plateau = false;
     for (&xi, &m) in x.iter().zip(mu) {
         if is_gt(m, y_max) {
@@ -131,7 +133,7 @@ pub fn mean_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
             same_plateau = false;
         }
     }
-    (largest + smallest) / 2.0
+    (largest + smallest) / F::lit(2.0)
 }
 
 /// The first point of maximum membership (FuzzyLite's `SmallestOfMaximum`).
@@ -140,11 +142,11 @@ pub fn mean_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
 /// use fuzzy_dsl::core::defuzz::smallest_of_maximum;
 /// assert_eq!(smallest_of_maximum(&[0.0, 1.0, 2.0, 3.0], &[0.2, 0.8, 0.8, 0.1]), 1.0);
 /// ```
-pub fn smallest_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
+pub fn smallest_of_maximum<F: Float>(x: &[F], mu: &[F]) -> F {
     if !valid(x, mu) {
-        return f64::NAN;
+        return F::NAN;
     }
-    let (mut y_max, mut at) = (-1.0, f64::NAN);
+    let (mut y_max, mut at) = (-F::ONE, F::NAN);
     for (&xi, &m) in x.iter().zip(mu) {
         if is_gt(m, y_max) {
             y_max = m;
@@ -160,11 +162,11 @@ pub fn smallest_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
 /// use fuzzy_dsl::core::defuzz::largest_of_maximum;
 /// assert_eq!(largest_of_maximum(&[0.0, 1.0, 2.0, 3.0], &[0.2, 0.8, 0.8, 0.1]), 2.0);
 /// ```
-pub fn largest_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
+pub fn largest_of_maximum<F: Float>(x: &[F], mu: &[F]) -> F {
     if !valid(x, mu) {
-        return f64::NAN;
+        return F::NAN;
     }
-    let (mut y_max, mut at) = (-1.0, f64::NAN);
+    let (mut y_max, mut at) = (-F::ONE, F::NAN);
     for (&xi, &m) in x.iter().zip(mu).rev() {
         if is_gt(m, y_max) {
             y_max = m;
@@ -178,12 +180,12 @@ pub fn largest_of_maximum(x: &[f64], mu: &[f64]) -> f64 {
 /// the interval `[d, d]` (NaN when empty). [`Defuzzifier::Centroid`] is
 /// centroid type reduction by `alg` with `mu` as both lower and upper MF.
 #[inline]
-pub fn defuzzify(
+pub fn defuzzify<F: Float>(
     d: Defuzzifier,
     alg: super::TrAlgorithm,
-    x: &[f64],
-    mu: &[f64],
-) -> super::Interval {
+    x: &[F],
+    mu: &[F],
+) -> super::Interval<F> {
     let v = match d {
         Defuzzifier::Centroid => return super::tr::reduce_both(alg, x, mu, mu),
         Defuzzifier::Bisector => bisector(x, mu),
