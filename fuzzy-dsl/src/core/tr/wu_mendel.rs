@@ -24,7 +24,9 @@ use crate::core::Interval;
 /// ```
 ///
 /// where `x_0`, `x_{n−1}` are the first and last points with `up > 0`,
-/// and the end is the midpoint of its two bounds. Where `A + B = 0` (all the
+/// and the end is the midpoint of its two bounds, each bound clipped to
+/// `[x_0, x_{n−1}]` (the correction can reach past the weighted points;
+/// PyIT2FLS does not clip). Where `A + B = 0` (all the
 /// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
 /// is returned instead.
@@ -77,14 +79,19 @@ pub fn bounds<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> Option<Inter
         b += wb[i] * (last - x[i]);
     }
     let corr = if a + b > F::ZERO { c * (a * b) / (a + b) } else { F::ZERO };
+    // The correction can reach past the weighted points, where no weighted
+    // mean lies: the bounds are clipped to [first, last], which still holds
+    // the exact end.
     Some(match side {
         Side::Left => {
             let outer = if y0 < yn { y0 } else { yn };
-            Interval::new(outer - corr, outer)
+            let inner = outer - corr;
+            Interval::new(if inner < first { first } else { inner }, outer)
         }
         Side::Right => {
             let inner = if y0 > yn { y0 } else { yn };
-            Interval::new(inner, inner + corr)
+            let outer = inner + corr;
+            Interval::new(inner, if outer > last { last } else { outer })
         }
     })
 }
