@@ -191,9 +191,6 @@ impl<F: Float> Sums<F> {
     }
 }
 
-/// One end of an algorithm given the problem's [`Sums`].
-type EndWithSums<F> = fn(Side, &[F], &[F], &[F], &Sums<F>) -> F;
-
 /// Both ends `[y_l, y_r]` over the same points and weights (centroid type
 /// reduction), sharing the sums of [`Sums::of`] between the two ends where
 /// the algorithm starts from them (KM, EIASC, exhaustive); the same result,
@@ -214,14 +211,10 @@ pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> c
     if n == 0 || lo.len() != n || up.len() != n {
         return crate::core::Interval::new(F::NAN, F::NAN);
     }
-    let both = |f: EndWithSums<F>| {
-        let s = Sums::of(x, lo, up);
-        crate::core::Interval::new(f(Side::Left, x, lo, up, &s), f(Side::Right, x, lo, up, &s))
-    };
     match alg {
-        TrAlgorithm::Km => both(km::km_with),
-        TrAlgorithm::Eiasc => both(eiasc::eiasc_with),
-        TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with),
+        TrAlgorithm::Km => both(km::km_with, x, lo, up),
+        TrAlgorithm::Eiasc => both(eiasc::eiasc_with, x, lo, up),
+        TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with, x, lo, up),
         _ => crate::core::Interval::new(
             reduce(alg, Side::Left, x, lo, up),
             reduce(alg, Side::Right, x, lo, up),
@@ -229,13 +222,29 @@ pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> c
     }
 }
 
+/// Both ends by `end` with the sums computed once. `end` is a function item
+/// (its own type, not a pointer), so that it is inlined.
+#[inline(always)]
+fn both<F: Float>(
+    end: impl Fn(Side, &[F], &[F], &[F], &Sums<F>) -> F,
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> crate::core::Interval<F> {
+    let s = Sums::of(x, lo, up);
+    crate::core::Interval::new(end(Side::Left, x, lo, up, &s), end(Side::Right, x, lo, up, &s))
+}
+
 /// The switch point for the mean `y = num / den` (`den > 0`): the number of
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
 #[inline(always)]
 pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
-    if x.len() <= 16 {
-        // Branch-free count: small n (centre of sets) is the common case.
+    if x.len() <= 256 {
+        // Branch-free count, which vectorises: centre of sets (a few points)
+        // and centroid type reduction at the usual resolutions (101); a
+        // binary search's unpredictable branches cost more there. The same
+        // count either way (`x_i · den` is non-decreasing).
         let mut k = 0;
         for &xi in x {
             k += (xi * den <= num) as usize;
