@@ -67,6 +67,9 @@ pub struct OutputPlan {
     pub lower: Vec<f64>,
     /// `UMF_t(y_k)` at `t * resolution + k`.
     pub upper: Vec<f64>,
+    /// Per term, the samples `[start, end)` outside which its sampled LMF
+    /// and UMF are both exactly 0 (aggregation skips the rest).
+    pub support: Vec<(usize, usize)>,
 }
 
 /// The precomputed data of a whole controller.
@@ -135,6 +138,16 @@ impl Plan {
                     lower.extend_from_slice(&lo);
                     upper.extend_from_slice(&up);
                 }
+                let support = (0..out.terms.len())
+                    .map(|t| {
+                        let row = |v: &[f64]| v[t * n..(t + 1) * n].to_vec();
+                        let (lo, up) = (row(&lower), row(&upper));
+                        let live = |k: &usize| lo[*k] != 0.0 || up[*k] != 0.0;
+                        let start = (0..n).find(live).unwrap_or(0);
+                        let end = (0..n).rev().find(live).map_or(start, |k| k + 1);
+                        (start, end)
+                    })
+                    .collect();
                 let order_l = sorted_order(&centroids, |c| c.lo);
                 let order_r = sorted_order(&centroids, |c| c.hi);
                 OutputPlan {
@@ -149,6 +162,7 @@ impl Plan {
                     samples,
                     lower,
                     upper,
+                    support,
                 }
             })
             .collect();

@@ -293,7 +293,7 @@ impl Spec {
                     lo_l.resize(n, 0.0);
                     up_l.clear();
                     up_l.resize(n, 0.0);
-                    aggregate(plan.t_norm, acc, &op.lower, &op.upper, lo_l, up_l);
+                    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo_l, up_l);
                     match plan.defuzzifier {
                         Defuzzifier::Centroid => {
                             crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)

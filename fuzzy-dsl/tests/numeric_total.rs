@@ -181,10 +181,11 @@ proptest! {
     fn aggregate_is_total(
         t in t_norm(),
         firings in prop::collection::vec(interval(), 0..6),
-        lower in slice(), upper in slice(), n_lo in 0usize..12, n_up in 0usize..12
+        lower in slice(), upper in slice(), n_lo in 0usize..12, n_up in 0usize..12,
+        support in prop::collection::vec((0usize..16, 0usize..16), 0..6)
     ) {
         let (mut out_lo, mut out_up) = (vec![f64::NAN; n_lo], vec![f64::NAN; n_up]);
-        aggregate(t, &firings, &lower, &upper, &mut out_lo, &mut out_up);
+        aggregate(t, &firings, &lower, &upper, &support, &mut out_lo, &mut out_up);
     }
 }
 
@@ -196,13 +197,22 @@ fn aggregate_by_hand() {
     let upper = [0.5, 1.0, 0.5, /* term 2 */ 0.2, 0.6, 0.9];
     let f = [Interval::new(0.25, 0.5), Interval::new(0.5, 1.0)];
     let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
-    aggregate(TNorm::Min, &f, &lower, &upper, &mut lo, &mut up);
+    aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (0, 3)], &mut lo, &mut up);
     // L = max(min(LMF_1, 0.25), min(LMF_2, 0.5)); U likewise with 0.5 and 1.
     assert_eq!(lo, [0.0, 0.4, 0.5]);
     assert_eq!(up, [0.5, 0.6, 0.9]);
+    // Supports narrowed to where each term is non-zero change nothing; a
+    // support that leaves out non-zero samples leaves them out (term 2 on
+    // sample 2 only: L(1) = 0.25 from term 1, U(1) = 0.5).
+    let (mut lo2, mut up2) = ([0.0; 3], [0.0; 3]);
+    aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (1, 3)], &mut lo2, &mut up2);
+    assert_eq!((lo2, up2), (lo, up));
+    aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (2, 3)], &mut lo2, &mut up2);
+    assert_eq!(lo2, [0.0, 0.25, 0.5]);
+    assert_eq!(up2, [0.5, 0.5, 0.9]);
     // A table too short for the second term stops after the first.
     let (mut lo, mut up) = ([9.0; 3], [9.0; 3]);
-    aggregate(TNorm::Min, &f, &lower[..4], &upper[..4], &mut lo, &mut up);
+    aggregate(TNorm::Min, &f, &lower[..4], &upper[..4], &[], &mut lo, &mut up);
     assert_eq!(lo, [0.0, 0.25, 0.0]);
     assert_eq!(up, [0.5, 0.5, 0.5]);
 }

@@ -93,7 +93,7 @@ fn nothing_fired_gives_nan_for_every_algorithm() {
     for alg in TrAlgorithm::ALL {
         for side in [Side::Left, Side::Right] {
             assert!(reduce(alg, side, &X, &[0.0; 2], &[0.0; 2]).is_nan());
-            assert!(reduce(alg, side, &[], &[], &[]).is_nan());
+            assert!(reduce::<f64>(alg, side, &[], &[], &[]).is_nan());
         }
     }
 }

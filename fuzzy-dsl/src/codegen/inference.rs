@@ -244,8 +244,8 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
         for &(i, t) in &arm.terms {
             let (mu, c, xi) =
                 (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
-            let ftp = &names.ftp;
-            body.extend(quote!(let #mu: fz::Interval #ftp = #c.eval(#xi);));
+            let (ftp, eval) = (&names.ftp, eval_fn(names));
+            body.extend(quote!(let #mu: fz::Interval #ftp = #c.#eval(#xi);));
         }
         for &r in &arm.rules {
             let rule = &model.rules[r];
@@ -308,6 +308,14 @@ fn live_comment(model: &Model, arm: &Arm) -> String {
     }
     let s = if arm.rules.len() == 1 { "" } else { "s" };
     format!(" Rule{s} {rules} ({}).", by_input.join("; "))
+}
+
+/// `eval` (`f64`) or `eval_as` (another precision) of an `It2Set`.
+fn eval_fn(names: &Names) -> Ident {
+    match names.precision {
+        crate::model::Precision::F64 => format_ident!("eval"),
+        crate::model::Precision::F32 => format_ident!("eval_as"),
+    }
 }
 
 fn mu_term_ident(input: usize, term: usize) -> Ident {
@@ -380,7 +388,8 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         });
         let sets = (0..var.terms.len()).map(|k| {
             let c = format_ident!("__S_{}_{}", i, k);
-            quote!(#c.eval(x))
+            let eval = eval_fn(names);
+            quote!(#c.#eval(x))
         });
         let doc = format!(
             " Memberships of `{}` in its terms {} (NaN: all `[0, 0]`).",
@@ -520,6 +529,10 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
             let n = index(op.samples.len());
             let nt = index(op.samples.len() * op.n_terms);
             let samples = float_array_in(&op.samples, p);
+            let support = op.support.iter().map(|&(s, e)| {
+                let (s, e) = (index(s), index(e));
+                quote!((#s, #e))
+            });
             let lower = float_array_in(&op.lower, p);
             let upper = float_array_in(&op.upper, p);
             let doc = match model.settings.sampling {
@@ -555,9 +568,11 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
                 static __LOWER: [#ft; #nt] = #lower;
                 /// `UMF_t(y_k)` at `t * N + k`.
                 static __UPPER: [#ft; #nt] = #upper;
+                /// Per term, the samples `[start, end)` where it is not 0.
+                static __SUPPORT: [(usize, usize); #n_terms] = [#(#support),*];
                 let mut lo: [#ft; #n] = [0.0; #n];
                 let mut up: [#ft; #n] = [0.0; #n];
-                fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &mut lo, &mut up);
+                fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &__SUPPORT, &mut lo, &mut up);
                 #reduced
             }
         }

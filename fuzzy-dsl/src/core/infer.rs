@@ -58,6 +58,9 @@ pub fn accumulate_max<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
 ///
 /// `lower[t * n + k]` / `upper[t * n + k]` hold `LMF_t(y_k)` / `UMF_t(y_k)`
 /// (sampled ahead of time); `term_firing[t]` the merged firing of term `t`;
+/// `support[t] = (start, end)` the samples outside which both sampled MFs of
+/// term `t` are exactly 0 (skipped: `T(0, f) = 0` cannot raise a maximum
+/// that starts at 0; a term without an entry is taken whole);
 /// `out_lo`, `out_up` receive `L` and `U` (length `n`).
 ///
 /// ```
@@ -66,7 +69,7 @@ pub fn accumulate_max<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
 /// let lower = [0.0, 0.8, 0.0];
 /// let upper = [0.5, 1.0, 0.5];
 /// let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
-/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &mut lo, &mut up);
+/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &[(0, 3)], &mut lo, &mut up);
 /// assert_eq!(lo, [0.0, 0.25, 0.0]);
 /// assert_eq!(up, [0.5, 0.5, 0.5]);
 /// ```
@@ -76,6 +79,7 @@ pub fn aggregate<F: Float>(
     term_firing: &[Interval<F>],
     lower: &[F],
     upper: &[F],
+    support: &[(usize, usize)],
     out_lo: &mut [F],
     out_up: &mut [F],
 ) {
@@ -86,10 +90,13 @@ pub fn aggregate<F: Float>(
             term_firing,
             lower,
             upper,
+            support,
             out_lo,
             out_up,
         ),
-        TNorm::Product => aggregate_with(|a, b| a * b, term_firing, lower, upper, out_lo, out_up),
+        TNorm::Product => {
+            aggregate_with(|a, b| a * b, term_firing, lower, upper, support, out_lo, out_up)
+        }
     }
 }
 
@@ -99,6 +106,7 @@ fn aggregate_with<F: Float>(
     term_firing: &[Interval<F>],
     lower: &[F],
     upper: &[F],
+    support: &[(usize, usize)],
     out_lo: &mut [F],
     out_up: &mut [F],
 ) {
@@ -112,12 +120,18 @@ fn aggregate_with<F: Float>(
         if !(f.hi > F::ZERO) {
             continue;
         }
-        // Row `ti` of the sampled MFs; a table too short for the terms (or
-        // an index that overflows) ends the aggregation.
-        let Some(row) = ti.checked_mul(n).and_then(|s| Some(s..s.checked_add(n)?)) else {
+        // Row `ti` of the sampled MFs, within the term's support; a table
+        // too short for the terms (or an index that overflows) ends the
+        // aggregation.
+        let (s, e) = support.get(ti).copied().unwrap_or((0, n));
+        let (s, e) = (s.min(n), e.min(n).max(s.min(n)));
+        let Some(row) = ti.checked_mul(n).and_then(|r| Some(r.checked_add(s)?..r.checked_add(e)?)) else {
             return;
         };
         let (Some(lo_row), Some(up_row)) = (lower.get(row.clone()), upper.get(row)) else {
+            return;
+        };
+        let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(s..e), out_up.get_mut(s..e)) else {
             return;
         };
         for (o, &m) in out_lo.iter_mut().zip(lo_row) {

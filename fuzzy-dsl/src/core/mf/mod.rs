@@ -268,7 +268,14 @@ pub enum Mf {
 impl Mf {
     /// The membership degree of `x` (0 for NaN).
     #[inline(always)]
-    pub fn eval<F: Float>(&self, x: F) -> F {
+    pub fn eval(&self, x: f64) -> f64 {
+        self.eval_as(x)
+    }
+
+    /// [`Mf::eval`] in the float type `F` (the shape's parameters rounded
+    /// to it; `f64`: the same as [`Mf::eval`]).
+    #[inline(always)]
+    pub fn eval_as<F: Float>(&self, x: F) -> F {
         self.eval_with_slopes(x, self.slopes().map(F::lit))
     }
 
@@ -488,8 +495,14 @@ impl It2Set {
 
     /// The membership interval `[LMF(x), UMF(x)]` (`[0, 0]` for NaN).
     #[inline(always)]
-    pub fn eval<F: Float>(&self, x: F) -> Interval<F> {
-        Interval { lo: self.lower.eval(x), hi: self.upper.eval(x) }
+    pub fn eval(&self, x: f64) -> Interval {
+        self.eval_as(x)
+    }
+
+    /// [`It2Set::eval`] in the float type `F` (`precision = f32`).
+    #[inline(always)]
+    pub fn eval_as<F: Float>(&self, x: F) -> Interval<F> {
+        Interval { lo: self.lower.eval_as(x), hi: self.upper.eval_as(x) }
     }
 
     /// [`It2Set::eval`] with the slopes of the upper and lower MF

@@ -60,3 +60,31 @@ pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
         _ => km(side, &cx[..m], &cl[..m], &cu[..m]),
     }
 }
+
+/// The most points [`km_both`] compacts on the stack (centroid type
+/// reduction at up to this resolution).
+const MAX_SAMPLES: usize = 256;
+
+/// Both ends by KM over the points with weight ([`super::reduce_both`] for
+/// `algorithm = km`): centroid type reduction, where the samples outside the
+/// fired terms' supports carry none. The same bits as KM over all points
+/// (see the module documentation); longer problems are reduced as they are.
+#[inline(always)]
+pub fn km_both<F: Float>(x: &[F], lo: &[F], up: &[F]) -> crate::core::Interval<F> {
+    let n = x.len();
+    if n > MAX_SAMPLES {
+        return super::both(super::km::km_with, x, lo, up);
+    }
+    let (mut cx, mut cl, mut cu) = ([F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES]);
+    let mut m = 0;
+    for i in 0..n {
+        cx[m] = x[i];
+        cl[m] = lo[i];
+        cu[m] = up[i];
+        m += ((up[i] > F::ZERO) | (lo[i] != F::ZERO)) as usize;
+    }
+    if m == 0 {
+        return crate::core::Interval::new(F::NAN, F::NAN);
+    }
+    super::both(super::km::km_with, &cx[..m], &cl[..m], &cu[..m])
+}

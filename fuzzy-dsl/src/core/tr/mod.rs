@@ -212,7 +212,7 @@ pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> c
         return crate::core::Interval::new(F::NAN, F::NAN);
     }
     match alg {
-        TrAlgorithm::Km => both(km::km_with, x, lo, up),
+        TrAlgorithm::Km => few_points::km_both(x, lo, up),
         TrAlgorithm::Eiasc => both(eiasc::eiasc_with, x, lo, up),
         TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with, x, lo, up),
         _ => crate::core::Interval::new(
@@ -225,7 +225,7 @@ pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> c
 /// Both ends by `end` with the sums computed once. `end` is a function item
 /// (its own type, not a pointer), so that it is inlined.
 #[inline(always)]
-fn both<F: Float>(
+pub(crate) fn both<F: Float>(
     end: impl Fn(Side, &[F], &[F], &[F], &Sums<F>) -> F,
     x: &[F],
     lo: &[F],
