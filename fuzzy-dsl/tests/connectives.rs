@@ -11,7 +11,7 @@ const EPS: f64 = 1e-15;
 #[test]
 fn hedges_at_characteristic_points() {
     // (hedge, μ, value): FuzzyLite's formulas evaluated by hand.
-    let cases = [
+    let cases: [(Hedge, f64, f64); _] = [
         (Hedge::Not, 0.0, 1.0),
         (Hedge::Not, 0.3, 0.7),
         (Hedge::Very, 0.5, 0.25),
@@ -62,7 +62,7 @@ fn s_norms() {
 #[test]
 fn defuzzifiers_on_a_plateau() {
     // A clipped triangle sampled at x = 0..=6: 0, .5, .5, .5, .25, 0, 0.
-    let x = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+    let x: [f64; 7] = [0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
     let mu = [0.0, 0.5, 0.5, 0.5, 0.25, 0.0, 0.0];
     assert_eq!(defuzz::smallest_of_maximum(&x, &mu), 1.0);
     assert_eq!(defuzz::largest_of_maximum(&x, &mu), 3.0);

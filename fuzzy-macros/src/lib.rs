@@ -21,7 +21,9 @@
 //!   - `NAME::infer_interval(x1, …) -> NAMEInterval` (`[y_l, y_r]` per output),
 //!   - `NAME::infer_array([f64; N_IN]) -> [Interval; N_OUT]`,
 //!   - `NAME::infer_batch(x1: &[f64], …, out: &mut [NAMEOutput]) -> usize`
-//!     (over the common length of all slices, which it returns; never panics);
+//!     (over the common length of all slices, which it returns; never panics),
+//!   - `NAME::infer_batch_simd(…)`, the same in 8 lanes with run-time
+//!     AVX-512/AVX2 dispatch, and `NAME::infer_lanes([f64; 8], …)` (`f64` only);
 //! - `struct NAMEOutput { pub <output>: f64, … }` and
 //!   `struct NAMEInterval { pub <output>: fuzzy_dsl::Interval, … }`,
 //!   one field per spec output, so renaming an output breaks the code that
@@ -34,8 +36,9 @@
 //! `KEY = VALUE` overrides a setting of the spec: `and = min | product`,
 //! `type_reduction = centre_of_sets | centroid`,
 //! `algorithm = km | ekm | eiasc | exhaustive | wu_mendel | nie_tan`,
-//! `resolution = N`
-//! (e.g. to compile one spec under several reference configurations).
+//! `resolution = N`, `precision = f64 | f32`
+//! (e.g. to compile one spec under several reference configurations;
+//! `precision = f32` makes every input, output and computation `f32`).
 //!
 //! ## Paths and rebuilds
 //!

@@ -35,6 +35,15 @@
 //! Only the rule firings are shared between outputs (the interpreter
 //! recomputes them per output; the values are the same).
 //!
+//! Steps 1–3 use sparse firing ([`crate::plan::sparse`]) when the inputs'
+//! segment combinations are few: each input is placed in its segment, and
+//! one `match` arm per group of combinations evaluates only the terms and
+//! rules that can be non-zero there (the others are exactly `[0, 0]`, and
+//! skipping them changes no bit). `infer_lanes` / `infer_batch_simd` run the
+//! dense pipeline on 8 inputs side by side ([`crate::core::lanes`]), with
+//! the same bits per lane. `precision = f32` emits the same code over
+//! `f32` (the core's [`crate::core::Float`] instance; no lanes).
+//!
 //! ```
 //! use fuzzy_dsl::{codegen, Spec};
 //! let spec = Spec::from_source("demo.fzl", "controller demo {

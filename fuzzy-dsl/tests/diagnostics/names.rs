@@ -95,7 +95,7 @@ fn unknown_setting() {
   |
 2 |     t_norm = min;
   |     ^^^^^^
-  = help: settings: and, or, type_reduction, algorithm, resolution, sampling, defuzzifier, coverage, activation_threshold"#;
+  = help: settings: and, or, type_reduction, algorithm, resolution, sampling, defuzzifier, coverage, activation_threshold, precision"#;
     assert_eq!(render(&src), expected);
 }
 
