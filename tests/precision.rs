@@ -42,7 +42,8 @@ impl Rng {
 fn error(d: f64, theta: f64) -> f64 {
     let a = FlcRt::infer_interval(d, theta);
     let b = FlcRtF32::infer_interval(d as f32, theta as f32);
-    let pairs = [(a.v_r.lo, b.v_r.lo), (a.v_r.hi, b.v_r.hi), (a.v_l.lo, b.v_l.lo), (a.v_l.hi, b.v_l.hi)];
+    let pairs =
+        [(a.v_r.lo, b.v_r.lo), (a.v_r.hi, b.v_r.hi), (a.v_l.lo, b.v_l.lo), (a.v_l.hi, b.v_l.hi)];
     pairs.iter().map(|&(x, y)| (x - f64::from(y)).abs()).fold(0.0, f64::max)
 }
 
@@ -87,7 +88,11 @@ fn f32_stays_within_its_bound_of_f64() {
         }
     }
     assert!(n > 200_000);
-    println!("f32 vs f64: max error {:.3e} m/s at {:?} over {n} inputs", worst.0, (worst.1, worst.2));
+    println!(
+        "f32 vs f64: max error {:.3e} m/s at {:?} over {n} inputs",
+        worst.0,
+        (worst.1, worst.2)
+    );
 }
 
 /// Whether `d_rt` is within `f32` rounding of 0.2 m, the one point where
@@ -108,8 +113,11 @@ fn at_the_lower_gap_f32_takes_a_side_of_the_jump() {
     for k in 0..=400 {
         let t = -3.2 + 6.4 * f64::from(k) / 400.0;
         let b = FlcRtF32::infer_interval(0.2, t as f32);
-        let sides = [FlcRt::infer_interval(0.2 - 1e-6, t), FlcRt::infer_interval(0.2 + 1e-6, t),
-            FlcRt::infer_interval(0.2, t)];
+        let sides = [
+            FlcRt::infer_interval(0.2 - 1e-6, t),
+            FlcRt::infer_interval(0.2 + 1e-6, t),
+            FlcRt::infer_interval(0.2, t),
+        ];
         let ends = |i: &integration_tests::FlcRtInterval| [i.v_r.lo, i.v_r.hi, i.v_l.lo, i.v_l.hi];
         let got = [b.v_r.lo, b.v_r.hi, b.v_l.lo, b.v_l.hi];
         for (e, &g) in got.iter().enumerate() {
@@ -129,4 +137,3 @@ fn f32_types_are_single_precision() {
     // NaN fires nothing: the default, as in f64.
     assert_eq!(FlcRtF32::infer(f32::NAN, 0.0).v_l, 0.0);
 }
-

@@ -199,16 +199,8 @@ impl Spec {
                 got: out.len(),
             });
         }
-        let Scratch {
-            memberships: mu,
-            stack,
-            mask,
-            term_firing: acc,
-            lo_l,
-            up_l,
-            lo_r,
-            up_r,
-        } = scratch;
+        let Scratch { memberships: mu, stack, mask, term_firing: acc, lo_l, up_l, lo_r, up_r } =
+            scratch;
         let (plan, fp) = (&self.plan, &self.flat);
         mu.clear();
         mu.resize(fp.n_memberships, Interval::ZERO);
@@ -257,7 +249,8 @@ impl Spec {
                 let f = match *cond {
                     Condition::Conjunction { start, end } => {
                         let clauses = fp.clauses.get(start..end).unwrap_or(&[]);
-                        let mut it = clauses.iter().map(|&k| mu.get(k).copied().unwrap_or_default());
+                        let mut it =
+                            clauses.iter().map(|&k| mu.get(k).copied().unwrap_or_default());
                         let first = it.next().unwrap_or_default();
                         it.fold(first, |a, b| firing(plan.t_norm, a, b))
                     }

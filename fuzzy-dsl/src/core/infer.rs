@@ -125,7 +125,8 @@ fn aggregate_with<F: Float>(
         // aggregation.
         let (s, e) = support.get(ti).copied().unwrap_or((0, n));
         let (s, e) = (s.min(n), e.min(n).max(s.min(n)));
-        let Some(row) = ti.checked_mul(n).and_then(|r| Some(r.checked_add(s)?..r.checked_add(e)?)) else {
+        let Some(row) = ti.checked_mul(n).and_then(|r| Some(r.checked_add(s)?..r.checked_add(e)?))
+        else {
             return;
         };
         let (Some(lo_row), Some(up_row)) = (lower.get(row.clone()), upper.get(row)) else {
@@ -164,7 +165,7 @@ pub fn finish<F: Float>(y: Interval<F>, default: F) -> Interval<F> {
 ///
 /// ```
 /// use fuzzy_dsl::core::{reduce_interval, Interval, TrAlgorithm};
-/// let x = [0.0, 1.0];
+/// let x = [0.0f64, 1.0];
 /// let (lo, up) = ([0.5, 0.5], [1.0, 1.0]);
 /// let y = reduce_interval(TrAlgorithm::Eiasc, &x, &lo, &up, &x, &lo, &up);
 /// assert!((y.lo - 1.0 / 3.0).abs() < 1e-15 && (y.hi - 2.0 / 3.0).abs() < 1e-15);

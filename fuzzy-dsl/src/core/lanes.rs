@@ -18,7 +18,7 @@
 //! `-C target-cpu` for more).
 
 use super::tr::{Side, TrAlgorithm};
-use super::{It2Set, Interval, Mf, Universe};
+use super::{Interval, It2Set, Mf, Universe};
 
 /// The number of inputs evaluated side by side: 8 `f64`, one AVX-512
 /// register (two AVX2, four SSE2 registers).

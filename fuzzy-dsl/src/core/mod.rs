@@ -41,12 +41,12 @@ mod tnorm;
 pub mod tr;
 
 pub use defuzz::{Defuzzifier, defuzzify};
+pub use float::Float;
 pub use hedge::Hedge;
 pub use infer::{
     accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
 };
 pub use input::{Universe, segment};
-pub use float::Float;
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};
 pub use snorm::{SNorm, disjunction};

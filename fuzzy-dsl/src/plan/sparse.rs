@@ -55,7 +55,8 @@ impl InputSegments {
     /// `(lo, hi)` of segment `s` (not the NaN one) for comments: the
     /// universe ends for the outer segments.
     pub fn bounds(&self, s: usize, universe: crate::core::Universe) -> (f64, f64) {
-        let lo = if s == 0 { universe.lo } else { self.cuts.get(s - 1).copied().unwrap_or(universe.hi) };
+        let lo =
+            if s == 0 { universe.lo } else { self.cuts.get(s - 1).copied().unwrap_or(universe.hi) };
         let hi = self.cuts.get(s).copied().unwrap_or(universe.hi);
         (lo, hi)
     }
@@ -68,11 +69,8 @@ pub fn input_segments(model: &Model, i: usize) -> InputSegments {
     };
     let u = var.universe;
     let supports: Vec<(f64, f64)> = var.terms.iter().map(|t| t.set.support()).collect();
-    let mut cuts: Vec<f64> = supports
-        .iter()
-        .flat_map(|&(a, b)| [a, b])
-        .filter(|&c| c > u.lo && c < u.hi)
-        .collect();
+    let mut cuts: Vec<f64> =
+        supports.iter().flat_map(|&(a, b)| [a, b]).filter(|&c| c > u.lo && c < u.hi).collect();
     cuts.sort_by(f64::total_cmp);
     cuts.dedup();
     // Whether a term is exactly [0, 0] at its support's lower bound too (a

@@ -321,32 +321,72 @@ impl Mf {
             return F::ZERO;
         }
         match *self {
-            Mf::Tri { a, b, c, h } => tri::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(h), slopes),
-            Mf::Trap { a, b, c, d, h } => trap::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(d), F::lit(h), slopes),
+            Mf::Tri { a, b, c, h } => {
+                tri::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(h), slopes)
+            }
+            Mf::Trap { a, b, c, d, h } => {
+                trap::eval(x, F::lit(a), F::lit(b), F::lit(c), F::lit(d), F::lit(h), slopes)
+            }
             Mf::Gauss { mean, sigma, h } => gauss::eval(x, F::lit(mean), F::lit(sigma), F::lit(h)),
-            Mf::GaussPlateau { m1, m2, sigma, h } => gauss_plateau::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h)),
-            Mf::GaussValley { m1, m2, sigma, h } => gauss_valley::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h)),
-            Mf::Bell { center, width, slope, h } => bell::eval(x, F::lit(center), F::lit(width), F::lit(slope), F::lit(h)),
+            Mf::GaussPlateau { m1, m2, sigma, h } => {
+                gauss_plateau::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h))
+            }
+            Mf::GaussValley { m1, m2, sigma, h } => {
+                gauss_valley::eval(x, F::lit(m1), F::lit(m2), F::lit(sigma), F::lit(h))
+            }
+            Mf::Bell { center, width, slope, h } => {
+                bell::eval(x, F::lit(center), F::lit(width), F::lit(slope), F::lit(h))
+            }
             Mf::Ramp { start, end, h } => ramp::eval(x, F::lit(start), F::lit(end), F::lit(h)),
-            Mf::Rectangle { start, end, h } => rectangle::eval(x, F::lit(start), F::lit(end), F::lit(h)),
-            Mf::Sigmoid { inflection, slope, h } => sigmoid::eval(x, F::lit(inflection), F::lit(slope), F::lit(h)),
-            Mf::Spike { center, width, h } => spike::eval(x, F::lit(center), F::lit(width), F::lit(h)),
-            Mf::Cosine { center, width, h } => cosine::eval(x, F::lit(center), F::lit(width), F::lit(h)),
+            Mf::Rectangle { start, end, h } => {
+                rectangle::eval(x, F::lit(start), F::lit(end), F::lit(h))
+            }
+            Mf::Sigmoid { inflection, slope, h } => {
+                sigmoid::eval(x, F::lit(inflection), F::lit(slope), F::lit(h))
+            }
+            Mf::Spike { center, width, h } => {
+                spike::eval(x, F::lit(center), F::lit(width), F::lit(h))
+            }
+            Mf::Cosine { center, width, h } => {
+                cosine::eval(x, F::lit(center), F::lit(width), F::lit(h))
+            }
             Mf::SShape { start, end, h } => s_shape::eval(x, F::lit(start), F::lit(end), F::lit(h)),
             Mf::ZShape { start, end, h } => z_shape::eval(x, F::lit(start), F::lit(end), F::lit(h)),
-            Mf::Concave { inflection, end, h } => concave::eval(x, F::lit(inflection), F::lit(end), F::lit(h)),
-            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
-                pi_shape::eval(x, F::lit(bottom_left), F::lit(top_left), F::lit(top_right), F::lit(bottom_right), F::lit(h))
+            Mf::Concave { inflection, end, h } => {
+                concave::eval(x, F::lit(inflection), F::lit(end), F::lit(h))
             }
-            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
-                gauss_product::eval(x, F::lit(mean_a), F::lit(sigma_a), F::lit(mean_b), F::lit(sigma_b), F::lit(h))
-            }
-            Mf::SigmoidProduct { left, rising, falling, right, h } => {
-                sigmoid_product::eval(x, F::lit(left), F::lit(rising), F::lit(falling), F::lit(right), F::lit(h))
-            }
-            Mf::SigmoidDifference { left, rising, falling, right, h } => {
-                sigmoid_difference::eval(x, F::lit(left), F::lit(rising), F::lit(falling), F::lit(right), F::lit(h))
-            }
+            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => pi_shape::eval(
+                x,
+                F::lit(bottom_left),
+                F::lit(top_left),
+                F::lit(top_right),
+                F::lit(bottom_right),
+                F::lit(h),
+            ),
+            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => gauss_product::eval(
+                x,
+                F::lit(mean_a),
+                F::lit(sigma_a),
+                F::lit(mean_b),
+                F::lit(sigma_b),
+                F::lit(h),
+            ),
+            Mf::SigmoidProduct { left, rising, falling, right, h } => sigmoid_product::eval(
+                x,
+                F::lit(left),
+                F::lit(rising),
+                F::lit(falling),
+                F::lit(right),
+                F::lit(h),
+            ),
+            Mf::SigmoidDifference { left, rising, falling, right, h } => sigmoid_difference::eval(
+                x,
+                F::lit(left),
+                F::lit(rising),
+                F::lit(falling),
+                F::lit(right),
+                F::lit(h),
+            ),
             Mf::Discrete { points, h } => discrete::eval(x, points, F::lit(h)),
         }
     }

@@ -19,7 +19,7 @@ use super::{Side, Sums};
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
-/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// let (x, lo, up) = ([0.25f64, 0.75], [0.375, 0.125], [0.75, 0.25]);
 /// // y_l = (0.25·0.75 + 0.75·0.125) / 0.875 = 9/28
 /// let y = reduce(TrAlgorithm::Exhaustive, Side::Left, &x, &lo, &up);
 /// assert!((y - 9.0 / 28.0).abs() < 1e-15);

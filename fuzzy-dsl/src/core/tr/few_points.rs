@@ -37,7 +37,8 @@ pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     }
     // Branch-free compaction: every point is written at `m`, which moves on
     // only past a point with weight (m ≤ i, so in bounds).
-    let (mut cx, mut cl, mut cu) = ([F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS]);
+    let (mut cx, mut cl, mut cu) =
+        ([F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS], [F::ZERO; MAX_POINTS]);
     let mut m = 0;
     for i in 0..n {
         cx[m] = x[i];
@@ -75,7 +76,8 @@ pub fn km_both<F: Float>(x: &[F], lo: &[F], up: &[F]) -> crate::core::Interval<F
     if n > MAX_SAMPLES {
         return super::both(super::km::km_with, x, lo, up);
     }
-    let (mut cx, mut cl, mut cu) = ([F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES]);
+    let (mut cx, mut cl, mut cu) =
+        ([F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES]);
     let mut m = 0;
     for i in 0..n {
         cx[m] = x[i];

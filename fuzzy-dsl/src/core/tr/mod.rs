@@ -54,11 +54,11 @@ mod wu_mendel;
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, wu_mendel_bounds, Side, TrAlgorithm};
-/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// let (x, lo, up) = ([0.25f64, 0.75], [0.375, 0.125], [0.75, 0.25]);
 /// let b = wu_mendel_bounds(Side::Left, &x, &lo, &up).unwrap();
 /// let y = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
 /// assert!(b.lo <= y && y <= b.hi);
-/// assert_eq!(wu_mendel_bounds(Side::Left, &[], &[], &[]), None);
+/// assert_eq!(wu_mendel_bounds::<f64>(Side::Left, &[], &[], &[]), None);
 /// ```
 pub fn wu_mendel_bounds<F: Float>(
     side: Side,
@@ -137,7 +137,7 @@ impl TrAlgorithm {
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
 /// // Two points, 0 and 1, with weights [0.5, 1] each:
 /// // y_l = (0·1 + 1·0.5) / 1.5 = 1/3 and y_r = 2/3.
-/// let x = [0.0, 1.0];
+/// let x = [0.0f64, 1.0];
 /// let lo = [0.5, 0.5];
 /// let up = [1.0, 1.0];
 /// let yl = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
@@ -198,7 +198,7 @@ impl<F: Float> Sums<F> {
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, reduce_both, Side, TrAlgorithm};
-/// let (x, lo, up) = ([0.0, 0.5, 1.0], [0.375, 0.375, 0.125], [0.75, 0.5, 0.25]);
+/// let (x, lo, up) = ([0.0f64, 0.5, 1.0], [0.375, 0.375, 0.125], [0.75, 0.5, 0.25]);
 /// for alg in TrAlgorithm::ALL {
 ///     let y = reduce_both(alg, &x, &lo, &up);
 ///     assert_eq!(y.lo.to_bits(), reduce(alg, Side::Left, &x, &lo, &up).to_bits());
@@ -206,7 +206,12 @@ impl<F: Float> Sums<F> {
 /// }
 /// ```
 #[inline(always)]
-pub fn reduce_both<F: Float>(alg: TrAlgorithm, x: &[F], lo: &[F], up: &[F]) -> crate::core::Interval<F> {
+pub fn reduce_both<F: Float>(
+    alg: TrAlgorithm,
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> crate::core::Interval<F> {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
         return crate::core::Interval::new(F::NAN, F::NAN);
@@ -306,11 +311,8 @@ pub(crate) fn iterate<F: Float>(
         // A subtraction that cancels most of `den` leaves rounding residue
         // (1e-17 where the true sum is 0.3), and the next switch point and
         // `num / den` garbage: sum afresh then.
-        let (n2, d2) = if d2 < F::lit(1e-6) * den {
-            switched_sums(side, x, lo, up, k_new)
-        } else {
-            (n2, d2)
-        };
+        let (n2, d2) =
+            if d2 < F::lit(1e-6) * den { switched_sums(side, x, lo, up, k_new) } else { (n2, d2) };
         if !(d2 > F::ZERO) {
             break;
         }

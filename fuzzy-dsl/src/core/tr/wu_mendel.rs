@@ -44,7 +44,8 @@ pub fn wu_mendel<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
 /// [`super::wu_mendel_bounds`], which checks the slices first.
 pub fn bounds<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> Option<Interval<F>> {
     let n = x.len();
-    let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) = (F::ZERO, F::ZERO, F::ZERO, F::ZERO, F::ZERO);
+    let (mut s_lo, mut s_up, mut xl, mut xu, mut s_d) =
+        (F::ZERO, F::ZERO, F::ZERO, F::ZERO, F::ZERO);
     for i in 0..n {
         s_lo += lo[i];
         s_up += up[i];
