@@ -204,7 +204,14 @@ pub struct HandwrittenRt {
     vl: Output,
 }
 
+impl Default for HandwrittenRt {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
 impl HandwrittenRt {
+    /// The controller, with its term centroids computed.
     pub fn new() -> HandwrittenRt {
         HandwrittenRt {
             d: d_terms(),

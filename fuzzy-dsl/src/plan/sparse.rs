@@ -121,7 +121,7 @@ pub fn input_segments(model: &Model, i: usize) -> InputSegments {
 pub fn may_fire(a: &Antecedent, live: &impl Fn(usize, usize) -> bool) -> bool {
     match a {
         Antecedent::Is { input, term, hedges } => {
-            hedges.iter().any(|h| *h == Hedge::Not) || live(*input, *term)
+            hedges.contains(&Hedge::Not) || live(*input, *term)
         }
         Antecedent::And(x, y) => may_fire(x, live) && may_fire(y, live),
         Antecedent::Or(x, y) => may_fire(x, live) || may_fire(y, live),
