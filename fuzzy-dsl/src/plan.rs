@@ -7,7 +7,11 @@
 //!   PyIT2FLS does), and the term orders that sort `c_l` and `c_r`;
 //! - centroid: the output samples (`linspace(lo, hi, N)` or the midpoints
 //!   of `N` intervals, by `sampling`) and every term's LMF/UMF on them;
-//! - each rule's condition as a flat postfix program ([`Op`]).
+//! - each rule's condition as a flat postfix program ([`Op`]);
+//! - each input's sparse-firing segments ([`sparse`]).
+
+pub mod flat;
+pub mod sparse;
 
 use crate::core::{Defuzzifier, Hedge, Interval, SNorm, TNorm, TrAlgorithm, Universe};
 use crate::model::{Antecedent, Model, TypeReduction};
@@ -63,6 +67,9 @@ pub struct OutputPlan {
     pub lower: Vec<f64>,
     /// `UMF_t(y_k)` at `t * resolution + k`.
     pub upper: Vec<f64>,
+    /// Per term, the samples `[start, end)` outside which its sampled LMF
+    /// and UMF are both exactly 0 (aggregation skips the rest).
+    pub support: Vec<(usize, usize)>,
 }
 
 /// The precomputed data of a whole controller.
@@ -88,6 +95,8 @@ pub struct Plan {
     pub stack_depth: usize,
     /// Firings whose upper end is below it are dropped (0: none).
     pub activation_threshold: f64,
+    /// Per input, its sparse-firing segments.
+    pub segments: Vec<sparse::InputSegments>,
 }
 
 impl Plan {
@@ -129,6 +138,16 @@ impl Plan {
                     lower.extend_from_slice(&lo);
                     upper.extend_from_slice(&up);
                 }
+                let support = (0..out.terms.len())
+                    .map(|t| {
+                        let row = |v: &[f64]| v[t * n..(t + 1) * n].to_vec();
+                        let (lo, up) = (row(&lower), row(&upper));
+                        let live = |k: &usize| lo[*k] != 0.0 || up[*k] != 0.0;
+                        let start = (0..n).find(live).unwrap_or(0);
+                        let end = (0..n).rev().find(live).map_or(start, |k| k + 1);
+                        (start, end)
+                    })
+                    .collect();
                 let order_l = sorted_order(&centroids, |c| c.lo);
                 let order_r = sorted_order(&centroids, |c| c.hi);
                 OutputPlan {
@@ -143,6 +162,7 @@ impl Plan {
                     samples,
                     lower,
                     upper,
+                    support,
                 }
             })
             .collect();
@@ -172,6 +192,7 @@ impl Plan {
             rules,
             stack_depth,
             activation_threshold: s.activation_threshold,
+            segments: (0..model.inputs.len()).map(|i| sparse::input_segments(model, i)).collect(),
         }
     }
 }

@@ -7,7 +7,8 @@ use quote::{format_ident, quote};
 use super::CodegenError;
 use super::items::Names;
 use super::literals::{
-    algorithm, defuzzifier, float, float_array, hedge, index, it2_set, s_norm, t_norm, universe,
+    algorithm, defuzzifier, float, float_array, float_array_in, float_in, hedge, index, it2_set,
+    s_norm, t_norm, universe,
 };
 use crate::core::Defuzzifier;
 use crate::model::{Antecedent, Model, TypeReduction};
@@ -29,12 +30,18 @@ pub(super) fn infer_body(
     names: &Names,
 ) -> Result<TokenStream, CodegenError> {
     let t = t_norm(plan.t_norm);
-    let memberships = memberships(model, names);
-    let rules = rule_firings(model, names);
+    let ftp = &names.ftp;
+    let sparse = sparse_arms(model, plan).is_some();
+    let (memberships, rules) = if sparse {
+        (sparse_firing(model, plan, names), TokenStream::new())
+    } else {
+        (memberships(model, names), rule_firings(model, names))
+    };
     let mut outputs = Vec::with_capacity(model.outputs.len());
     for (o, op) in plan.outputs.iter().enumerate() {
         let name = &names.outputs[o];
-        let value = output(model, plan, o, op);
+        let mode = if sparse { Mode::Sparse } else { Mode::Dense };
+        let value = output(model, plan, o, op, mode);
         let doc = format!(
             " Output `{}`: {} rule(s), {} term(s).",
             model.outputs[o].name,
@@ -43,7 +50,7 @@ pub(super) fn infer_body(
         );
         outputs.push(quote! {
             #[doc = #doc]
-            let #name: fz::Interval = #value;
+            let #name: fz::Interval #ftp = #value;
         });
     }
     let interval = &names.interval;
@@ -70,8 +77,291 @@ pub(super) fn infer_body(
     })
 }
 
+/// The most segment combinations for which sparse firing is generated (a
+/// `match` arm per group of combinations with the same live rules); beyond
+/// it, dense code evaluates every term and rule.
+const MAX_SPARSE_COMBINATIONS: usize = 256;
+
+/// The inputs that some rule uses.
+fn used_inputs(model: &Model) -> Vec<usize> {
+    (0..model.inputs.len())
+        .filter(|&i| model.rules.iter().any(|r| r.antecedent.atoms().iter().any(|a| a.0 == i)))
+        .collect()
+}
+
+/// One `match` arm of sparse firing: the segment combinations (one segment
+/// per used input) where exactly `rules` can fire, which need the terms
+/// `terms` (`(input, term)`, ascending) evaluated.
+struct Arm {
+    combinations: Vec<Vec<usize>>,
+    terms: Vec<(usize, usize)>,
+    rules: Vec<usize>,
+}
+
+/// The arms of sparse firing, the largest group last (it becomes the `_`
+/// arm); `None` when the segments do not pay (every input has a single
+/// segment) or are too many ([`MAX_SPARSE_COMBINATIONS`]).
+fn sparse_arms(model: &Model, plan: &Plan) -> Option<Vec<Arm>> {
+    let used = used_inputs(model);
+    let segs: Vec<&crate::plan::sparse::InputSegments> =
+        used.iter().map(|&i| &plan.segments[i]).collect();
+    let combinations = segs.iter().try_fold(1usize, |n, s| n.checked_mul(s.len()))?;
+    if used.is_empty()
+        || combinations > MAX_SPARSE_COMBINATIONS
+        || segs.iter().all(|s| s.cuts.is_empty())
+    {
+        return None;
+    }
+    let mut arms: Vec<Arm> = Vec::new();
+    let mut combo = vec![0usize; used.len()];
+    loop {
+        let live = |i: usize, t: usize| {
+            used.iter().position(|&u| u == i).is_some_and(|k| segs[k].is_live(combo[k], t))
+        };
+        let rules: Vec<usize> = (0..model.rules.len())
+            .filter(|&r| crate::plan::sparse::may_fire(&model.rules[r].antecedent, &live))
+            .collect();
+        let mut terms: Vec<(usize, usize)> = rules
+            .iter()
+            .flat_map(|&r| model.rules[r].antecedent.atoms())
+            .filter(|&(i, t)| live(i, t))
+            .collect();
+        terms.sort_unstable();
+        terms.dedup();
+        match arms.iter_mut().find(|a| a.rules == rules && a.terms == terms) {
+            Some(a) => a.combinations.push(combo.clone()),
+            None => arms.push(Arm { combinations: vec![combo.clone()], terms, rules }),
+        }
+        // The next combination (the last input varies fastest).
+        let mut k = used.len();
+        loop {
+            if k == 0 {
+                let last = (0..arms.len()).max_by_key(|&a| (arms[a].combinations.len(), a))?;
+                let biggest = arms.remove(last);
+                arms.push(biggest);
+                return Some(arms);
+            }
+            k -= 1;
+            combo[k] += 1;
+            if combo[k] < segs[k].len() {
+                break;
+            }
+            combo[k] = 0;
+        }
+    }
+}
+
+/// Steps 1–3 with sparse firing: each used input clamped and placed in its
+/// segment ([`crate::plan::sparse`]), then one `match` over the segments
+/// whose arms evaluate only the live terms and rules and merge the firings
+/// into `__acc_{output}` (per term in rule order, as the dense code does).
+fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let mut out = TokenStream::new();
+    let used = used_inputs(model);
+    for (i, var) in model.inputs.iter().enumerate() {
+        let x = &names.inputs[i];
+        if !used.contains(&i) {
+            let doc = format!(" Input `{}` is used by no rule.", var.name);
+            out.extend(quote! { #[doc = #doc] let _ = #x; });
+            continue;
+        }
+        let segs = &plan.segments[i];
+        let u = universe(var.universe);
+        for (k, t) in var.terms.iter().enumerate() {
+            let c = format_ident!("__S_{}_{}", i, k);
+            let set = it2_set(&t.set);
+            let doc = format!(
+                " `{}` is `{}` = {} ({}:{}:{})",
+                var.name, t.name, t.source, names.spec_path, t.location.line, t.location.col
+            );
+            out.extend(quote! {
+                #[doc = #doc]
+                const #c: fz::It2Set = #set;
+            });
+        }
+        let (xi, seg) = (format_ident!("__x_{}", i), format_ident!("__seg_{}", i));
+        let cuts = float_array_in(&segs.cuts, names.precision);
+        let ft = &names.ft;
+        let n_cuts = index(segs.cuts.len());
+        let nan = index(segs.nan());
+        let doc = format!(
+            " `{}` clamped to its universe, and its segment: the number of its terms' support \
+             bounds below it ({}: NaN, where no term is live).",
+            var.name,
+            segs.nan()
+        );
+        let some = if segs.cuts.is_empty() {
+            quote!((x, 0))
+        } else {
+            quote! {{
+                const __CUTS: [#ft; #n_cuts] = #cuts;
+                (x, fz::segment(x, &__CUTS))
+            }}
+        };
+        out.extend(quote! {
+            #[doc = #doc]
+            let (#xi, #seg): (#ft, usize) = match #u.clamp(#x) {
+                ::core::option::Option::Some(x) => #some,
+                ::core::option::Option::None => (0.0, #nan),
+            };
+        });
+    }
+    let acc_fn = match plan.type_reduction {
+        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
+        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    };
+    for (o, op) in plan.outputs.iter().enumerate() {
+        let acc = acc_ident(o);
+        let n = index(op.n_terms);
+        let doc = format!(" The merged firing of each term of `{}`.", model.outputs[o].name);
+        let ftp = &names.ftp;
+        out.extend(quote! {
+            #[doc = #doc]
+            let mut #acc: [fz::Interval #ftp; #n] = [fz::Interval::ZERO; #n];
+        });
+    }
+    let Some(arms) = sparse_arms(model, plan) else {
+        return out;
+    };
+    let segs_of: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    // One input: its segment; several: their tuple (the patterns follow).
+    let scrutinee = match segs_of.as_slice() {
+        [one] => quote!(#one),
+        more => quote!((#(#more),*)),
+    };
+    let n_arms = arms.len();
+    let arms = arms.iter().enumerate().map(|(a, arm)| {
+        let pattern = if a + 1 == n_arms {
+            quote!(_)
+        } else {
+            let pats = arm.combinations.iter().map(|c| {
+                let c = c.iter().map(|&s| index(s));
+                quote!((#(#c),*))
+            });
+            quote!(#(#pats)|*)
+        };
+        let mut body = TokenStream::new();
+        for &(i, t) in &arm.terms {
+            let (mu, c, xi) =
+                (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
+            let (ftp, eval) = (&names.ftp, eval_fn(names));
+            body.extend(quote!(let #mu: fz::Interval #ftp = #c.#eval(#xi);));
+        }
+        for &r in &arm.rules {
+            let rule = &model.rules[r];
+            let f = firing_ident(r);
+            let live = |i: usize, t: usize| arm.terms.contains(&(i, t));
+            let expr = rule_expr(model, names, rule, &|i, t| {
+                if live(i, t) {
+                    let mu = mu_term_ident(i, t);
+                    quote!(#mu)
+                } else {
+                    quote!(fz::Interval::ZERO)
+                }
+            });
+            let doc = rule_doc(names, r, rule);
+            let ftp = &names.ftp;
+            let merges = rule.consequents.iter().map(|&(o, term)| {
+                let (acc, term) = (acc_ident(o), index(term));
+                quote!(#acc_fn(&mut #acc[#term], #f);)
+            });
+            body.extend(quote! {
+                #[doc = #doc]
+                let #f: fz::Interval #ftp = #expr;
+                #(#merges)*
+            });
+        }
+        let live_doc = live_comment(model, arm);
+        quote! {
+            #[doc = #live_doc]
+            #pattern => { #body }
+        }
+    });
+    let doc = " Only the terms and rules that can be non-zero in the inputs' segments are \
+               evaluated; the others are exactly `[0, 0]` and merging them would change no bit.";
+    out.extend(quote! {
+        #[doc = #doc]
+        match #scrutinee {
+            #(#arms)*
+        }
+    });
+    out
+}
+
+/// ` Live: rules 2, 7 (d_rt is S, M; theta_rt is N, Z).` for an arm.
+fn live_comment(model: &Model, arm: &Arm) -> String {
+    if arm.rules.is_empty() {
+        return " No rule can fire.".to_string();
+    }
+    let rules = arm.rules.iter().map(|r| (r + 1).to_string()).collect::<Vec<_>>().join(", ");
+    let mut by_input: Vec<String> = Vec::new();
+    for (i, var) in model.inputs.iter().enumerate() {
+        let terms: Vec<&str> = arm
+            .terms
+            .iter()
+            .filter(|p| p.0 == i)
+            .map(|&(_, t)| var.terms[t].name.as_str())
+            .collect();
+        if !terms.is_empty() {
+            by_input.push(format!("{} is {}", var.name, terms.join(", ")));
+        }
+    }
+    let s = if arm.rules.len() == 1 { "" } else { "s" };
+    format!(" Rule{s} {rules} ({}).", by_input.join("; "))
+}
+
+/// `eval` (`f64`) or `eval_as` (another precision) of an `It2Set`.
+fn eval_fn(names: &Names) -> Ident {
+    match names.precision {
+        crate::model::Precision::F64 => format_ident!("eval"),
+        crate::model::Precision::F32 => format_ident!("eval_as"),
+    }
+}
+
+fn mu_term_ident(input: usize, term: usize) -> Ident {
+    format_ident!("__mu_{}_{}", input, term)
+}
+
+fn acc_ident(output: usize) -> Ident {
+    format_ident!("__acc_{}", output)
+}
+
+/// ` Rule 7 (spec.fzl:12:5): if … then …`.
+fn rule_doc(names: &Names, r: usize, rule: &crate::model::Rule) -> String {
+    format!(
+        " Rule {} ({}:{}:{}): {}",
+        r + 1,
+        names.spec_path,
+        rule.location.line,
+        rule.location.col,
+        rule.text
+    )
+}
+
+/// A rule's (weighted, thresholded) firing expression, with `atom(input,
+/// term)` for each clause's membership.
+fn rule_expr(
+    model: &Model,
+    names: &Names,
+    rule: &crate::model::Rule,
+    atom: &dyn Fn(usize, usize) -> TokenStream,
+) -> TokenStream {
+    let mut expr = condition_with(&rule.antecedent, atom);
+    if rule.weight != 1.0 {
+        let w = float_in(rule.weight, names.precision);
+        expr = quote!(#expr.scale(#w));
+    }
+    let t = model.settings.activation_threshold;
+    if t > 0.0 {
+        let t = float_in(t, names.precision);
+        expr = quote!(fz::activate(#expr, #t));
+    }
+    expr
+}
+
 /// Step 1: clamp each used input and evaluate its terms.
 fn memberships(model: &Model, names: &Names) -> TokenStream {
+    let ftp = &names.ftp;
     let mut out = TokenStream::new();
     for (i, var) in model.inputs.iter().enumerate() {
         let x = &names.inputs[i];
@@ -98,7 +388,8 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         });
         let sets = (0..var.terms.len()).map(|k| {
             let c = format_ident!("__S_{}_{}", i, k);
-            quote!(#c.eval(x))
+            let eval = eval_fn(names);
+            quote!(#c.#eval(x))
         });
         let doc = format!(
             " Memberships of `{}` in its terms {} (NaN: all `[0, 0]`).",
@@ -108,7 +399,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         out.extend(quote! {
             #(#consts)*
             #[doc = #doc]
-            let #mu: [fz::Interval; #n] = match #u.clamp(#x) {
+            let #mu: [fz::Interval #ftp; #n] = match #u.clamp(#x) {
                 ::core::option::Option::Some(x) => [#(#sets),*],
                 ::core::option::Option::None => [fz::Interval::ZERO; #n],
             };
@@ -119,30 +410,18 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
 
 /// Step 2: each rule's (weighted) firing interval, once for all outputs.
 fn rule_firings(model: &Model, names: &Names) -> TokenStream {
+    let ftp = &names.ftp;
     let mut out = TokenStream::new();
     for (r, rule) in model.rules.iter().enumerate() {
         let f = firing_ident(r);
-        let mut expr = condition(&rule.antecedent);
-        if rule.weight != 1.0 {
-            let w = float(rule.weight);
-            expr = quote!(#expr.scale(#w));
-        }
-        let t = model.settings.activation_threshold;
-        if t > 0.0 {
-            let t = float(t);
-            expr = quote!(fz::activate(#expr, #t));
-        }
-        let doc = format!(
-            " Rule {} ({}:{}:{}): {}",
-            r + 1,
-            names.spec_path,
-            rule.location.line,
-            rule.location.col,
-            rule.text
-        );
+        let expr = rule_expr(model, names, rule, &|i, t| {
+            let (mu, t) = (mu_ident(i), index(t));
+            quote!(#mu[#t])
+        });
+        let doc = rule_doc(names, r, rule);
         out.extend(quote! {
             #[doc = #doc]
-            let #f: fz::Interval = #expr;
+            let #f: fz::Interval #ftp = #expr;
         });
     }
     out
@@ -151,12 +430,10 @@ fn rule_firings(model: &Model, names: &Names) -> TokenStream {
 /// A rule condition as one expression, evaluated in the order of the
 /// interpreter's postfix program (`plan::Op`): left operand, right
 /// operand, connective; a clause's hedges innermost first.
-fn condition(a: &Antecedent) -> TokenStream {
+fn condition_with(a: &Antecedent, atom: &dyn Fn(usize, usize) -> TokenStream) -> TokenStream {
     match a {
         Antecedent::Is { input, term, hedges } => {
-            let mu = mu_ident(*input);
-            let t = index(*term);
-            let mut e = quote!(#mu[#t]);
+            let mut e = atom(*input, *term);
             for &h in hedges.iter().rev() {
                 let h = hedge(h);
                 e = quote!(#h.apply_interval(#e));
@@ -164,22 +441,35 @@ fn condition(a: &Antecedent) -> TokenStream {
             e
         }
         Antecedent::And(x, y) => {
-            let (x, y) = (condition(x), condition(y));
+            let (x, y) = (condition_with(x, atom), condition_with(y, atom));
             quote!(fz::firing(__T, #x, #y))
         }
         Antecedent::Or(x, y) => {
-            let (x, y) = (condition(x), condition(y));
+            let (x, y) = (condition_with(x, atom), condition_with(y, atom));
             quote!(fz::disjunction(__S, #x, #y))
         }
     }
 }
 
+/// How the firings reach an output's type reduction.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Every rule's `__f_{r}` exists; merge them here.
+    Dense,
+    /// Sparse firing already merged them into `__acc_{o}`.
+    Sparse,
+    /// `__f_{r}` are [`crate::core::lanes::IntervalLanes`]; merge them here.
+    Lanes,
+}
+
 /// Steps 3–5 for output `o`.
-fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream {
+fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> TokenStream {
     let n_terms = index(op.n_terms);
-    let acc_fn = match plan.type_reduction {
-        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
-        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    let acc_fn = match (plan.type_reduction, mode) {
+        (TypeReduction::CentreOfSets, Mode::Lanes) => quote!(fz::lanes::accumulate_sum),
+        (TypeReduction::Centroid, Mode::Lanes) => quote!(fz::lanes::accumulate_max),
+        (TypeReduction::CentreOfSets, _) => quote!(fz::accumulate_sum),
+        (TypeReduction::Centroid, _) => quote!(fz::accumulate_max),
     };
     let accumulate = model.rules.iter().enumerate().filter_map(|(r, rule)| {
         let &(_, term) = rule.consequents.iter().find(|c| c.0 == o)?;
@@ -187,11 +477,16 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
         Some(quote!(#acc_fn(&mut acc[#term], #f);))
     });
     let alg = algorithm(plan.algorithm);
-    let default = float(op.default);
+    let p = model.settings.precision;
+    let ft = match p {
+        crate::model::Precision::F64 => quote!(f64),
+        crate::model::Precision::F32 => quote!(f32),
+    };
+    let default = float_in(op.default, p);
     let reduce = match plan.type_reduction {
         TypeReduction::CentreOfSets => {
-            let cl = float_array(&op.cl_sorted);
-            let cr = float_array(&op.cr_sorted);
+            let cl = float_array_in(&op.cl_sorted, p);
+            let cr = float_array_in(&op.cr_sorted, p);
             let gather = |order: &[usize], hi: bool| {
                 let items = order.iter().map(|&t| {
                     let t = index(t);
@@ -217,9 +512,9 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
             );
             quote! {
                 #[doc = #doc_c]
-                const __CL: [f64; #n_terms] = #cl;
+                const __CL: [#ft; #n_terms] = #cl;
                 #[doc = #doc_r]
-                const __CR: [f64; #n_terms] = #cr;
+                const __CR: [#ft; #n_terms] = #cr;
                 let lo_l = #lo_l;
                 let up_l = #up_l;
                 let lo_r = #lo_r;
@@ -233,9 +528,13 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
         TypeReduction::Centroid => {
             let n = index(op.samples.len());
             let nt = index(op.samples.len() * op.n_terms);
-            let samples = float_array(&op.samples);
-            let lower = float_array(&op.lower);
-            let upper = float_array(&op.upper);
+            let samples = float_array_in(&op.samples, p);
+            let support = op.support.iter().map(|&(s, e)| {
+                let (s, e) = (index(s), index(e));
+                quote!((#s, #e))
+            });
+            let lower = float_array_in(&op.lower, p);
+            let upper = float_array_in(&op.upper, p);
             let doc = match model.settings.sampling {
                 crate::model::Sampling::Endpoints => format!(
                     " `linspace({:?}, {:?}, {})`.",
@@ -264,29 +563,209 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan) -> TokenStream 
             };
             quote! {
                 #[doc = #doc]
-                static __Y: [f64; #n] = #samples;
+                static __Y: [#ft; #n] = #samples;
                 /// `LMF_t(y_k)` at `t * N + k`.
-                static __LOWER: [f64; #nt] = #lower;
+                static __LOWER: [#ft; #nt] = #lower;
                 /// `UMF_t(y_k)` at `t * N + k`.
-                static __UPPER: [f64; #nt] = #upper;
-                let mut lo = [0.0f64; #n];
-                let mut up = [0.0f64; #n];
-                fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &mut lo, &mut up);
+                static __UPPER: [#ft; #nt] = #upper;
+                /// Per term, the samples `[start, end)` where it is not 0.
+                static __SUPPORT: [(usize, usize); #n_terms] = [#(#support),*];
+                let mut lo: [#ft; #n] = [0.0; #n];
+                let mut up: [#ft; #n] = [0.0; #n];
+                fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &__SUPPORT, &mut lo, &mut up);
                 #reduced
             }
         }
     };
     let accumulate: Vec<TokenStream> = accumulate.collect();
-    let acc = if accumulate.is_empty() {
-        quote!(let acc = [fz::Interval::ZERO; #n_terms];)
+    let (zero, ty) = match (mode, p) {
+        (Mode::Lanes, _) => {
+            (quote!(fz::lanes::IntervalLanes::ZERO), quote!(fz::lanes::IntervalLanes))
+        }
+        (_, crate::model::Precision::F64) => (quote!(fz::Interval::ZERO), quote!(fz::Interval)),
+        (_, crate::model::Precision::F32) => {
+            (quote!(fz::Interval::ZERO), quote!(fz::Interval<f32>))
+        }
+    };
+    let acc = if mode == Mode::Sparse {
+        let a = acc_ident(o);
+        quote!(let acc = #a;)
+    } else if accumulate.is_empty() {
+        quote!(let acc: [#ty; #n_terms] = [#zero; #n_terms];)
     } else {
-        quote!(let mut acc = [fz::Interval::ZERO; #n_terms];)
+        quote!(let mut acc: [#ty; #n_terms] = [#zero; #n_terms];)
+    };
+    let accumulate = if mode == Mode::Sparse { Vec::new() } else { accumulate };
+    let reduce = match mode {
+        Mode::Dense | Mode::Sparse => reduce,
+        Mode::Lanes
+            if plan.type_reduction == TypeReduction::CentreOfSets
+                && crate::core::lanes::reduces_in_lanes(plan.algorithm) =>
+        {
+            lanes_reduce(model, o, op, &alg, &default)
+        }
+        Mode::Lanes => quote! {
+            // Type reduction per lane, by the scalar code of `infer_interval`.
+            fz::lanes::per_lane(|__l| {
+                let acc: [fz::Interval; #n_terms] = acc.map(|a| a.lane(__l));
+                #reduce
+            })
+        },
     };
     quote! {{
         #acc
         #(#accumulate)*
         #reduce
     }}
+}
+
+/// Centre-of-sets type reduction of output `o` in lanes (a branch-free
+/// algorithm), from `acc: [IntervalLanes; n]`.
+fn lanes_reduce(
+    model: &Model,
+    o: usize,
+    op: &OutputPlan,
+    alg: &TokenStream,
+    default: &TokenStream,
+) -> TokenStream {
+    let n_terms = index(op.n_terms);
+    let cl = float_array(&op.cl_sorted);
+    let cr = float_array(&op.cr_sorted);
+    let gather = |order: &[usize], hi: bool| {
+        let items = order.iter().map(|&t| {
+            let t = index(t);
+            if hi { quote!(acc[#t].hi) } else { quote!(acc[#t].lo) }
+        });
+        quote!([#(#items),*])
+    };
+    let (lo_l, up_l) = (gather(&op.order_l, false), gather(&op.order_l, true));
+    let (lo_r, up_r) = (gather(&op.order_r, false), gather(&op.order_r, true));
+    let doc_c = format!(
+        " The left centroids `c_l`, ascending (terms {}).",
+        term_list(&model.outputs[o], &op.order_l)
+    );
+    let doc_r = format!(
+        " The right centroids `c_r`, ascending (terms {}).",
+        term_list(&model.outputs[o], &op.order_r)
+    );
+    quote! {
+        #[doc = #doc_c]
+        const __CL: [f64; #n_terms] = #cl;
+        #[doc = #doc_r]
+        const __CR: [f64; #n_terms] = #cr;
+        let (lo_l, up_l) = (#lo_l, #up_l);
+        let (lo_r, up_r) = (#lo_r, #up_r);
+        fz::lanes::finish(
+            fz::lanes::IntervalLanes {
+                lo: fz::lanes::reduce(#alg, fz::tr::Side::Left, &__CL, &lo_l, &up_l),
+                hi: fz::lanes::reduce(#alg, fz::tr::Side::Right, &__CR, &lo_r, &up_r),
+            },
+            #default,
+        )
+    }
+}
+
+/// The body of the generated `infer_lanes`: every term and rule evaluated
+/// (dense) on [`crate::core::lanes::LANES`] inputs per variable, ending in
+/// the array of each output's `IntervalLanes`.
+pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let krate = &names.krate;
+    let t = t_norm(plan.t_norm);
+    let t_used = plan.type_reduction == TypeReduction::Centroid
+        || model.rules.iter().any(|r| r.antecedent.uses_and());
+    let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
+    let s = s_norm(plan.s_norm);
+    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
+        quote!(const __S: fz::SNorm = #s;)
+    } else {
+        TokenStream::new()
+    };
+    let used = used_inputs(model);
+    let mut body = TokenStream::new();
+    for (i, var) in model.inputs.iter().enumerate() {
+        let x = &names.inputs[i];
+        if !used.contains(&i) {
+            body.extend(quote! { let _ = #x; });
+            continue;
+        }
+        let (mu, xi, nan) = (mu_ident(i), format_ident!("__x_{}", i), format_ident!("__nan_{}", i));
+        let n = index(var.terms.len());
+        let u = universe(var.universe);
+        let consts = var.terms.iter().enumerate().map(|(k, t)| {
+            let c = format_ident!("__S_{}_{}", i, k);
+            let set = it2_set(&t.set);
+            let doc = format!(" `{}` is `{}` = {}", var.name, t.name, t.source);
+            quote! {
+                #[doc = #doc]
+                const #c: fz::It2Set = #set;
+            }
+        });
+        let sets = (0..var.terms.len()).map(|k| {
+            let c = format_ident!("__S_{}_{}", i, k);
+            quote!(fz::lanes::eval(&#c, &#xi, &#nan))
+        });
+        let doc = format!(" Memberships of `{}` per lane (NaN lanes: `[0, 0]`).", var.name);
+        body.extend(quote! {
+            #(#consts)*
+            let (#xi, #nan) = fz::lanes::clamp(#u, &#x);
+            #[doc = #doc]
+            let #mu: [fz::lanes::IntervalLanes; #n] = [#(#sets),*];
+        });
+    }
+    for (r, rule) in model.rules.iter().enumerate() {
+        let f = firing_ident(r);
+        let mut expr = condition_lanes(&rule.antecedent);
+        if rule.weight != 1.0 {
+            let w = float(rule.weight);
+            expr = quote!(#expr.map(|f| f.scale(#w)));
+        }
+        let th = model.settings.activation_threshold;
+        if th > 0.0 {
+            let th = float(th);
+            expr = quote!(#expr.map(|f| fz::activate(f, #th)));
+        }
+        let doc = rule_doc(names, r, rule);
+        body.extend(quote! {
+            #[doc = #doc]
+            let #f: fz::lanes::IntervalLanes = #expr;
+        });
+    }
+    let outputs = plan.outputs.iter().enumerate().map(|(o, op)| {
+        let value = output(model, plan, o, op, Mode::Lanes);
+        let doc = format!(" Output `{}`.", model.outputs[o].name);
+        quote! { #[doc = #doc] #value }
+    });
+    quote! {
+        use #krate::core as fz;
+        #t
+        #s
+        #body
+        [#(#outputs),*]
+    }
+}
+
+/// A rule condition in lanes: the scalar connectives and hedges lane by
+/// lane, in the order of [`condition_with`].
+fn condition_lanes(a: &Antecedent) -> TokenStream {
+    match a {
+        Antecedent::Is { input, term, hedges } => {
+            let (mu, t) = (mu_ident(*input), index(*term));
+            let mut e = quote!(#mu[#t]);
+            for &h in hedges.iter().rev() {
+                let h = hedge(h);
+                e = quote!(#e.map(|m| #h.apply_interval(m)));
+            }
+            e
+        }
+        Antecedent::And(x, y) => {
+            let (x, y) = (condition_lanes(x), condition_lanes(y));
+            quote!(#x.zip(#y, |a, b| fz::firing(__T, a, b)))
+        }
+        Antecedent::Or(x, y) => {
+            let (x, y) = (condition_lanes(x), condition_lanes(y));
+            quote!(#x.zip(#y, |a, b| fz::disjunction(__S, a, b)))
+        }
+    }
 }
 
 /// Term names in the given order: `Z, UM, M, F`.

@@ -35,6 +35,15 @@
 //! Only the rule firings are shared between outputs (the interpreter
 //! recomputes them per output; the values are the same).
 //!
+//! Steps 1–3 use sparse firing ([`crate::plan::sparse`]) when the inputs'
+//! segment combinations are few: each input is placed in its segment, and
+//! one `match` arm per group of combinations evaluates only the terms and
+//! rules that can be non-zero there (the others are exactly `[0, 0]`, and
+//! skipping them changes no bit). `infer_lanes` / `infer_batch_simd` run the
+//! dense pipeline on 8 inputs side by side ([`crate::core::lanes`]), with
+//! the same bits per lane. `precision = f32` emits the same code over
+//! `f32` (the core's [`crate::core::Float`] instance; no lanes).
+//!
 //! ```
 //! use fuzzy_dsl::{codegen, Spec};
 //! let spec = Spec::from_source("demo.fzl", "controller demo {
@@ -137,7 +146,8 @@ pub fn generate(model: &Model, options: &Options) -> Result<TokenStream, Codegen
     let names = items::Names::new(model, options)?;
     let plan = Plan::new(model);
     let body = inference::infer_body(model, &plan, &names)?;
-    Ok(items::items(model, &plan, options, &names, body))
+    let lanes = inference::lanes_body(model, &plan, &names);
+    Ok(items::items(model, &plan, options, &names, body, lanes))
 }
 
 /// [`generate`], parsed with syn and formatted with prettyplease: the

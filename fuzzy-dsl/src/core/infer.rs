@@ -1,6 +1,6 @@
 //! The inference steps between membership evaluation and type reduction.
 
-use super::{Interval, TNorm};
+use super::{Float, Interval, TNorm};
 
 /// A rule's firing interval from two membership intervals: `[T(a̲, b̲), T(ā, b̄)]`.
 /// Rules with more antecedents fold this left to right.
@@ -11,7 +11,7 @@ use super::{Interval, TNorm};
 /// assert_eq!(f, Interval::new(0.2, 0.5));
 /// ```
 #[inline(always)]
-pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
+pub fn firing<F: Float>(t: TNorm, a: Interval<F>, b: Interval<F>) -> Interval<F> {
     Interval { lo: t.apply(a.lo, b.lo), hi: t.apply(a.hi, b.hi) }
 }
 
@@ -25,7 +25,7 @@ pub fn firing(t: TNorm, a: Interval, b: Interval) -> Interval {
 /// assert_eq!(activate(Interval::new(0.0, 1e-6), 1e-6), Interval::new(0.0, 1e-6));
 /// ```
 #[inline(always)]
-pub fn activate(f: Interval, t: f64) -> Interval {
+pub fn activate<F: Float>(f: Interval<F>, t: F) -> Interval<F> {
     if f.hi < t { Interval::ZERO } else { f }
 }
 
@@ -33,7 +33,7 @@ pub fn activate(f: Interval, t: f64) -> Interval {
 /// centroid, so their firing intervals add (exact: `Σ x w` over equal `x` is
 /// `x Σ w`).
 #[inline(always)]
-pub fn accumulate_sum(acc: &mut Interval, f: Interval) {
+pub fn accumulate_sum<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
     acc.lo += f.lo;
     acc.hi += f.hi;
 }
@@ -42,7 +42,7 @@ pub fn accumulate_sum(acc: &mut Interval, f: Interval) {
 /// monotone t-norm, so rules with the same consequent term merge by the
 /// maximum of their firing intervals (exact).
 #[inline(always)]
-pub fn accumulate_max(acc: &mut Interval, f: Interval) {
+pub fn accumulate_max<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
     if f.lo > acc.lo {
         acc.lo = f.lo;
     }
@@ -58,6 +58,9 @@ pub fn accumulate_max(acc: &mut Interval, f: Interval) {
 ///
 /// `lower[t * n + k]` / `upper[t * n + k]` hold `LMF_t(y_k)` / `UMF_t(y_k)`
 /// (sampled ahead of time); `term_firing[t]` the merged firing of term `t`;
+/// `support[t] = (start, end)` the samples outside which both sampled MFs of
+/// term `t` are exactly 0 (skipped: `T(0, f) = 0` cannot raise a maximum
+/// that starts at 0; a term without an entry is taken whole);
 /// `out_lo`, `out_up` receive `L` and `U` (length `n`).
 ///
 /// ```
@@ -66,18 +69,19 @@ pub fn accumulate_max(acc: &mut Interval, f: Interval) {
 /// let lower = [0.0, 0.8, 0.0];
 /// let upper = [0.5, 1.0, 0.5];
 /// let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
-/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &mut lo, &mut up);
+/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &[(0, 3)], &mut lo, &mut up);
 /// assert_eq!(lo, [0.0, 0.25, 0.0]);
 /// assert_eq!(up, [0.5, 0.5, 0.5]);
 /// ```
 #[inline]
-pub fn aggregate(
+pub fn aggregate<F: Float>(
     t: TNorm,
-    term_firing: &[Interval],
-    lower: &[f64],
-    upper: &[f64],
-    out_lo: &mut [f64],
-    out_up: &mut [f64],
+    term_firing: &[Interval<F>],
+    lower: &[F],
+    upper: &[F],
+    support: &[(usize, usize)],
+    out_lo: &mut [F],
+    out_up: &mut [F],
 ) {
     // One loop per t-norm, so that the inner loop has no match in it.
     match t {
@@ -86,38 +90,49 @@ pub fn aggregate(
             term_firing,
             lower,
             upper,
+            support,
             out_lo,
             out_up,
         ),
-        TNorm::Product => aggregate_with(|a, b| a * b, term_firing, lower, upper, out_lo, out_up),
+        TNorm::Product => {
+            aggregate_with(|a, b| a * b, term_firing, lower, upper, support, out_lo, out_up)
+        }
     }
 }
 
 #[inline(always)]
-fn aggregate_with(
-    t: impl Fn(f64, f64) -> f64,
-    term_firing: &[Interval],
-    lower: &[f64],
-    upper: &[f64],
-    out_lo: &mut [f64],
-    out_up: &mut [f64],
+fn aggregate_with<F: Float>(
+    t: impl Fn(F, F) -> F,
+    term_firing: &[Interval<F>],
+    lower: &[F],
+    upper: &[F],
+    support: &[(usize, usize)],
+    out_lo: &mut [F],
+    out_up: &mut [F],
 ) {
     let n = out_lo.len().min(out_up.len());
     let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(..n), out_up.get_mut(..n)) else {
         return;
     };
-    out_lo.fill(0.0);
-    out_up.fill(0.0);
+    out_lo.fill(F::ZERO);
+    out_up.fill(F::ZERO);
     for (ti, f) in term_firing.iter().enumerate() {
-        if !(f.hi > 0.0) {
+        if !(f.hi > F::ZERO) {
             continue;
         }
-        // Row `ti` of the sampled MFs; a table too short for the terms (or
-        // an index that overflows) ends the aggregation.
-        let Some(row) = ti.checked_mul(n).and_then(|s| Some(s..s.checked_add(n)?)) else {
+        // Row `ti` of the sampled MFs, within the term's support; a table
+        // too short for the terms (or an index that overflows) ends the
+        // aggregation.
+        let (s, e) = support.get(ti).copied().unwrap_or((0, n));
+        let (s, e) = (s.min(n), e.min(n).max(s.min(n)));
+        let Some(row) = ti.checked_mul(n).and_then(|r| Some(r.checked_add(s)?..r.checked_add(e)?))
+        else {
             return;
         };
         let (Some(lo_row), Some(up_row)) = (lower.get(row.clone()), upper.get(row)) else {
+            return;
+        };
+        let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(s..e), out_up.get_mut(s..e)) else {
             return;
         };
         for (o, &m) in out_lo.iter_mut().zip(lo_row) {
@@ -138,7 +153,7 @@ fn aggregate_with(
 /// The type-reduced interval, or `[default, default]` when no rule fired
 /// (the reduction returned NaN).
 #[inline(always)]
-pub fn finish(y: Interval, default: f64) -> Interval {
+pub fn finish<F: Float>(y: Interval<F>, default: F) -> Interval<F> {
     if y.lo.is_nan() || y.hi.is_nan() { Interval::point(default) } else { y }
 }
 
@@ -150,21 +165,21 @@ pub fn finish(y: Interval, default: f64) -> Interval {
 ///
 /// ```
 /// use fuzzy_dsl::core::{reduce_interval, Interval, TrAlgorithm};
-/// let x = [0.0, 1.0];
+/// let x = [0.0f64, 1.0];
 /// let (lo, up) = ([0.5, 0.5], [1.0, 1.0]);
 /// let y = reduce_interval(TrAlgorithm::Eiasc, &x, &lo, &up, &x, &lo, &up);
 /// assert!((y.lo - 1.0 / 3.0).abs() < 1e-15 && (y.hi - 2.0 / 3.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
-pub fn reduce_interval(
+pub fn reduce_interval<F: Float>(
     alg: super::TrAlgorithm,
-    xl: &[f64],
-    lo_l: &[f64],
-    up_l: &[f64],
-    xr: &[f64],
-    lo_r: &[f64],
-    up_r: &[f64],
-) -> Interval {
+    xl: &[F],
+    lo_l: &[F],
+    up_l: &[F],
+    xr: &[F],
+    lo_r: &[F],
+    up_r: &[F],
+) -> Interval<F> {
     Interval {
         lo: super::tr::reduce(alg, super::Side::Left, xl, lo_l, up_l),
         hi: super::tr::reduce(alg, super::Side::Right, xr, lo_r, up_r),

@@ -26,21 +26,27 @@
 #![deny(clippy::indexing_slicing)]
 
 pub mod defuzz;
+mod float;
 mod hedge;
 mod infer;
 mod input;
 mod interval;
+// Indices there are loop variables over `0..LANES` or `0..N` on arrays of
+// exactly that length.
+#[allow(clippy::indexing_slicing)]
+pub mod lanes;
 mod mf;
 mod snorm;
 mod tnorm;
 pub mod tr;
 
 pub use defuzz::{Defuzzifier, defuzzify};
+pub use float::Float;
 pub use hedge::Hedge;
 pub use infer::{
     accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
 };
-pub use input::Universe;
+pub use input::{Universe, segment};
 pub use interval::Interval;
 pub use mf::{It2Set, Mf};
 pub use snorm::{SNorm, disjunction};

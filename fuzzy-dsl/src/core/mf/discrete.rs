@@ -1,6 +1,8 @@
 //! The piecewise-linear `discrete((x₁, y₁), …, (xₙ, yₙ))` (FuzzyLite's
 //! `Discrete`).
 
+use crate::core::Float;
+
 /// `h` times the piecewise-linear interpolation of `points` (sorted by
 /// strictly increasing `x`, as validation ensures) at `x`, as FuzzyLite's
 /// `Discrete::membership` computes it:
@@ -21,31 +23,32 @@
 /// NaN gives 0 like every other shape (FuzzyLite returns NaN); an empty
 /// slice gives 0. The search is a binary search: O(log n), no allocation.
 #[inline]
-pub(super) fn eval(x: f64, points: &[(f64, f64)], h: f64) -> f64 {
+pub(super) fn eval<F: Float>(x: F, points: &[(f64, f64)], h: F) -> F {
     h * unit(x, points)
 }
 
-/// The interpolation itself (`h = 1`).
+/// The interpolation itself (`h = 1`), the points taken in `F`.
 #[inline]
-fn unit(x: f64, points: &[(f64, f64)]) -> f64 {
+fn unit<F: Float>(x: F, points: &[(f64, f64)]) -> F {
     let (Some(&(x_first, y_first)), Some(&(x_last, y_last))) = (points.first(), points.last())
     else {
-        return 0.0;
+        return F::ZERO;
     };
     if x.is_nan() {
-        return 0.0;
+        return F::ZERO;
     }
-    if x <= x_first {
-        return y_first;
+    if x <= F::lit(x_first) {
+        return F::lit(y_first);
     }
-    if x >= x_last {
-        return y_last;
+    if x >= F::lit(x_last) {
+        return F::lit(y_last);
     }
     // The first point with `xᵢ ≥ x`: index ≥ 1 because `x > x_first`.
-    let i = points.partition_point(|&(px, _)| px < x);
+    let i = points.partition_point(|&(px, _)| F::lit(px) < x);
     let (Some(&(x0, y0)), Some(&(x1, y1))) = (points.get(i.wrapping_sub(1)), points.get(i)) else {
-        return 0.0;
+        return F::ZERO;
     };
+    let (x0, y0, x1, y1) = (F::lit(x0), F::lit(y0), F::lit(x1), F::lit(y1));
     if x1 == x {
         return y1;
     }

@@ -30,12 +30,16 @@
 // guarantee `x.len() == lo.len() == up.len() == n ≥ 1`, and every index they
 // form is `< n` (loop ranges over `0..n`, switch counts `≤ n` used as range
 // ends, `n − 1` with `n ≥ 1`).
+use super::Float;
+
 #[allow(clippy::indexing_slicing)]
 mod eiasc;
 #[allow(clippy::indexing_slicing)]
 mod ekm;
 #[allow(clippy::indexing_slicing)]
 mod exhaustive;
+#[allow(clippy::indexing_slicing)]
+mod few_points;
 #[allow(clippy::indexing_slicing)]
 mod km;
 #[allow(clippy::indexing_slicing)]
@@ -50,18 +54,18 @@ mod wu_mendel;
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, wu_mendel_bounds, Side, TrAlgorithm};
-/// let (x, lo, up) = ([0.25, 0.75], [0.375, 0.125], [0.75, 0.25]);
+/// let (x, lo, up) = ([0.25f64, 0.75], [0.375, 0.125], [0.75, 0.25]);
 /// let b = wu_mendel_bounds(Side::Left, &x, &lo, &up).unwrap();
 /// let y = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
 /// assert!(b.lo <= y && y <= b.hi);
-/// assert_eq!(wu_mendel_bounds(Side::Left, &[], &[], &[]), None);
+/// assert_eq!(wu_mendel_bounds::<f64>(Side::Left, &[], &[], &[]), None);
 /// ```
-pub fn wu_mendel_bounds(
+pub fn wu_mendel_bounds<F: Float>(
     side: Side,
-    x: &[f64],
-    lo: &[f64],
-    up: &[f64],
-) -> Option<crate::core::Interval> {
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> Option<crate::core::Interval<F>> {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
         return None;
@@ -133,7 +137,7 @@ impl TrAlgorithm {
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
 /// // Two points, 0 and 1, with weights [0.5, 1] each:
 /// // y_l = (0·1 + 1·0.5) / 1.5 = 1/3 and y_r = 2/3.
-/// let x = [0.0, 1.0];
+/// let x = [0.0f64, 1.0];
 /// let lo = [0.5, 0.5];
 /// let up = [1.0, 1.0];
 /// let yl = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
@@ -141,14 +145,14 @@ impl TrAlgorithm {
 /// assert!((yl - 1.0 / 3.0).abs() < 1e-15 && (yr - 2.0 / 3.0).abs() < 1e-15);
 /// ```
 #[inline(always)]
-pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+pub fn reduce<F: Float>(alg: TrAlgorithm, side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
-        return f64::NAN;
+        return F::NAN;
     }
     // Each algorithm returns NaN itself when Σ up = 0 (nothing fired).
     match alg {
-        TrAlgorithm::Km => km::km(side, x, lo, up),
+        TrAlgorithm::Km => few_points::km_few(side, x, lo, up),
         TrAlgorithm::Ekm => ekm::ekm(side, x, lo, up),
         TrAlgorithm::Eiasc => eiasc::eiasc(side, x, lo, up),
         TrAlgorithm::Exhaustive => exhaustive::exhaustive(side, x, lo, up),
@@ -161,22 +165,22 @@ pub fn reduce(alg: TrAlgorithm, side: Side, x: &[f64], lo: &[f64], up: &[f64]) -
 /// one problem (left to right). Centroid type reduction reduces both ends
 /// over the same points and weights, so [`reduce_both`] computes them once.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sums {
+pub struct Sums<F = f64> {
     /// `Σ x_i lo_i`.
-    pub x_lo: f64,
+    pub x_lo: F,
     /// `Σ lo_i`.
-    pub lo: f64,
+    pub lo: F,
     /// `Σ x_i up_i`.
-    pub x_up: f64,
+    pub x_up: F,
     /// `Σ up_i`.
-    pub up: f64,
+    pub up: F,
 }
 
-impl Sums {
+impl<F: Float> Sums<F> {
     /// The four sums, in one pass.
     #[inline(always)]
-    pub fn of(x: &[f64], lo: &[f64], up: &[f64]) -> Sums {
-        let mut s = Sums { x_lo: 0.0, lo: 0.0, x_up: 0.0, up: 0.0 };
+    pub fn of(x: &[F], lo: &[F], up: &[F]) -> Sums<F> {
+        let mut s = Sums { x_lo: F::ZERO, lo: F::ZERO, x_up: F::ZERO, up: F::ZERO };
         for ((&xi, &l), &u) in x.iter().zip(lo).zip(up) {
             s.x_lo += xi * l;
             s.lo += l;
@@ -187,9 +191,6 @@ impl Sums {
     }
 }
 
-/// One end of an algorithm given the problem's [`Sums`].
-type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
-
 /// Both ends `[y_l, y_r]` over the same points and weights (centroid type
 /// reduction), sharing the sums of [`Sums::of`] between the two ends where
 /// the algorithm starts from them (KM, EIASC, exhaustive); the same result,
@@ -197,7 +198,7 @@ type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, reduce_both, Side, TrAlgorithm};
-/// let (x, lo, up) = ([0.0, 0.5, 1.0], [0.375, 0.375, 0.125], [0.75, 0.5, 0.25]);
+/// let (x, lo, up) = ([0.0f64, 0.5, 1.0], [0.375, 0.375, 0.125], [0.75, 0.5, 0.25]);
 /// for alg in TrAlgorithm::ALL {
 ///     let y = reduce_both(alg, &x, &lo, &up);
 ///     assert_eq!(y.lo.to_bits(), reduce(alg, Side::Left, &x, &lo, &up).to_bits());
@@ -205,19 +206,20 @@ type EndWithSums = fn(Side, &[f64], &[f64], &[f64], &Sums) -> f64;
 /// }
 /// ```
 #[inline(always)]
-pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate::core::Interval {
+pub fn reduce_both<F: Float>(
+    alg: TrAlgorithm,
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> crate::core::Interval<F> {
     let n = x.len();
     if n == 0 || lo.len() != n || up.len() != n {
-        return crate::core::Interval::new(f64::NAN, f64::NAN);
+        return crate::core::Interval::new(F::NAN, F::NAN);
     }
-    let both = |f: EndWithSums| {
-        let s = Sums::of(x, lo, up);
-        crate::core::Interval::new(f(Side::Left, x, lo, up, &s), f(Side::Right, x, lo, up, &s))
-    };
     match alg {
-        TrAlgorithm::Km => both(km::km_with),
-        TrAlgorithm::Eiasc => both(eiasc::eiasc_with),
-        TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with),
+        TrAlgorithm::Km => few_points::km_both(x, lo, up),
+        TrAlgorithm::Eiasc => both(eiasc::eiasc_with, x, lo, up),
+        TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with, x, lo, up),
         _ => crate::core::Interval::new(
             reduce(alg, Side::Left, x, lo, up),
             reduce(alg, Side::Right, x, lo, up),
@@ -225,13 +227,29 @@ pub fn reduce_both(alg: TrAlgorithm, x: &[f64], lo: &[f64], up: &[f64]) -> crate
     }
 }
 
+/// Both ends by `end` with the sums computed once. `end` is a function item
+/// (its own type, not a pointer), so that it is inlined.
+#[inline(always)]
+pub(crate) fn both<F: Float>(
+    end: impl Fn(Side, &[F], &[F], &[F], &Sums<F>) -> F,
+    x: &[F],
+    lo: &[F],
+    up: &[F],
+) -> crate::core::Interval<F> {
+    let s = Sums::of(x, lo, up);
+    crate::core::Interval::new(end(Side::Left, x, lo, up, &s), end(Side::Right, x, lo, up, &s))
+}
+
 /// The switch point for the mean `y = num / den` (`den > 0`): the number of
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
 #[inline(always)]
-pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
-    if x.len() <= 16 {
-        // Branch-free count: small n (centre of sets) is the common case.
+pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
+    if x.len() <= 256 {
+        // Branch-free count, which vectorises: centre of sets (a few points)
+        // and centroid type reduction at the usual resolutions (101); a
+        // binary search's unpredictable branches cost more there. The same
+        // count either way (`x_i · den` is non-decreasing).
         let mut k = 0;
         for &xi in x {
             k += (xi * den <= num) as usize;
@@ -248,9 +266,9 @@ pub(crate) fn switch_count(x: &[f64], num: f64, den: f64) -> usize {
 /// their upper one. Callers keep `from ≤ to ≤ n` (switch counts).
 #[inline(always)]
 #[allow(clippy::indexing_slicing)]
-pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usize) -> (f64, f64) {
-    let mut a = 0.0;
-    let mut b = 0.0;
+pub(crate) fn delta_sums<F: Float>(x: &[F], lo: &[F], up: &[F], from: usize, to: usize) -> (F, F) {
+    let mut a = F::ZERO;
+    let mut b = F::ZERO;
     for i in from..to {
         let d = up[i] - lo[i];
         a += x[i] * d;
@@ -267,15 +285,15 @@ pub(crate) fn delta_sums(x: &[f64], lo: &[f64], up: &[f64], from: usize, to: usi
 /// mean carries weight, and then the mean already is the answer: the last
 /// configuration with weight is kept.
 #[inline(always)]
-pub(crate) fn iterate(
+pub(crate) fn iterate<F: Float>(
     side: Side,
-    x: &[f64],
-    lo: &[f64],
-    up: &[f64],
+    x: &[F],
+    lo: &[F],
+    up: &[F],
     mut k: usize,
-    mut num: f64,
-    mut den: f64,
-) -> (f64, f64) {
+    mut num: F,
+    mut den: F,
+) -> (F, F) {
     for _ in 0..x.len() + 2 {
         let k_new = switch_count(x, num, den);
         if k_new == k {
@@ -294,8 +312,8 @@ pub(crate) fn iterate(
         // (1e-17 where the true sum is 0.3), and the next switch point and
         // `num / den` garbage: sum afresh then.
         let (n2, d2) =
-            if d2 < 1e-6 * den { switched_sums(side, x, lo, up, k_new) } else { (n2, d2) };
-        if !(d2 > 0.0) {
+            if d2 < F::lit(1e-6) * den { switched_sums(side, x, lo, up, k_new) } else { (n2, d2) };
+        if !(d2 > F::ZERO) {
             break;
         }
         (k, num, den) = (k_new, n2, d2);
@@ -308,13 +326,13 @@ pub(crate) fn iterate(
 /// Returns `(Σ x w, Σ w)`, summed left to right. Callers pass three slices
 /// of the same length.
 #[allow(clippy::indexing_slicing)]
-pub(crate) fn switched_sums(side: Side, x: &[f64], lo: &[f64], up: &[f64], k: usize) -> (f64, f64) {
+pub(crate) fn switched_sums<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], k: usize) -> (F, F) {
     let (first, rest) = match side {
         Side::Left => (up, lo),
         Side::Right => (lo, up),
     };
-    let mut num = 0.0;
-    let mut den = 0.0;
+    let mut num = F::ZERO;
+    let mut den = F::ZERO;
     for i in 0..x.len() {
         let w = if i < k { first[i] } else { rest[i] };
         num += x[i] * w;
