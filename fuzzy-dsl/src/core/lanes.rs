@@ -88,7 +88,7 @@ pub fn clamp(u: Universe, x: &Lanes) -> (Lanes, [bool; LANES]) {
 }
 
 /// The membership interval of `set` in every lane ([`It2Set::eval`]; NaN
-/// lanes `[0, 0]`). Triangles and trapezoids by [`trap_lanes`], which
+/// lanes `[0, 0]`). Triangles and trapezoids by `trap_lanes`, which
 /// vectorises; the other shapes lane by lane.
 #[inline(always)]
 pub fn eval(set: &It2Set, x: &Lanes, nan: &[bool; LANES]) -> IntervalLanes {
