@@ -487,13 +487,6 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
         TypeReduction::CentreOfSets => {
             let cl = float_array_in(&op.cl_sorted, p);
             let cr = float_array_in(&op.cr_sorted, p);
-            let gather = |order: &[usize], hi: bool| {
-                let items = order.iter().map(|&t| {
-                    let t = index(t);
-                    if hi { quote!(acc[#t].hi) } else { quote!(acc[#t].lo) }
-                });
-                quote!([#(#items),*])
-            };
             let (lo_l, up_l) = (gather(&op.order_l, false), gather(&op.order_l, true));
             let (lo_r, up_r) = (gather(&op.order_r, false), gather(&op.order_r, true));
             let doc_c = format!(
@@ -631,13 +624,6 @@ fn lanes_reduce(
     let n_terms = index(op.n_terms);
     let cl = float_array(&op.cl_sorted);
     let cr = float_array(&op.cr_sorted);
-    let gather = |order: &[usize], hi: bool| {
-        let items = order.iter().map(|&t| {
-            let t = index(t);
-            if hi { quote!(acc[#t].hi) } else { quote!(acc[#t].lo) }
-        });
-        quote!([#(#items),*])
-    };
     let (lo_l, up_l) = (gather(&op.order_l, false), gather(&op.order_l, true));
     let (lo_r, up_r) = (gather(&op.order_r, false), gather(&op.order_r, true));
     let doc_c = format!(
@@ -769,6 +755,16 @@ fn condition_lanes(a: &Antecedent) -> TokenStream {
 }
 
 /// Term names in the given order: `Z, UM, M, F`.
+/// `[acc[t].lo, …]` (or `.hi`) for the terms `order`: one end of each
+/// consequent's accumulated firing, in the order of its sorted centroids.
+fn gather(order: &[usize], hi: bool) -> TokenStream {
+    let items = order.iter().map(|&t| {
+        let t = index(t);
+        if hi { quote!(acc[#t].hi) } else { quote!(acc[#t].lo) }
+    });
+    quote!([#(#items),*])
+}
+
 fn term_list(v: &crate::model::Variable, order: &[usize]) -> String {
     order.iter().map(|&t| v.terms[t].name.as_str()).collect::<Vec<_>>().join(", ")
 }
