@@ -299,6 +299,7 @@ pub fn dispatch<K: Kernel>(kernel: &mut K) {
         if std::is_x86_feature_detected!("avx512f")
             && std::is_x86_feature_detected!("avx512dq")
             && std::is_x86_feature_detected!("avx512vl")
+            && std::is_x86_feature_detected!("avx2")
         {
             // SAFETY: the CPU has every feature `with_avx512` enables
             // (detected just above).
