@@ -50,6 +50,24 @@ pub struct Cell {
     pub mean_abs_accel: Option<f64>,
 }
 
+impl Cell {
+    /// The measures both tables (text and HTML) print after the rates, in
+    /// column order, each with its decimals: SPL, median time to goal, the
+    /// smallest and the mean per-episode clearance, time near obstacles (%),
+    /// mean Σ|Δθ| and mean |Δv|/Δt.
+    pub fn measures(&self) -> [(Option<f64>, usize); 7] {
+        [
+            (self.spl, 3),
+            (self.median_time_to_goal_s, 1),
+            (self.min_clearance_m, 3),
+            (self.mean_min_clearance_m, 3),
+            (self.near_fraction.map(|f| 100.0 * f), 1),
+            (self.mean_turn_rad, 2),
+            (self.mean_abs_accel, 3),
+        ]
+    }
+}
+
 /// McNemar's test between two navigators on the same episodes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Paired {

@@ -252,7 +252,7 @@ pub fn write(
         let us = result.timing.cells.get(i / nf.max(1)).and_then(|v| v.get(i % nf.max(1)));
         let _ = writeln!(
             h,
-            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}<td>{}</td></tr>",
             escape(&c.navigator),
             c.family.name(),
             c.n,
@@ -260,13 +260,10 @@ pub fn write(
             rate_cell(&c.collision),
             rate_cell(&c.hit_by_mover),
             rate_cell(&c.timeout),
-            opt(c.spl, 3),
-            opt(c.median_time_to_goal_s, 1),
-            opt(c.min_clearance_m, 3),
-            opt(c.mean_min_clearance_m, 3),
-            opt(c.near_fraction.map(|f| 100.0 * f), 1),
-            opt(c.mean_turn_rad, 2),
-            opt(c.mean_abs_accel, 3),
+            c.measures()
+                .iter()
+                .map(|&(v, p)| format!("<td>{}</td>", opt(v, p)))
+                .collect::<String>(),
             opt(us.map(|t| t.us_per_step()), 2),
         );
     }

@@ -68,8 +68,12 @@ pub fn cells(result: &BenchResult, summary: &Summary) -> String {
 }
 
 fn row(c: &Cell, us: Option<f64>) -> String {
+    // Column widths of the measures, as in the header.
+    let widths = [6, 7, 7, 7, 6, 7, 7];
+    let measures: String =
+        c.measures().iter().zip(widths).map(|(&(v, p), w)| format!(" {:>w$}", opt(v, p))).collect();
     format!(
-        "{:<11} {:<9} {:>6}  {}  {}  {}  {} {:>6} {:>7} {:>7} {:>7} {:>6} {:>7} {:>7} {:>8}\n",
+        "{:<11} {:<9} {:>6}  {}  {}  {}  {}{measures} {:>8}\n",
         c.navigator,
         c.family.name(),
         c.n,
@@ -77,13 +81,6 @@ fn row(c: &Cell, us: Option<f64>) -> String {
         pct(&c.collision),
         pct(&c.hit_by_mover),
         pct(&c.timeout),
-        opt(c.spl, 3),
-        opt(c.median_time_to_goal_s, 1),
-        opt(c.min_clearance_m, 3),
-        opt(c.mean_min_clearance_m, 3),
-        opt(c.near_fraction.map(|f| 100.0 * f), 1),
-        opt(c.mean_turn_rad, 2),
-        opt(c.mean_abs_accel, 3),
         opt(us, 2),
     )
 }
