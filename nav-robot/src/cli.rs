@@ -373,8 +373,11 @@ fn run(args: RunArgs) -> i32 {
     } else {
         print!("{}", table(&rows));
     }
-    let missed: Vec<&str> =
-        rows.iter().filter(|m| !m.reached).map(|m| m.scenario.as_str()).collect();
+    let missed: Vec<String> = rows
+        .iter()
+        .filter(|m| !m.reached)
+        .map(|m| format!("{} ({})", m.scenario, crate::sweep::Outcome::of(m).name()))
+        .collect();
     if !missed.is_empty() {
         eprintln!("did not reach the target: {}", missed.join(", "));
         if code == 0 {

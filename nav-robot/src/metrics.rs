@@ -31,6 +31,9 @@ pub struct Metrics {
     pub collision: bool,
     /// Who hit whom (`none` without a collision).
     pub contact: Contact,
+    /// The navigator declared the target unreachable and the episode ended
+    /// there ([`Navigator::gave_up`](crate::navigator::Navigator::gave_up)).
+    pub gave_up: bool,
     /// Simulated time at the end, seconds.
     pub time_s: f64,
     /// Control steps taken.
@@ -137,6 +140,7 @@ impl MetricsAcc {
             reached,
             collision,
             contact: Contact::None,
+            gave_up: false,
             time_s,
             steps,
             path_length_m: self.path,

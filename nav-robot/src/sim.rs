@@ -64,6 +64,7 @@ pub struct Sim {
     reached: bool,
     collision: bool,
     contact: Contact,
+    gave_up: bool,
     switches: u32,
     last_source: Option<&'static str>,
 }
@@ -101,6 +102,7 @@ impl Sim {
             reached: false,
             collision: false,
             contact: Contact::None,
+            gave_up: false,
             switches: 0,
             last_source: None,
         };
@@ -131,6 +133,7 @@ impl Sim {
         self.acc = MetricsAcc::default();
         self.collision = false;
         self.contact = Contact::None;
+        self.gave_up = false;
         self.switches = 0;
         self.last_source = None;
         self.reached = self.distance_to_target() < self.scenario.tolerance;
@@ -150,9 +153,10 @@ impl Sim {
         self.pose
     }
 
-    /// True once the target is reached, a collision happened or time ran out.
+    /// True once the target is reached, a collision happened, the navigator
+    /// gave up or time ran out.
     pub fn done(&self) -> bool {
-        self.reached || self.collision || self.t + 1e-9 >= self.scenario.time_limit
+        self.reached || self.collision || self.gave_up || self.t + 1e-9 >= self.scenario.time_limit
     }
 
     /// Advances one control period; `None` if the episode is over.
@@ -218,6 +222,7 @@ impl Sim {
         };
         self.acc.add(moved, next.theta - rec.pose.theta, 0.5 * (v_r + v_l), dt, clearance);
         self.reached = !self.collision && self.distance_to_target() < self.scenario.tolerance;
+        self.gave_up = !self.reached && !self.collision && self.nav.gave_up();
         Some(rec)
     }
 
@@ -237,6 +242,7 @@ impl Sim {
             straight,
         );
         m.contact = self.contact;
+        m.gave_up = self.gave_up;
         m
     }
 

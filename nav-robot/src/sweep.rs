@@ -106,22 +106,31 @@ pub enum Outcome {
     /// A mover ran into the robot, which would have been hit standing still
     /// ([`Contact::HitByMover`](crate::metrics::Contact::HitByMover)).
     HitByMover,
-    /// Neither within the time limit.
+    /// The navigator declared the target unreachable before the time limit
+    /// ([`Navigator::gave_up`](crate::navigator::Navigator::gave_up)).
+    GaveUp,
+    /// None of these within the time limit.
     Timeout,
 }
 
 impl Outcome {
     /// Every outcome, in report order.
-    pub const ALL: [Outcome; 4] =
-        [Outcome::Success, Outcome::Collision, Outcome::HitByMover, Outcome::Timeout];
+    pub const ALL: [Outcome; 5] = [
+        Outcome::Success,
+        Outcome::Collision,
+        Outcome::HitByMover,
+        Outcome::GaveUp,
+        Outcome::Timeout,
+    ];
 
     /// Its name in JSON and reports (`success`, `collision`, `hit-by-mover`,
-    /// `timeout`).
+    /// `gave-up`, `timeout`).
     pub fn name(self) -> &'static str {
         match self {
             Outcome::Success => "success",
             Outcome::Collision => "collision",
             Outcome::HitByMover => "hit-by-mover",
+            Outcome::GaveUp => "gave-up",
             Outcome::Timeout => "timeout",
         }
     }
@@ -137,6 +146,8 @@ impl Outcome {
                     Outcome::Collision
                 }
             }
+        } else if m.gave_up {
+            Outcome::GaveUp
         } else {
             Outcome::Timeout
         }
@@ -154,6 +165,8 @@ pub struct Summary {
     pub success_rate: f64,
     /// Fraction that collided.
     pub collision_rate: f64,
+    /// Fraction the navigator gave up on.
+    pub gave_up_rate: f64,
     /// Fraction that ran out of time.
     pub timeout_rate: f64,
     /// Mean time of the successful runs, seconds (0 if none).
@@ -166,6 +179,8 @@ pub struct Summary {
     pub mean_min_clearance_m: f64,
     /// Seeds that collided, ascending.
     pub collision_seeds: Vec<u64>,
+    /// Seeds the navigator gave up on, ascending.
+    pub gave_up_seeds: Vec<u64>,
     /// Seeds that timed out, ascending.
     pub timeout_seeds: Vec<u64>,
 }
@@ -222,12 +237,14 @@ pub fn summarise(results: &[(u64, Metrics)]) -> Vec<Summary> {
             let mut collision_seeds = seeds_of(Outcome::Collision);
             collision_seeds.extend(seeds_of(Outcome::HitByMover));
             collision_seeds.sort_unstable();
+            let gave_up_seeds = seeds_of(Outcome::GaveUp);
             let timeout_seeds = seeds_of(Outcome::Timeout);
             Summary {
                 scenario: name.to_string(),
                 runs: runs.len(),
                 success_rate: ok.len() as f64 / n,
                 collision_rate: collision_seeds.len() as f64 / n,
+                gave_up_rate: gave_up_seeds.len() as f64 / n,
                 timeout_rate: timeout_seeds.len() as f64 / n,
                 mean_time_s: mean(|m| m.time_s),
                 mean_path_m: mean(|m| m.path_length_m),
@@ -237,6 +254,7 @@ pub fn summarise(results: &[(u64, Metrics)]) -> Vec<Summary> {
                     .fold(f64::INFINITY, f64::min),
                 mean_min_clearance_m: runs.iter().map(|(_, m)| m.min_clearance_m).sum::<f64>() / n,
                 collision_seeds,
+                gave_up_seeds,
                 timeout_seeds,
             }
         })
@@ -254,11 +272,12 @@ fn seed_list(v: &[u64]) -> String {
 /// A plain-text table of summaries, one row per scenario.
 pub fn summary_table(rows: &[Summary]) -> String {
     let mut s = format!(
-        "{:<12} {:>5} {:>8} {:>9} {:>8} {:>8} {:>8} {:>9} {:>9}  failures (c: collision, t: timeout)\n",
+        "{:<12} {:>5} {:>8} {:>9} {:>8} {:>8} {:>8} {:>8} {:>9} {:>9}  failures (c: collision, g: gave up, t: timeout)\n",
         "scenario",
         "runs",
         "success",
         "collision",
+        "gave_up",
         "timeout",
         "time_s",
         "path_m",
@@ -267,17 +286,19 @@ pub fn summary_table(rows: &[Summary]) -> String {
     );
     for r in rows {
         s.push_str(&format!(
-            "{:<12} {:>5} {:>8.3} {:>9.3} {:>8.3} {:>8.1} {:>8.2} {:>9.3} {:>9.3}  c: {}  t: {}\n",
+            "{:<12} {:>5} {:>8.3} {:>9.3} {:>8.3} {:>8.3} {:>8.1} {:>8.2} {:>9.3} {:>9.3}  c: {}  g: {}  t: {}\n",
             r.scenario,
             r.runs,
             r.success_rate,
             r.collision_rate,
+            r.gave_up_rate,
             r.timeout_rate,
             r.mean_time_s,
             r.mean_path_m,
             r.min_clearance_m,
             r.mean_min_clearance_m,
             seed_list(&r.collision_seeds),
+            seed_list(&r.gave_up_seeds),
             seed_list(&r.timeout_seeds),
         ));
     }

@@ -105,14 +105,14 @@ fn report_opens_in_headless_chromium() {
 
     let (dom, log) = dump_dom(&chromium, &dir.join("report/index.html"), &dir.join("profile"));
     assert_eq!(console_lines(&log), Vec::<&str>::new(), "console messages");
-    for id in ["success-rate", "collision-rate", "timeout-rate", "spl"] {
+    for id in ["success-rate", "collision-rate", "gave-up-rate", "timeout-rate", "spl"] {
         assert!(
             dom.contains(&format!("<svg xmlns=\"http://www.w3.org/2000/svg\" id=\"{id}\"")),
             "no chart {id}"
         );
     }
-    // 3 rate charts × 2 navigators × 2 families bars, and 2 × 2 SPL boxes.
-    assert_eq!(dom.matches("class=\"bar\"").count(), 12);
+    // 4 rate charts × 2 navigators × 2 families bars, and 2 × 2 SPL boxes.
+    assert_eq!(dom.matches("class=\"bar\"").count(), 16);
     assert_eq!(dom.matches("class=\"box\"").count(), 4);
     // The gallery: every image is there, and is an SVG.
     let srcs: Vec<&str> =

@@ -152,3 +152,45 @@ fn bench_with_interpreted_specs_gives_the_compiled_table() {
     assert_eq!(interpreted.len(), 2);
     assert_eq!(bench(&[]), interpreted);
 }
+
+#[test]
+fn an_enclosed_target_ends_in_gave_up_long_before_the_time_limit() {
+    use nav_robot::sweep::Outcome;
+    // The target in the middle of a closed 1.6 m box; the robot 2 m away
+    // outside it. Nothing can reach it: the navigator must say so, not
+    // circle the box for ten minutes.
+    let src = r#"
+name = "enclosed"
+dt = 0.3
+time_limit = 600.0
+seed = 4
+tolerance = 0.25
+start = { x = 0.0, y = 0.0, heading_deg = 0.0 }
+target = [3.0, 0.0]
+
+[[obstacles]]
+name = "near wall"
+vertices = [[2.2, -0.8], [2.3, -0.8], [2.3, 0.8], [2.2, 0.8]]
+
+[[obstacles]]
+name = "far wall"
+vertices = [[3.7, -0.8], [3.8, -0.8], [3.8, 0.8], [3.7, 0.8]]
+
+[[obstacles]]
+name = "lower wall"
+vertices = [[2.2, -0.8], [3.8, -0.8], [3.8, -0.7], [2.2, -0.7]]
+
+[[obstacles]]
+name = "upper wall"
+vertices = [[2.2, 0.7], [3.8, 0.7], [3.8, 0.8], [2.2, 0.8]]
+"#;
+    let sc = Scenario::from_str_at(src, std::path::Path::new("enclosed.toml"));
+    let sc = match sc {
+        Ok(sc) => sc,
+        Err(e) => panic!("{e}"),
+    };
+    let m = Sim::new(sc.clone(), route(ControllerChoice::default()).build(&sc)).run().metrics;
+    assert_eq!(Outcome::of(&m), Outcome::GaveUp, "{m:?}");
+    assert!(m.gave_up && !m.reached && !m.collision);
+    assert!(m.time_s < 150.0, "gave up only after {} s", m.time_s);
+}

@@ -29,6 +29,8 @@ pub struct Cell {
     pub collision: Rate,
     /// Hit by a mover while it would have been hit standing still.
     pub hit_by_mover: Rate,
+    /// The navigator declared the target unreachable.
+    pub gave_up: Rate,
     /// Ran out of time.
     pub timeout: Rate,
     /// Mean SPL against the planner's shortest path (failures count 0).
@@ -143,6 +145,7 @@ pub fn cell(navigator: &str, family: Family, nav: usize, rows: &[&EpisodeRow]) -
         success: wilson(count(Outcome::Success), n),
         collision: wilson(count(Outcome::Collision), n),
         hit_by_mover: wilson(count(Outcome::HitByMover), n),
+        gave_up: wilson(count(Outcome::GaveUp), n),
         timeout: wilson(count(Outcome::Timeout), n),
         spl: mean(runs.iter().map(|(row, r)| r.spl(row.shortest_m))),
         median_time_to_goal_s: median(ok().map(|r| r.time_s).collect()),

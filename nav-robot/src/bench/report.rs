@@ -238,6 +238,7 @@ pub fn write(
             (|c: &super::aggregate::Cell| c.success) as fn(&_) -> Rate,
         ),
         ("collision-rate", "Collision rate", |c| c.collision),
+        ("gave-up-rate", "Gave-up rate", |c| c.gave_up),
         ("timeout-rate", "Timeout rate", |c| c.timeout),
     ] {
         h.push_str(&rate_chart(id, title, &fams, &cfg.navigators, &by_nav(&g)));
@@ -247,18 +248,19 @@ pub fn write(
     h.push_str(&spl_chart("spl", "SPL distribution", &fams, &cfg.navigators, &spl));
     h.push('\n');
 
-    h.push_str("<h2>Table</h2>\n<table id=\"cells\"><tr><th class=\"l\">navigator</th><th class=\"l\">family</th><th>n</th><th>success [95 % CI]</th><th>collision</th><th>hit by mover</th><th>timeout</th><th>SPL</th><th>median time to goal (s)</th><th>min clearance (m)</th><th>mean min clearance (m)</th><th>time near (%)</th><th>Σ|Δθ| (rad)</th><th>|Δv|/Δt (m/s²)</th><th>µs/step</th></tr>\n");
+    h.push_str("<h2>Table</h2>\n<table id=\"cells\"><tr><th class=\"l\">navigator</th><th class=\"l\">family</th><th>n</th><th>success [95 % CI]</th><th>collision</th><th>hit by mover</th><th>gave up</th><th>timeout</th><th>SPL</th><th>median time to goal (s)</th><th>min clearance (m)</th><th>mean min clearance (m)</th><th>time near (%)</th><th>Σ|Δθ| (rad)</th><th>|Δv|/Δt (m/s²)</th><th>µs/step</th></tr>\n");
     for (i, c) in summary.cells.iter().enumerate() {
         let us = result.timing.cells.get(i / nf.max(1)).and_then(|v| v.get(i % nf.max(1)));
         let _ = writeln!(
             h,
-            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}<td>{}</td></tr>",
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>{}<td>{}</td></tr>",
             escape(&c.navigator),
             c.family.name(),
             c.n,
             rate_cell(&c.success),
             rate_cell(&c.collision),
             rate_cell(&c.hit_by_mover),
+            rate_cell(&c.gave_up),
             rate_cell(&c.timeout),
             c.measures()
                 .iter()

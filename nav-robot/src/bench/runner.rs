@@ -85,6 +85,10 @@ impl Navigator for Timed {
     fn legend(&self) -> &'static [LegendEntry] {
         self.inner.legend()
     }
+
+    fn gave_up(&self) -> bool {
+        self.inner.gave_up()
+    }
 }
 
 /// Runs one navigator on one scene without keeping the trajectory; returns

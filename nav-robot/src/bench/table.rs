@@ -36,13 +36,14 @@ pub fn p_value(p: f64) -> String {
 /// The cells' table.
 pub fn cells(result: &BenchResult, summary: &Summary) -> String {
     let mut s = format!(
-        "{:<11} {:<9} {:>6}  {:<19}  {:<19}  {:<19}  {:<19} {:>6} {:>7} {:>7} {:>7} {:>6} {:>7} {:>7} {:>8}\n",
+        "{:<11} {:<9} {:>6}  {:<19}  {:<19}  {:<19}  {:<19}  {:<19} {:>6} {:>7} {:>7} {:>7} {:>6} {:>7} {:>7} {:>8}\n",
         "navigator",
         "family",
         "n",
         "success % [95% CI]",
         "collision %",
         "hit by mover %",
+        "gave up %",
         "timeout %",
         "SPL",
         "t_goal",
@@ -60,6 +61,7 @@ pub fn cells(result: &BenchResult, summary: &Summary) -> String {
     }
     s.push_str(&format!(
         "collision: the robot ran into an obstacle; hit by mover: a mover ran into it (it would have been hit standing still); \
+         gave up: the navigator declared the target unreachable; \
          t_goal: median time to goal (s) and turn (Σ|Δθ|, rad), |dv|/dt (m/s²): successful episodes; \
          clr: smallest clearance (m), of all episodes and mean per episode; \
          near%: time within {SAFETY_DISTANCE_M} m of an obstacle; us/step: wall time in the navigator\n"
@@ -73,13 +75,14 @@ fn row(c: &Cell, us: Option<f64>) -> String {
     let measures: String =
         c.measures().iter().zip(widths).map(|(&(v, p), w)| format!(" {:>w$}", opt(v, p))).collect();
     format!(
-        "{:<11} {:<9} {:>6}  {}  {}  {}  {}{measures} {:>8}\n",
+        "{:<11} {:<9} {:>6}  {}  {}  {}  {}  {}{measures} {:>8}\n",
         c.navigator,
         c.family.name(),
         c.n,
         pct(&c.success),
         pct(&c.collision),
         pct(&c.hit_by_mover),
+        pct(&c.gave_up),
         pct(&c.timeout),
         opt(us, 2),
     )

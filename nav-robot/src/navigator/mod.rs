@@ -109,6 +109,12 @@ pub trait Navigator: Send {
     fn reset(&mut self);
     /// The colours its labels use and their meanings, in legend order.
     fn legend(&self) -> &'static [LegendEntry];
+    /// True once the navigator has declared the target unreachable for it
+    /// (the episode ends there with the outcome `gave-up` instead of running
+    /// to the time limit). Navigators that never give up keep the default.
+    fn gave_up(&self) -> bool {
+        false
+    }
 }
 
 /// Builds a navigator for each episode; shared between threads, so specs

@@ -48,8 +48,14 @@ pub struct RouteConfig {
     /// Every this many steps the map forgets one point of evidence per cell.
     pub fade_every: usize,
     /// Consecutive failed replannings after which the navigator gives up
-    /// (stops, labelled `no-route`).
+    /// (the outcome `gave-up`, labelled `no-route`).
     pub give_up_after: usize,
+    /// The navigator gives up (labelled `stalled`) after this long without
+    /// progress: without reaching a cell of `progress_cell` it had not been
+    /// on, or getting nearer the target than ever, seconds.
+    pub give_up_time: f64,
+    /// Cell size of the progress monitor's grid, metres.
+    pub progress_cell: f64,
     /// The guard remembers echo points for this long, seconds (0: this
     /// scan's only). Longer memories made the dev scenes time out: each
     /// echo is spread over its cone, and remembered cones close gaps.
@@ -84,6 +90,8 @@ impl Default for RouteConfig {
             yield_range: 1.5,
             fade_every: 20,
             give_up_after: 30,
+            give_up_time: 60.0,
+            progress_cell: 1.0,
             guard_memory: 0.0,
             guard_range: 1.5,
             guard_margin: 0.03,
@@ -118,6 +126,8 @@ impl RouteConfig {
             ("turn_speed", self.turn_speed, 0.0, 2.0),
             ("yield_rate", self.yield_rate, 0.0, 10.0),
             ("yield_range", self.yield_range, 0.0, 10.0),
+            ("give_up_time", self.give_up_time, 0.0, 1e6),
+            ("progress_cell", self.progress_cell, 0.01, 10.0),
             ("guard_memory", self.guard_memory, 0.0, 60.0),
             ("guard_range", self.guard_range, 0.0, 10.0),
             ("guard_margin", self.guard_margin, 0.0, 0.5),

@@ -27,6 +27,7 @@ mod config;
 pub mod echo_map;
 pub mod guard;
 pub mod plan;
+pub mod progress;
 
 pub use config::RouteConfig;
 
@@ -112,6 +113,10 @@ pub struct RouteNavigator {
     offsets: Vec<f64>,
     /// The robot's recent footprints (where it may back into).
     trail: guard::Trail,
+    /// Ground covered and nearest approach, for giving up.
+    progress: progress::Progress,
+    /// Declared the target unreachable.
+    gave_up: bool,
 }
 
 impl std::fmt::Debug for RouteNavigator {
@@ -149,6 +154,8 @@ impl RouteNavigator {
             recent: EchoMemory::default(),
             offsets: cone_offsets(cone_deg, 3),
             trail: guard::Trail::default(),
+            progress: progress::Progress::default(),
+            gave_up: false,
         }
     }
 
@@ -321,11 +328,18 @@ impl Navigator for RouteNavigator {
         self.history[0] = (obs.scan.ranges.clone(), self.last_v);
 
         let label = |source, mode, colour| Label { source, mode, colour };
+        let (d_target, _) = target_errors(obs.pose, obs.target);
+        let stalled = self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
+        if stalled || self.failures >= c.give_up_after {
+            // Circling over old ground, or no route through what is
+            // remembered however much is forgotten: give up, standing.
+            self.gave_up = true;
+            self.last_v = 0.0;
+            let mode = if stalled { "stalled" } else { "no-route" };
+            return Command { v_r: 0.0, v_l: 0.0, label: label("none", mode, WAIT) };
+        }
         let Some((wp, left)) = self.waypoint(p) else {
             self.last_v = 0.0;
-            if self.failures >= c.give_up_after {
-                return Command { v_r: 0.0, v_l: 0.0, label: label("none", "no-route", WAIT) };
-            }
             // No route yet: the paper's FLC-RT straight at the target.
             let (d, th) = target_errors(obs.pose, obs.target);
             let (r, l) = self.controllers.rt.wheel_speeds(d, th);
@@ -333,7 +347,6 @@ impl Navigator for RouteNavigator {
             return self.guarded(obs, (r, l), label("RT", "direct", TRACK));
         };
         let (_, bearing) = target_errors(obs.pose, wp);
-        let (d_target, _) = target_errors(obs.pose, obs.target);
         let d = if d_target < 0.5 { d_target } else { left };
         let turning = wrap_angle(bearing).abs() > c.turn_in_place;
         let (mut r, mut l, mut lab) = if turning {
@@ -403,6 +416,12 @@ impl Navigator for RouteNavigator {
         self.last_v = 0.0;
         self.recent.clear();
         self.trail.clear();
+        self.progress.clear();
+        self.gave_up = false;
+    }
+
+    fn gave_up(&self) -> bool {
+        self.gave_up
     }
 
     fn legend(&self) -> &'static [LegendEntry] {
