@@ -111,6 +111,8 @@ pub struct RouteNavigator {
     recent: EchoMemory,
     /// Beam offsets the guard spreads each echo over.
     offsets: Vec<f64>,
+    /// The guard's echo points this step (kept to reuse its allocation).
+    guard_points: Vec<Vec2>,
     /// The robot's recent footprints (where it may back into).
     trail: guard::Trail,
     /// Ground covered and nearest approach, for giving up.
@@ -153,6 +155,7 @@ impl RouteNavigator {
             last_v: 0.0,
             recent: EchoMemory::default(),
             offsets: cone_offsets(cone_deg, 3),
+            guard_points: Vec::new(),
             trail: guard::Trail::default(),
             progress: progress::Progress::default(),
             gave_up: false,
@@ -168,14 +171,15 @@ impl RouteNavigator {
             self.last_v = 0.5 * (r + l);
             return Command { v_r: r, v_l: l, label };
         }
-        let pts: Vec<_> = self.recent.points().collect();
-        let trail = &self.trail;
+        self.guard_points.clear();
+        self.guard_points.extend(self.recent.points());
+        let (pts, trail) = (&self.guard_points, &self.trail);
         let ((r, l), g) = guard::guard(
             obs.robot,
             obs.pose,
             (r, l),
             obs.dt,
-            &pts,
+            pts,
             c.guard_margin,
             c.turn_speed,
             |cmd| trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt),
@@ -325,7 +329,8 @@ impl Navigator for RouteNavigator {
         self.trail.push(obs.pose, c.trail_len);
         let mover = self.mover(obs, 60f64.to_radians());
         self.history.swap(0, 1);
-        self.history[0] = (obs.scan.ranges.clone(), self.last_v);
+        self.history[0].0.clone_from(&obs.scan.ranges);
+        self.history[0].1 = self.last_v;
 
         let label = |source, mode, colour| Label { source, mode, colour };
         let (d_target, _) = target_errors(obs.pose, obs.target);
