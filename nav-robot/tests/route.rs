@@ -2,7 +2,7 @@
 //! compiled-in and interpreted specs driving identical trajectories.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use nav_robot::controllers::{ControllerChoice, RouteBlend, workspace_specs_dir};
+use nav_robot::controllers::{ControllerChoice, RouteBlend, RouteTurn, workspace_specs_dir};
 use nav_robot::families::{
     Family, generate,
     split::{Split, episode_seed},
@@ -45,6 +45,25 @@ fn blending_spec_means_what_its_comments_say() {
     // Close (0.35 m, the Close peak): Some/Slow: half-blended, slow.
     let o = RouteBlend::infer(0.35, 0.0);
     assert!((o.avoid - 0.5).abs() < 0.05 && (o.speed - 0.45).abs() < 0.05, "{o:?}");
+}
+
+#[test]
+fn turning_spec_means_what_its_comments_say() {
+    // Waypoint 0.5 rad off the heading: only Ahead fires (its upper MF is 1
+    // up to 0.85 rad, Off's 0 below 0.95): FLC-RT only (the symmetric No
+    // term's sampled centroid is within 1e-3 of 0).
+    let o = RouteTurn::infer(0.5, 2.0);
+    assert!(o.spin.abs() < 1e-3 && o.creep.abs() < 1e-3, "{o:?}");
+    // Behind (3 rad), room in front: turn where it stands.
+    let o = RouteTurn::infer(3.0, 2.0);
+    assert!((o.spin - 1.0).abs() < 1e-3 && o.creep.abs() < 1e-3, "{o:?}");
+    // Behind and a wall 0.1 m ahead: turn, backing off.
+    let o = RouteTurn::infer(3.0, 0.1);
+    assert!((o.spin - 1.0).abs() < 1e-3 && (o.creep + 1.0).abs() < 1e-3, "{o:?}");
+    // At 1.0 rad Ahead and Off are symmetric about the crossing (upper 0.25
+    // each, lower 0 each): spin is half way, 0.5 by symmetry.
+    let o = RouteTurn::infer(1.0, 2.0);
+    assert!((o.spin - 0.5).abs() < 1e-3, "{o:?}");
 }
 
 #[test]

@@ -5,3 +5,4 @@
 fuzzy_macros::controller!(pub FlcRt = "../../../specs/flc_rt.fzl");
 fuzzy_macros::controller!(pub FlcRo = "../../../specs/flc_ro.fzl");
 fuzzy_macros::controller!(pub RouteBlend = "../../../specs/route_blend.fzl");
+fuzzy_macros::controller!(pub RouteTurn = "../../../specs/route_turn.fzl");

@@ -12,7 +12,7 @@
 mod generated;
 mod interp;
 
-pub use generated::{FlcRo, FlcRt, RouteBlend};
+pub use generated::{FlcRo, FlcRt, RouteBlend, RouteTurn};
 
 use std::path::{Path, PathBuf};
 
@@ -104,17 +104,20 @@ pub struct ControllerChoice {
     pub ro: Option<PathBuf>,
     /// `fuzzy-route`'s blending spec (`route_blend.fzl`; `None`: compiled in).
     pub blend: Option<PathBuf>,
+    /// `fuzzy-route`'s turning spec (`route_turn.fzl`; `None`: compiled in).
+    pub turn: Option<PathBuf>,
 }
 
 impl ControllerChoice {
     /// `DIR/flc_rt.fzl` and `DIR/flc_ro.fzl`, and `DIR/route_blend.fzl`
-    /// if the directory has one.
+    /// and `DIR/route_turn.fzl` if the directory has them.
     pub fn from_dir(dir: &Path) -> ControllerChoice {
-        let blend = dir.join("route_blend.fzl");
+        let (blend, turn) = (dir.join("route_blend.fzl"), dir.join("route_turn.fzl"));
         ControllerChoice {
             rt: Some(dir.join("flc_rt.fzl")),
             ro: Some(dir.join("flc_ro.fzl")),
             blend: blend.exists().then_some(blend),
+            turn: turn.exists().then_some(turn),
         }
     }
 
@@ -124,11 +127,11 @@ impl ControllerChoice {
     pub fn load(&self) -> Result<LoadedChoice, ControllerError> {
         let load = |p: &Option<PathBuf>| p.as_deref().map(interp::Loaded::load).transpose();
         let (rt, ro) = (load(&self.rt)?, load(&self.ro)?);
-        let blend = self
-            .blend
-            .as_deref()
-            .map(|p| interp::Loaded::load_named(p, ["avoid", "speed"]))
-            .transpose()?;
+        let named = |p: &Option<PathBuf>, outputs| {
+            p.as_deref().map(|p| interp::Loaded::load_named(p, outputs)).transpose()
+        };
+        let blend = named(&self.blend, ["avoid", "speed"])?;
+        let turn = named(&self.turn, ["spin", "creep"])?;
         let name = |p: &Option<PathBuf>| {
             p.as_ref().map_or_else(|| "generated".to_string(), |p| p.display().to_string())
         };
@@ -139,7 +142,7 @@ impl ControllerChoice {
             }
             _ => format!("FLC-RT: {}, FLC-RO: {}", name(&self.rt), name(&self.ro)),
         };
-        Ok(LoadedChoice { rt, ro, blend, source })
+        Ok(LoadedChoice { rt, ro, blend, turn, source })
     }
 
     /// [`ControllerChoice::load`], then one pair of controllers.
@@ -155,6 +158,7 @@ pub struct LoadedChoice {
     rt: Option<interp::Loaded>,
     ro: Option<interp::Loaded>,
     blend: Option<interp::Loaded>,
+    turn: Option<interp::Loaded>,
     source: String,
 }
 
@@ -171,6 +175,7 @@ impl LoadedChoice {
             rt: Some(interp::Loaded::from_spec(rt, &name("FLC-RT"))?),
             ro: Some(interp::Loaded::from_spec(ro, &name("FLC-RO"))?),
             blend: None,
+            turn: None,
             source,
         })
     }
@@ -204,6 +209,18 @@ impl LoadedChoice {
             None => Box::new(|d: f64, c: f64| {
                 let o = generated::RouteBlend::infer(d, c);
                 (o.avoid, o.speed)
+            }),
+        }
+    }
+
+    /// `fuzzy-route`'s turning controller: `(heading_error, d_front) →
+    /// (spin, creep)`, from the loaded `route_turn.fzl` or compiled in.
+    pub fn turn(&self) -> Box<dyn WheelController> {
+        match &self.turn {
+            Some(l) => Box::new(l.controller()),
+            None => Box::new(|e: f64, d: f64| {
+                let o = generated::RouteTurn::infer(e, d);
+                (o.spin, o.creep)
             }),
         }
     }

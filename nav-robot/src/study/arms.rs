@@ -149,8 +149,7 @@ impl Arm {
             )),
             Driver::FuzzyRoute => Box::new(RouteNavigator::new(
                 RouteConfig::default(),
-                self.loaded.controllers(),
-                self.loaded.blend(),
+                &self.loaded,
                 scenario.sonar.max_range,
                 scenario.sonar.cone_deg,
             )),

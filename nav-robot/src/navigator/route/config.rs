@@ -31,12 +31,6 @@ pub struct RouteConfig {
     /// Cells within this distance of the robot are passable whatever the
     /// map says (so a robot near a wall can plan away from it), metres.
     pub free_radius: f64,
-    /// A waypoint more than this far off the heading is turned to on the
-    /// spot, radians.
-    pub turn_in_place: f64,
-    /// Nearer than this ahead (sonars within ±60°), an on-the-spot turn
-    /// backs off first: the front corners sweep 0.334 m from the axle, metres.
-    pub backoff: f64,
     /// Wheel speed of an on-the-spot turn, m/s.
     pub turn_speed: f64,
     /// An echo closing faster than this (after the robot's own motion is
@@ -83,8 +77,6 @@ impl Default for RouteConfig {
             replan_every: 3,
             lookahead: 0.5,
             free_radius: 0.4,
-            turn_in_place: 1.0,
-            backoff: 0.3,
             turn_speed: 0.2,
             yield_rate: 0.15,
             yield_range: 1.5,
@@ -121,8 +113,6 @@ impl RouteConfig {
             ("map_range", self.map_range, 0.0, 10.0),
             ("lookahead", self.lookahead, 0.0, 10.0),
             ("free_radius", self.free_radius, 0.0, 2.0),
-            ("turn_in_place", self.turn_in_place, 0.0, std::f64::consts::PI),
-            ("backoff", self.backoff, 0.0, 2.0),
             ("turn_speed", self.turn_speed, 0.0, 2.0),
             ("yield_rate", self.yield_rate, 0.0, 10.0),
             ("yield_range", self.yield_range, 0.0, 10.0),

@@ -13,15 +13,23 @@
 //!    unknown space counting as free (the freespace assumption), replanned
 //!    every few steps. In a static world each replanning either reaches the
 //!    target or has learnt a blocked cell, so the escape from a cul-de-sac
-//!    terminates; when no route is left the navigator stops with the label
-//!    `no-route` instead of circling.
+//!    terminates.
 //! 3. **Tracking**: FLC-RT on (remaining route length, clockwise bearing of a
-//!    waypoint `lookahead` ahead on the route), turning on the spot when the
-//!    waypoint is far off the heading (Table 1 has no negative speeds, so
-//!    FLC-RT alone circles a target behind it). FLC-RO is blended in as an
-//!    obstacle comes close in front, the speed governor of the paper
-//!    navigator slows the robot near walls ahead, and an echo that closes
-//!    faster than the robot's own motion explains (a mover) makes it yield.
+//!    waypoint `lookahead` ahead on the route). Two behaviour specs blend
+//!    the rest in by weights, after Saffiotti's context-dependent blending:
+//!    `specs/route_blend.fzl` weighs FLC-RO in as an obstacle comes close in
+//!    front and sets the forward speed from the room ahead and a closing
+//!    mover (an echo that closes faster than the robot's own motion
+//!    explains); `specs/route_turn.fzl` blends in a turn on the spot as the
+//!    waypoint comes off the heading (Table 1 has no negative speeds, so
+//!    FLC-RT alone circles a target behind it), backing off first when the
+//!    front is near.
+//! 4. **Guard** ([`guard`]): every command's footprint is swept over one
+//!    period against this scan's echoes and replaced by a safe fallback
+//!    when it would touch one; reversing only into the robot's own trail.
+//! 5. **Progress** ([`progress`]): no new ground and no nearer approach for
+//!    `give_up_time`, or no route left: the navigator gives up (the outcome
+//!    `gave-up`).
 
 mod config;
 pub mod echo_map;
@@ -66,8 +74,7 @@ impl NavigatorFactory for RouteFactory {
     fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
         Box::new(RouteNavigator::new(
             self.config,
-            self.loaded.controllers(),
-            self.loaded.blend(),
+            &self.loaded,
             scenario.sonar.max_range,
             scenario.sonar.cone_deg,
         ))
@@ -77,6 +84,10 @@ impl NavigatorFactory for RouteFactory {
         format!("{} + echo-map route", self.loaded.source())
     }
 }
+
+/// Outputs of the behaviour specs within this of 0 or of their ends are
+/// taken as exactly that (see [`RouteNavigator::step`]'s turning).
+const SPEC_RESIDUE: f64 = 1e-3;
 
 const TRACK: Rgb = [31, 119, 180];
 const AVOID: Rgb = [214, 39, 40];
@@ -96,6 +107,8 @@ pub struct RouteNavigator {
     controllers: Controllers,
     /// `(d_front, closing) → (avoid, speed)` (specs/route_blend.fzl).
     blend: Box<dyn WheelController>,
+    /// `(heading_error, d_front) → (spin, creep)` (specs/route_turn.fzl).
+    turn: Box<dyn WheelController>,
     max_range: f64,
     /// Full beam width, radians.
     cone: f64,
@@ -132,18 +145,19 @@ impl std::fmt::Debug for RouteNavigator {
 }
 
 impl RouteNavigator {
-    /// A navigator with an empty memory.
+    /// A navigator with an empty memory, driven by the controllers and
+    /// behaviour specs of `loaded`.
     pub fn new(
         config: RouteConfig,
-        controllers: Controllers,
-        blend: Box<dyn WheelController>,
+        loaded: &LoadedChoice,
         max_range: f64,
         cone_deg: f64,
     ) -> RouteNavigator {
         RouteNavigator {
             config,
-            controllers,
-            blend,
+            controllers: loaded.controllers(),
+            blend: loaded.blend(),
+            turn: loaded.turn(),
             max_range,
             cone: cone_deg.to_radians(),
             governor: NavigatorConfig::default(),
@@ -353,60 +367,64 @@ impl Navigator for RouteNavigator {
         };
         let (_, bearing) = target_errors(obs.pose, wp);
         let d = if d_target < 0.5 { d_target } else { left };
-        let turning = wrap_angle(bearing).abs() > c.turn_in_place;
-        let (mut r, mut l, mut lab) = if turning {
-            // Clockwise bearing > 0: the waypoint is on the right. Too close
-            // ahead to swing the front corners round: back off while turning.
-            // An obstacle near the side instead: creep forward while turning,
-            // so the rear corners swing clear of it.
-            let s = c.turn_speed * bearing.signum();
-            let back = (-c.turn_speed - 0.5 * s, -c.turn_speed + 0.5 * s);
-            let straight_back = (-c.turn_speed, -c.turn_speed);
-            let rear_clear = |cmd| self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt);
-            if front_min(obs.ring, obs.scan, 60f64.to_radians()) < c.backoff {
-                // Back only into the robot's own recent footprints (nothing
-                // looks behind); failing that, turn where it stands.
-                if rear_clear(back) {
-                    (back.0, back.1, label("turn", "back-off", TURN))
-                } else if rear_clear(straight_back) {
-                    (straight_back.0, straight_back.1, label("turn", "back-off", TURN))
-                } else {
-                    (-s, s, label("turn", "turn", TURN))
-                }
-            } else if obs.scan.d_ro < c.backoff {
-                (c.turn_speed - 0.5 * s, c.turn_speed + 0.5 * s, label("turn", "arc", TURN))
-            } else {
-                (-s, s, label("turn", "turn", TURN))
-            }
-        } else {
-            let (r, l) = self.controllers.rt.wheel_speeds(d, bearing);
-            (r, l, label("RT", "route", TRACK))
+        // The turning spec (specs/route_turn.fzl) blends a turn on the spot
+        // toward the waypoint into FLC-RT's command as the waypoint comes
+        // off the heading, backing off while turning when the front is near.
+        let d_front = front_min(obs.ring, obs.scan, 60f64.to_radians()).min(self.max_range);
+        let (spin, creep) = self.turn.wheel_speeds(wrap_angle(bearing).abs(), d_front);
+        // The sampled centroids leave a residue of about 6e-5 where a term
+        // should give exactly 0 or 1; a residual creep would make every turn
+        // on the spot a reverse for the guard.
+        let snap = |x: f64, lo: f64, hi: f64| {
+            let x = x.clamp(lo, hi);
+            [lo, 0.0, hi].into_iter().find(|e| (x - e).abs() < SPEC_RESIDUE).unwrap_or(x)
         };
-        // The blending spec (specs/route_blend.fzl) weighs FLC-RO against
-        // the route and sets the forward speed from the room in front and a
-        // closing mover; not while turning on the spot toward the route
-        // (FLC-RO would turn back).
+        let (spin, creep) = (snap(spin, 0.0, 1.0), snap(creep, -1.0, 1.0));
+        // Tracking: FLC-RT toward the waypoint, FLC-RO blended in and the
+        // forward speed set by the blending spec (specs/route_blend.fzl)
+        // from the room in front and a closing mover.
+        let (mut r, mut l) = self.controllers.rt.wheel_speeds(d, bearing);
+        let mut lab = label("RT", "route", TRACK);
         let sc = obs.scan;
-        let d_front = front_min(obs.ring, sc, 60f64.to_radians()).min(self.max_range);
         let closing = mover.unwrap_or(0.0);
         let (avoid, speed) = self.blend.wheel_speeds(d_front, closing);
         let (avoid, speed) = (avoid.clamp(0.0, 1.0), speed.clamp(0.0, 1.0));
-        if !turning {
-            // Obstacles behind the target do not pull the robot off it.
-            let w = if sc.d_ro < d_target { avoid } else { 0.0 };
-            if w > 0.0 {
-                let (ro_r, ro_l) = self.controllers.ro.wheel_speeds(sc.d_ro, sc.theta_ro);
-                r = (1.0 - w) * r + w * ro_r;
-                l = (1.0 - w) * l + w * ro_l;
-                if w >= 0.5 {
-                    lab = label("RO", "avoid", AVOID);
-                }
+        // Obstacles behind the target do not pull the robot off it.
+        let w = if sc.d_ro < d_target { avoid } else { 0.0 };
+        if w > 0.0 {
+            let (ro_r, ro_l) = self.controllers.ro.wheel_speeds(sc.d_ro, sc.theta_ro);
+            r = (1.0 - w) * r + w * ro_r;
+            l = (1.0 - w) * l + w * ro_l;
+            if w >= 0.5 {
+                lab = label("RO", "avoid", AVOID);
             }
-            // Forward speed scaled, turn rate kept.
-            let (v, om) = (0.5 * (r + l), 0.5 * (r - l));
-            (r, l) = (speed * v + om, speed * v - om);
-            if closing > 0.0 && speed < 0.2 {
-                lab = label(lab.source, "yield", WAIT);
+        }
+        // Forward speed scaled, turn rate kept.
+        let (v, om) = (0.5 * (r + l), 0.5 * (r - l));
+        (r, l) = (speed * v + om, speed * v - om);
+        if closing > 0.0 && speed < 0.2 {
+            lab = label(lab.source, "yield", WAIT);
+        }
+        if spin > 0.0 {
+            // The turn on the spot, weighted by `spin`. Clockwise bearing > 0:
+            // the waypoint is on the right, turn clockwise (right wheel
+            // slower). Backing off turns at half the rate, and only into the
+            // robot's own recent footprints (nothing looks behind): failing
+            // that straight back, failing that where it stands.
+            let s = c.turn_speed * bearing.signum();
+            let at = |v: f64, om: f64| (v - om, v + om);
+            let mut cmd = at(creep * c.turn_speed, s * (1.0 - 0.5 * creep.abs()));
+            let mut mode = if creep < -0.5 { "back-off" } else { "turn" };
+            let rear_clear = |cmd| self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt);
+            if cmd.0 + cmd.1 < 0.0 && !rear_clear(cmd) {
+                let straight = at(creep * c.turn_speed, 0.0);
+                (cmd, mode) =
+                    if rear_clear(straight) { (straight, mode) } else { (at(0.0, s), "turn") };
+            }
+            r = (1.0 - spin) * r + spin * cmd.0;
+            l = (1.0 - spin) * l + spin * cmd.1;
+            if spin >= 0.5 {
+                lab = label("turn", mode, TURN);
             }
         }
         self.guarded(obs, (r, l), lab)
