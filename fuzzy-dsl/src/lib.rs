@@ -30,6 +30,7 @@
 #![cfg_attr(not(feature = "std"), no_std)]
 
 pub mod core;
+pub mod shapes;
 
 #[cfg(feature = "std")]
 pub mod diagnostic;

@@ -3,7 +3,7 @@
 //! written out by hand, so this test keeps it from falling behind.
 #![allow(clippy::unwrap_used)]
 
-use fuzzy_dsl::validate::shapes::ShapeKind;
+use fuzzy_dsl::shapes::ShapeKind;
 use serde_json::Value;
 
 const GRAMMAR: &str = include_str!("../../../editors/vscode/syntaxes/fzl.tmLanguage.json");

@@ -10,6 +10,7 @@ use quote::quote;
 
 use crate::core::{Defuzzifier, Hedge, It2Set, Mf, SNorm, TNorm, TrAlgorithm, Universe};
 use crate::model::Precision;
+use crate::shapes::Param;
 
 /// The text of a finite, non-negative `f64` literal that parses back to
 /// `v` exactly: Rust's shortest round-trip representation plus `f64`.
@@ -103,102 +104,27 @@ pub fn universe(u: Universe) -> TokenStream {
     quote!(fz::Universe::new(#lo, #hi))
 }
 
-/// `fz::Mf::…` as a constant expression.
+/// `fz::Mf::…` as a constant expression: the variant with every field
+/// (a point list as a constant slice: `'static` by promotion, no
+/// allocation).
 pub fn mf(m: &Mf) -> TokenStream {
-    match *m {
-        Mf::Tri { a, b, c, h } => {
-            let (a, b, c, h) = (float(a), float(b), float(c), float(h));
-            quote!(fz::Mf::Tri { a: #a, b: #b, c: #c, h: #h })
-        }
-        Mf::Trap { a, b, c, d, h } => {
-            let (a, b, c, d, h) = (float(a), float(b), float(c), float(d), float(h));
-            quote!(fz::Mf::Trap { a: #a, b: #b, c: #c, d: #d, h: #h })
-        }
-        Mf::Gauss { mean, sigma, h } => {
-            let (mean, sigma, h) = (float(mean), float(sigma), float(h));
-            quote!(fz::Mf::Gauss { mean: #mean, sigma: #sigma, h: #h })
-        }
-        Mf::GaussPlateau { m1, m2, sigma, h } => {
-            let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
-            quote!(fz::Mf::GaussPlateau { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
-        }
-        Mf::GaussValley { m1, m2, sigma, h } => {
-            let (m1, m2, sigma, h) = (float(m1), float(m2), float(sigma), float(h));
-            quote!(fz::Mf::GaussValley { m1: #m1, m2: #m2, sigma: #sigma, h: #h })
-        }
-        Mf::Bell { center, width, slope, h } => {
-            let (center, width, slope, h) = (float(center), float(width), float(slope), float(h));
-            quote!(fz::Mf::Bell { center: #center, width: #width, slope: #slope, h: #h })
-        }
-        Mf::Ramp { start, end, h } => {
-            let (start, end, h) = (float(start), float(end), float(h));
-            quote!(fz::Mf::Ramp { start: #start, end: #end, h: #h })
-        }
-        Mf::Rectangle { start, end, h } => {
-            let (start, end, h) = (float(start), float(end), float(h));
-            quote!(fz::Mf::Rectangle { start: #start, end: #end, h: #h })
-        }
-        Mf::Sigmoid { inflection, slope, h } => {
-            let (inflection, slope, h) = (float(inflection), float(slope), float(h));
-            quote!(fz::Mf::Sigmoid { inflection: #inflection, slope: #slope, h: #h })
-        }
-        Mf::Spike { center, width, h } => {
-            let (center, width, h) = (float(center), float(width), float(h));
-            quote!(fz::Mf::Spike { center: #center, width: #width, h: #h })
-        }
-        Mf::Cosine { center, width, h } => {
-            let (center, width, h) = (float(center), float(width), float(h));
-            quote!(fz::Mf::Cosine { center: #center, width: #width, h: #h })
-        }
-        Mf::SShape { start, end, h } => {
-            let (start, end, h) = (float(start), float(end), float(h));
-            quote!(fz::Mf::SShape { start: #start, end: #end, h: #h })
-        }
-        Mf::ZShape { start, end, h } => {
-            let (start, end, h) = (float(start), float(end), float(h));
-            quote!(fz::Mf::ZShape { start: #start, end: #end, h: #h })
-        }
-        Mf::Concave { inflection, end, h } => {
-            let (inflection, end, h) = (float(inflection), float(end), float(h));
-            quote!(fz::Mf::Concave { inflection: #inflection, end: #end, h: #h })
-        }
-        Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
-            let (bl, tl, tr, br, h) = (
-                float(bottom_left),
-                float(top_left),
-                float(top_right),
-                float(bottom_right),
-                float(h),
-            );
-            quote!(fz::Mf::PiShape {
-                bottom_left: #bl, top_left: #tl, top_right: #tr, bottom_right: #br, h: #h
-            })
-        }
-        Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
-            let (ma, sa, mb, sb, h) =
-                (float(mean_a), float(sigma_a), float(mean_b), float(sigma_b), float(h));
-            quote!(fz::Mf::GaussProduct { mean_a: #ma, sigma_a: #sa, mean_b: #mb, sigma_b: #sb, h: #h })
-        }
-        Mf::SigmoidProduct { left, rising, falling, right, h } => {
-            let (l, r, f, rt, h) =
-                (float(left), float(rising), float(falling), float(right), float(h));
-            quote!(fz::Mf::SigmoidProduct { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
-        }
-        Mf::SigmoidDifference { left, rising, falling, right, h } => {
-            let (l, r, f, rt, h) =
-                (float(left), float(rising), float(falling), float(right), float(h));
-            quote!(fz::Mf::SigmoidDifference { left: #l, rising: #r, falling: #f, right: #rt, h: #h })
-        }
-        // A constant slice: `'static` by promotion, no allocation.
-        Mf::Discrete { points, h } => {
-            let points = points.iter().map(|&(x, y)| {
-                let (x, y) = (float(x), float(y));
-                quote!((#x, #y))
-            });
-            let h = float(h);
-            quote!(fz::Mf::Discrete { points: &[#(#points),*], h: #h })
-        }
-    }
+    let variant = quote::format_ident!("{}", m.variant());
+    let mut fields = Vec::new();
+    m.fields(|name, value| {
+        let name = quote::format_ident!("{name}");
+        let value = match value {
+            Param::Number(v) => float(v),
+            Param::Points(points) => {
+                let points = points.iter().map(|&(x, y)| {
+                    let (x, y) = (float(x), float(y));
+                    quote!((#x, #y))
+                });
+                quote!(&[#(#points),*])
+            }
+        };
+        fields.push(quote!(#name: #value));
+    });
+    quote!(fz::Mf::#variant { #(#fields),* })
 }
 
 /// `fz::It2Set { upper, lower }`.

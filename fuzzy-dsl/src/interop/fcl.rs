@@ -139,29 +139,7 @@ fn condition(inputs: &[Variable], a: &Antecedent, at: Location) -> Result<String
 /// shoulder is its plateau's first point: FCL extends the first and last
 /// point's value beyond them).
 fn points(mf: Mf) -> Option<Vec<(f64, f64)>> {
-    let raw = match mf {
-        Mf::Tri { a, b, c, h } => vec![(a, 0.0), (b, h), (c, 0.0)],
-        Mf::Trap { a, b, c, d, h } => vec![(a, 0.0), (b, h), (c, h), (d, 0.0)],
-        Mf::Ramp { start, end, h } => vec![(start, 0.0), (end, h)],
-        // The same semantics: linear between points, constant beyond them.
-        Mf::Discrete { points, h } => points.iter().map(|&(x, y)| (x, h * y)).collect(),
-        // Curved shapes, and the rectangle's vertical edges, are no point list.
-        Mf::Gauss { .. }
-        | Mf::GaussPlateau { .. }
-        | Mf::GaussValley { .. }
-        | Mf::Bell { .. }
-        | Mf::Rectangle { .. }
-        | Mf::Sigmoid { .. }
-        | Mf::Spike { .. }
-        | Mf::Cosine { .. }
-        | Mf::SShape { .. }
-        | Mf::ZShape { .. }
-        | Mf::Concave { .. }
-        | Mf::PiShape { .. }
-        | Mf::GaussProduct { .. }
-        | Mf::SigmoidProduct { .. }
-        | Mf::SigmoidDifference { .. } => return None,
-    };
+    let raw = mf.fcl()?;
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(raw.len());
     for (x, y) in raw {
         match out.last_mut() {

@@ -24,7 +24,7 @@ use std::fmt::Write;
 
 use super::{ExportError, ExportOptions, Exported, Format, num, prepare, term_mfs, tnorm_name};
 use crate::core::defuzz::MACHEPS;
-use crate::core::{Defuzzifier, Mf, SNorm};
+use crate::core::{Defuzzifier, SNorm};
 use crate::model::{Model, Sampling, Variable};
 
 const FORMAT: &str = "FLL";
@@ -129,52 +129,14 @@ pub(crate) const fn defuzzifier_name(d: Defuzzifier) -> &'static str {
 
 fn terms(s: &mut String, v: &Variable, choice: super::MfChoice) -> Result<(), ExportError> {
     for (t, mf) in term_mfs(v, choice) {
-        let (kind, params, h) = match mf {
-            Mf::Tri { a, b, c, h } => ("Triangle", vec![a, b, c], h),
-            Mf::Trap { a, b, c, d, h } => ("Trapezoid", vec![a, b, c, d], h),
-            Mf::Gauss { mean, sigma, h } => ("Gaussian", vec![mean, sigma], h),
-            // GaussianProduct(m1, s, m2, s): the left Gaussian below m1, 1 on
-            // [m1, m2], the right one above m2: exactly the plateau.
-            Mf::GaussPlateau { m1, m2, sigma, h } => {
-                ("GaussianProduct", vec![m1, sigma, m2, sigma], h)
-            }
-            // FuzzyLite's term kinds with the same parameter order.
-            Mf::Bell { center, width, slope, h } => ("Bell", vec![center, width, slope], h),
-            Mf::Ramp { start, end, h } => ("Ramp", vec![start, end], h),
-            Mf::Rectangle { start, end, h } => ("Rectangle", vec![start, end], h),
-            Mf::Sigmoid { inflection, slope, h } => ("Sigmoid", vec![inflection, slope], h),
-            Mf::Spike { center, width, h } => ("Spike", vec![center, width], h),
-            Mf::Cosine { center, width, h } => ("Cosine", vec![center, width], h),
-            Mf::SShape { start, end, h } => ("SShape", vec![start, end], h),
-            Mf::ZShape { start, end, h } => ("ZShape", vec![start, end], h),
-            Mf::Concave { inflection, end, h } => ("Concave", vec![inflection, end], h),
-            Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
-                ("PiShape", vec![bottom_left, top_left, top_right, bottom_right], h)
-            }
-            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
-                ("GaussianProduct", vec![mean_a, sigma_a, mean_b, sigma_b], h)
-            }
-            Mf::SigmoidProduct { left, rising, falling, right, h } => {
-                ("SigmoidProduct", vec![left, rising, falling, right], h)
-            }
-            Mf::SigmoidDifference { left, rising, falling, right, h } => {
-                ("SigmoidDifference", vec![left, rising, falling, right], h)
-            }
-            // `Discrete x1 y1 x2 y2 …`: the same interpolation and the same
-            // constant extension beyond the first and last points.
-            Mf::Discrete { points, h } => {
-                ("Discrete", points.iter().flat_map(|&(x, y)| [x, y]).collect(), h)
-            }
-            Mf::GaussValley { .. } => {
-                return Err(ExportError::Shape {
-                    variable: v.name.clone(),
-                    term: t.name.clone(),
-                    shape: "the lower MF of a Gaussian with uncertain mean (gauss_valley)",
-                    format: FORMAT,
-                    location: t.location,
-                });
-            }
-        };
+        let (kind, params) = mf.fll().map_err(|shape| ExportError::Shape {
+            variable: v.name.clone(),
+            term: t.name.clone(),
+            shape,
+            format: FORMAT,
+            location: t.location,
+        })?;
+        let h = mf.height();
         let mut line = format!("  term: {} {kind}", t.name);
         for p in params {
             line.push(' ');

@@ -42,6 +42,7 @@
 use std::fmt::Write;
 
 use crate::diagnostic::Diagnostics;
+use crate::shapes::{Build, ShapeKind};
 
 /// An imported engine.
 #[derive(Debug, Clone, PartialEq)]
@@ -312,40 +313,28 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     return Err(syntax(c, "a term name usable in .fzl", name));
                 }
                 let Some((kc, kind)) = arg(2) else { return Err(syntax(col, "a term kind", "")) };
+                // The shape whose FuzzyLite term this is (its parameters
+                // in the same order).
+                let Some(shape) = ShapeKind::from_fll(kind) else {
+                    return Err(unsupported(kc, format!("FLL term kind `{kind}`")));
+                };
+                let spec = shape.spec();
+                let func = spec.keyword;
                 // `Discrete x1 y1 x2 y2 … [height]`: an odd count ends with
                 // the height (FuzzyLite's `Discrete::configure`).
-                if kind == "Discrete" {
+                if let Build::Points(_) = spec.build {
                     let values: Vec<String> = (3..w.len()).map(number).collect::<Result<_, _>>()?;
                     let (pairs, height) = values.split_at(values.len() - values.len() % 2);
                     let points: Vec<String> =
                         pairs.chunks(2).map(|xy| format!("({})", xy.join(", "))).collect();
-                    let mut t = format!("{name} = discrete({})", points.join(", "));
+                    let mut t = format!("{name} = {func}({})", points.join(", "));
                     if let Some(h) = height.first() {
                         t.push_str(&format!(" height {h}"));
                     }
                     v.terms.push(t);
                     continue;
                 }
-                // FuzzyLite's parameter order is the `.fzl` shape's.
-                let (func, n) = match kind {
-                    "Triangle" => ("tri", 3),
-                    "Trapezoid" => ("trap", 4),
-                    "Gaussian" => ("gauss", 2),
-                    "Bell" => ("bell", 3),
-                    "Ramp" => ("ramp", 2),
-                    "Rectangle" => ("rectangle", 2),
-                    "Sigmoid" => ("sigmoid", 2),
-                    "Spike" => ("spike", 2),
-                    "Cosine" => ("cosine", 2),
-                    "SShape" => ("s_shape", 2),
-                    "ZShape" => ("z_shape", 2),
-                    "Concave" => ("concave", 2),
-                    "PiShape" => ("pi_shape", 4),
-                    "GaussianProduct" => ("gauss_product", 4),
-                    "SigmoidProduct" => ("sigmoid_product", 4),
-                    "SigmoidDifference" => ("sigmoid_difference", 4),
-                    other => return Err(unsupported(kc, format!("FLL term kind `{other}`"))),
-                };
+                let n = spec.params.len();
                 let params: Vec<String> = (3..3 + n).map(number).collect::<Result<_, _>>()?;
                 let mut t = format!("{name} = {func}({})", params.join(", "));
                 if w.len() == 3 + n + 1 {

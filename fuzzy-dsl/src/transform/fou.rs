@@ -38,6 +38,7 @@
 
 use crate::core::{It2Set, Mf, Universe};
 use crate::model::{Location, Model, Variable};
+use crate::shapes::{Param, ShapeKind};
 use crate::{Diagnostics, Spec};
 
 /// Why a spec's FOU cannot be scaled.
@@ -90,7 +91,7 @@ fn scale_variable(v: &mut Variable, scale: f64) -> Result<(), FouError> {
             variable: v.name.clone(),
             term: t.name.clone(),
             location: t.location,
-            pair: format!("{} / {}", shape_name(&t.set.upper), shape_name(&t.set.lower)),
+            pair: format!("{} / {}", t.set.upper.name(), t.set.lower.name()),
         })?;
     }
     Ok(())
@@ -119,59 +120,18 @@ pub fn scale_set(set: &It2Set, scale: f64, universe: Universe) -> Option<It2Set>
     if scale == 1.0 || set.is_type1() {
         return Some(*set);
     }
-    match (set.upper, set.lower) {
-        (
-            Mf::GaussPlateau { m1, m2, sigma, h },
-            Mf::GaussValley { m1: n1, m2: n2, sigma: s2, h: h2 },
-        ) if (m1, m2, sigma, h) == (n1, n2, s2, h2) => {
-            Some(uncertain_mean(m1, m2, sigma, h, scale, universe))
-        }
-        (Mf::Gauss { mean, sigma, h }, Mf::Gauss { mean: m2, sigma: s2, h: h2 }) if mean == m2 => {
-            if scale == 0.0 {
-                return Some(It2Set::type1(set.upper));
-            }
-            let lower = |s: f64| Mf::Gauss { mean, sigma: lerp(sigma, s2, s), h: lerp(h, h2, s) };
-            let valid = |s: f64| match lower(s) {
-                Mf::Gauss { sigma: sl, h: hl, .. } => sl > 0.0 && hl > 0.0,
-                _ => false,
-            };
-            Some(It2Set { upper: set.upper, lower: lower(clamp(scale, valid)) })
-        }
-        (up @ (Mf::Tri { .. } | Mf::Trap { .. }), lo @ (Mf::Tri { .. } | Mf::Trap { .. })) => {
-            if scale == 0.0 {
-                return Some(It2Set::type1(set.upper));
-            }
-            let (pu, pl) = (trap_params(&up)?, trap_params(&lo)?);
-            let both_tri = matches!((up, lo), (Mf::Tri { .. }, Mf::Tri { .. }));
-            let lower = |s: f64| {
-                let p: [f64; 5] = std::array::from_fn(|i| lerp(pu[i], pl[i], s));
-                if both_tri {
-                    Mf::Tri { a: p[0], b: p[1], c: p[3], h: p[4] }
-                } else {
-                    Mf::Trap { a: p[0], b: p[1], c: p[2], d: p[3], h: p[4] }
-                }
-            };
-            let valid = |s: f64| piecewise_valid(&up, &lower(s));
-            let s = clamp(scale, valid);
-            if !valid(s) {
-                // A convex combination of a valid pair inverted: the
-                // original pair is not one this transform understands.
-                return None;
-            }
-            Some(It2Set { upper: up, lower: lower(s) })
-        }
-        _ => None,
-    }
+    // The upper MF's shape knows which lower MFs it scales against.
+    set.upper.scale_fou(&set.lower, scale, universe)
 }
 
 /// `u + s·(l − u)`: exactly `u` at 0 and `l` at 1.
-fn lerp(u: f64, l: f64, s: f64) -> f64 {
+pub(crate) fn lerp(u: f64, l: f64, s: f64) -> f64 {
     if s == 1.0 { l } else { u + s * (l - u) }
 }
 
 /// `scale` if `valid(scale)`, else the largest valid scale in `[1, scale)`
 /// found by bisection (scale 1 is the validated spec itself).
-fn clamp(scale: f64, valid: impl Fn(f64) -> bool) -> f64 {
+pub(crate) fn clamp(scale: f64, valid: impl Fn(f64) -> bool) -> f64 {
     if scale <= 1.0 || valid(scale) {
         return scale;
     }
@@ -188,21 +148,13 @@ fn clamp(scale: f64, valid: impl Fn(f64) -> bool) -> f64 {
     ok
 }
 
-/// `[a, b, c, d, h]` of a triangle (as `(a, b, b, c)`) or trapezoid.
-fn trap_params(m: &Mf) -> Option<[f64; 5]> {
-    match *m {
-        Mf::Tri { a, b, c, h } => Some([a, b, b, c, h]),
-        Mf::Trap { a, b, c, d, h } => Some([a, b, c, d, h]),
-        _ => None,
-    }
-}
-
 /// Whether a triangle/trapezoid LMF is ordered, has a positive height and a
 /// non-empty support, and lies under the triangle/trapezoid UMF at every
 /// breakpoint of both (exact for piecewise-linear MFs). Tuners that move
 /// the MFs check their candidates with it.
 pub fn piecewise_valid(upper: &Mf, lower: &Mf) -> bool {
-    let Some([a, b, c, d, h]) = trap_params(lower) else { return false };
+    let Some([a, b, c, d]) = lower.trapezoid() else { return false };
+    let h = lower.height();
     let ordered = a <= b && b <= c && c <= d && a < d;
     if !(ordered && h > 0.0 && h <= upper.height()) {
         return false;
@@ -210,49 +162,6 @@ pub fn piecewise_valid(upper: &Mf, lower: &Mf) -> bool {
     let (pu, nu) = upper.breakpoints();
     let (pl, nl) = lower.breakpoints();
     pu[..nu].iter().chain(&pl[..nl]).all(|&x| lower.eval(x) <= upper.eval(x) + 1e-12)
-}
-
-/// `gauss_uncertain_mean` with its mean interval scaled about its centre,
-/// the spread clamped so both means stay in `universe`.
-fn uncertain_mean(m1: f64, m2: f64, sigma: f64, h: f64, scale: f64, u: Universe) -> It2Set {
-    let c = 0.5 * (m1 + m2);
-    if scale == 0.0 {
-        return It2Set::type1(Mf::Gauss { mean: c, sigma, h });
-    }
-    let half = 0.5 * (m2 - m1);
-    let room = (c - u.lo).min(u.hi - c);
-    let s = if half * scale > room { room / half } else { scale };
-    let (n1, n2) = (c - s * (c - m1), c + s * (m2 - c));
-    It2Set {
-        upper: Mf::GaussPlateau { m1: n1, m2: n2, sigma, h },
-        lower: Mf::GaussValley { m1: n1, m2: n2, sigma, h },
-    }
-}
-
-/// The shape's name in error messages (the core's variant, which for the
-/// constructor shapes differs from the `.fzl` keyword).
-fn shape_name(m: &Mf) -> &'static str {
-    match m {
-        Mf::Tri { .. } => "tri",
-        Mf::Trap { .. } => "trap",
-        Mf::Gauss { .. } => "gauss",
-        Mf::GaussPlateau { .. } => "gauss plateau",
-        Mf::GaussValley { .. } => "gauss valley",
-        Mf::Bell { .. } => "bell",
-        Mf::Ramp { .. } => "ramp",
-        Mf::Rectangle { .. } => "rectangle",
-        Mf::Sigmoid { .. } => "sigmoid",
-        Mf::Spike { .. } => "spike",
-        Mf::Cosine { .. } => "cosine",
-        Mf::SShape { .. } => "s_shape",
-        Mf::ZShape { .. } => "z_shape",
-        Mf::Concave { .. } => "concave",
-        Mf::PiShape { .. } => "pi_shape",
-        Mf::GaussProduct { .. } => "gauss_product",
-        Mf::SigmoidProduct { .. } => "sigmoid_product",
-        Mf::SigmoidDifference { .. } => "sigmoid_difference",
-        Mf::Discrete { .. } => "discrete",
-    }
 }
 
 /// Why [`scale_source`] failed.
@@ -380,31 +289,16 @@ fn height(h: f64) -> String {
     if h == 1.0 { String::new() } else { format!(" height {h}") }
 }
 
-/// One MF of the shapes [`scale_set`] produces.
+/// One MF as its `.fzl` call (`tri(…) height h`), numbers in Rust's
+/// shortest round-trip form; empty for the MFs only a constructor writes
+/// (`set_text` writes those as their constructor).
 fn mf_text(m: &Mf) -> String {
-    match *m {
-        Mf::Tri { a, b, c, h } => format!("tri({a}, {b}, {c}){}", height(h)),
-        Mf::Trap { a, b, c, d, h } => format!("trap({a}, {b}, {c}, {d}){}", height(h)),
-        Mf::Gauss { mean, sigma, h } => format!("gauss({mean}, {sigma}){}", height(h)),
-        // Not produced by scale_set for a changed set (the constructor pair
-        // is written above); kept total so a new caller gets text, not a
-        // panic: the plateau/valley with one mean is a Gaussian.
-        Mf::GaussPlateau { m1, sigma, h, .. } | Mf::GaussValley { m1, sigma, h, .. } => {
-            format!("gauss({m1}, {sigma}){}", height(h))
-        }
-        Mf::Bell { .. }
-        | Mf::Ramp { .. }
-        | Mf::Rectangle { .. }
-        | Mf::Sigmoid { .. }
-        | Mf::Spike { .. }
-        | Mf::Cosine { .. }
-        | Mf::SShape { .. }
-        | Mf::ZShape { .. }
-        | Mf::Concave { .. }
-        | Mf::PiShape { .. }
-        | Mf::GaussProduct { .. }
-        | Mf::SigmoidProduct { .. }
-        | Mf::SigmoidDifference { .. }
-        | Mf::Discrete { .. } => String::new(),
-    }
+    let Some(kind) = ShapeKind::from_keyword(m.name()) else { return String::new() };
+    let mut args = Vec::new();
+    m.fields(|field, value| match value {
+        Param::Number(_) if field == "h" => {}
+        Param::Number(v) => args.push(format!("{v}")),
+        Param::Points(points) => args.extend(points.iter().map(|(x, y)| format!("({x}, {y})"))),
+    });
+    format!("{}({}){}", kind.keyword(), args.join(", "), height(m.height()))
 }

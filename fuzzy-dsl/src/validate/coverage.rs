@@ -41,56 +41,7 @@ impl Piece {
 /// term, whose positive set may have holes, the smallest piece holding it
 /// ([`positive_pieces`] gives the holes).
 pub fn positive_set(mf: &Mf) -> Option<Piece> {
-    match *mf {
-        Mf::Tri { a, b, c, .. } => {
-            Some(Piece { lo: a, hi: c, lo_closed: a == b, hi_closed: b == c })
-        }
-        Mf::Trap { a, b, c, d, .. } => {
-            Some(Piece { lo: a, hi: d, lo_closed: a == b, hi_closed: c == d })
-        }
-        Mf::Rectangle { start, end, .. } => {
-            Some(Piece { lo: start, hi: end, lo_closed: true, hi_closed: true })
-        }
-        Mf::Cosine { center, width, .. } => Some(Piece {
-            lo: center - width / 2.0,
-            hi: center + width / 2.0,
-            lo_closed: false,
-            hi_closed: false,
-        }),
-        // Rising (positive right of `start`) or falling (left of it).
-        Mf::Ramp { start, end, .. } | Mf::SShape { start, end, .. } if start <= end => {
-            Some(Piece { lo: start, hi: f64::INFINITY, lo_closed: false, hi_closed: true })
-        }
-        Mf::Ramp { start, .. } | Mf::SShape { start, .. } => {
-            Some(Piece { lo: f64::NEG_INFINITY, hi: start, lo_closed: true, hi_closed: false })
-        }
-        Mf::ZShape { end, .. } => {
-            Some(Piece { lo: f64::NEG_INFINITY, hi: end, lo_closed: true, hi_closed: false })
-        }
-        // Positive everywhere (mathematically; far tails may underflow to 0).
-        Mf::Gauss { .. } | Mf::GaussPlateau { .. } | Mf::GaussValley { .. } => None,
-        Mf::Bell { .. } | Mf::Sigmoid { .. } | Mf::Spike { .. } => None,
-        Mf::GaussProduct { .. } | Mf::SigmoidProduct { .. } => None,
-        // Validation requires `inflection ≠ end`: positive everywhere.
-        Mf::Concave { .. } => None,
-        // Positive except where the two sigmoids cross (isolated points,
-        // not reported as gaps).
-        Mf::SigmoidDifference { .. } => None,
-        Mf::Discrete { points, .. } => {
-            let pieces = discrete_pieces(points);
-            let lo = pieces.first()?;
-            let hi = pieces.iter().max_by(|p, q| p.hi.total_cmp(&q.hi))?;
-            let hull =
-                Piece { lo: lo.lo, hi: hi.hi, lo_closed: lo.lo_closed, hi_closed: hi.hi_closed };
-            (hull.lo > f64::NEG_INFINITY || hull.hi < f64::INFINITY).then_some(hull)
-        }
-        Mf::PiShape { bottom_left, top_right, bottom_right, .. } => Some(Piece {
-            lo: bottom_left,
-            hi: bottom_right,
-            lo_closed: false,
-            hi_closed: top_right == bottom_right,
-        }),
-    }
+    mf.positive_set()
 }
 
 /// Where an upper MF is positive, as pieces whose union is that set (`None`:
@@ -98,37 +49,7 @@ pub fn positive_set(mf: &Mf) -> Option<Piece> {
 /// positive set may have holes (at a point with `y = 0` between two
 /// segments, or a flat run of zeros).
 pub fn positive_pieces(mf: &Mf) -> Vec<Option<Piece>> {
-    match *mf {
-        Mf::Discrete { points, .. } => discrete_pieces(points).into_iter().map(Some).collect(),
-        _ => vec![positive_set(mf)],
-    }
-}
-
-/// The positive set of a piecewise-linear point list (constant beyond its
-/// ends), as closed single points and open segments, sorted by `lo`.
-fn discrete_pieces(points: &[(f64, f64)]) -> Vec<Piece> {
-    let mut out = Vec::new();
-    let open = |lo: f64, hi: f64| Piece { lo, hi, lo_closed: false, hi_closed: false };
-    if let Some(&(x0, y0)) = points.first()
-        && y0 > 0.0
-    {
-        out.push(Piece { lo: f64::NEG_INFINITY, hi: x0, lo_closed: true, hi_closed: false });
-    }
-    for (k, &(x, y)) in points.iter().enumerate() {
-        if y > 0.0 {
-            out.push(Piece { lo: x, hi: x, lo_closed: true, hi_closed: true });
-        }
-        match points.get(k + 1) {
-            // Linear between the points: positive inside unless both are 0.
-            Some(&(x1, y1)) if y > 0.0 || y1 > 0.0 => out.push(open(x, x1)),
-            Some(_) => {}
-            None if y > 0.0 => {
-                out.push(Piece { lo: x, hi: f64::INFINITY, lo_closed: false, hi_closed: true })
-            }
-            None => {}
-        }
-    }
-    out
+    mf.positive_pieces()
 }
 
 /// The parts of `u` covered by none of `pieces` (`None` in `pieces`: a

@@ -1,9 +1,10 @@
 //! Membership functions: known functions, argument counts, parameter order,
 //! finiteness, universes, heights, and the lower MF staying below the upper.
 
-use super::shapes::{Build, BuildNumbers, BuildPoints, Form, ShapeKind, ShapeSpec};
+use super::point_pool::intern;
 use super::{Ctx, names, num};
 use crate::core::{It2Set, Universe};
+use crate::shapes::{Build, BuildNumbers, BuildPoints, Form, ShapeKind, ShapeSpec};
 use crate::syntax::ast::{MfCall, Span, TermDecl};
 
 /// Sample points of the dense `LMF ≤ UMF` check for Gaussian shapes.
@@ -288,7 +289,7 @@ fn points(
         return None;
     }
     let v: Vec<(f64, f64)> = mf.points.iter().map(|p| (p.x.value, p.y.value)).collect();
-    build(&v, h)
+    build(intern(&v), h)
 }
 
 /// `a <= b <= c` from the ordered pairs.

@@ -4,7 +4,7 @@
 //! (not just the first), each located at the offending token:
 //!
 //! - [`settings`]: unknown or repeated settings and values;
-//! - [`shapes`]: the registry of MF shapes; [`mf_checks`]: MF functions, argument counts, parameter order, heights,
+//! - [`mf_checks`]: MF functions (the registry of [`crate::shapes`]), argument counts, parameter order, heights,
 //!   universes, lower MFs above their upper MF;
 //! - [`coverage`]: input points where no term's upper MF is positive;
 //! - [`rules`], [`tables`]: names in rules, table shapes, missing, duplicate and
@@ -14,10 +14,10 @@
 pub mod coverage;
 pub mod mf_checks;
 pub mod names;
+mod point_pool;
 mod resolved;
 pub mod rules;
 pub mod settings;
-pub mod shapes;
 pub mod tables;
 
 use std::collections::HashMap;

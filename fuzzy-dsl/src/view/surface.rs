@@ -2,7 +2,7 @@
 //! grid of two inputs, the others held fixed; and the rule grid (the points
 //! where each input's terms peak or have a plateau's ends) to overlay on it.
 
-use crate::core::{Interval, Mf};
+use crate::core::Interval;
 use crate::model::Variable;
 use crate::{EvalError, Scratch, Spec};
 
@@ -90,30 +90,7 @@ pub fn sample(
 pub fn grid_lines(v: &Variable) -> Vec<(f64, &str)> {
     let mut lines = Vec::new();
     for t in &v.terms {
-        let peaks: &[f64] = &match t.set.upper {
-            Mf::Tri { b, .. } => [b, b],
-            Mf::Trap { b, c, .. } => [b, c],
-            Mf::Gauss { mean, .. } => [mean, mean],
-            Mf::GaussPlateau { m1, m2, .. } | Mf::GaussValley { m1, m2, .. } => [m1, m2],
-            Mf::Bell { center, .. } | Mf::Spike { center, .. } | Mf::Cosine { center, .. } => {
-                [center, center]
-            }
-            Mf::Ramp { end, .. } | Mf::SShape { end, .. } | Mf::Concave { end, .. } => [end, end],
-            Mf::ZShape { start, .. } => [start, start],
-            Mf::Sigmoid { inflection, .. } => [inflection, inflection],
-            Mf::Rectangle { start, end, .. } => [start, end],
-            Mf::PiShape { top_left, top_right, .. } => [top_left, top_right],
-            Mf::GaussProduct { mean_a, mean_b, .. } => [mean_a, mean_b],
-            Mf::SigmoidProduct { rising, falling, .. }
-            | Mf::SigmoidDifference { rising, falling, .. } => [rising, falling],
-            // The first and last point of highest `y`.
-            Mf::Discrete { points, .. } => {
-                let top = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
-                let mut at = points.iter().filter(|p| p.1 == top).map(|p| p.0);
-                let first = at.next().unwrap_or(0.0);
-                [first, at.next_back().unwrap_or(first)]
-            }
-        };
+        let peaks: &[f64] = &t.set.upper.peaks();
         let peaks = if peaks[0] == peaks[1] { &peaks[..1] } else { peaks };
         lines.extend(peaks.iter().map(|&p| (p, t.name.as_str())));
     }

@@ -2,9 +2,9 @@
 //! cursor, filled with the names of the document (or of its last version
 //! that parsed, while the current one does not).
 
+use fuzzy_dsl::shapes::ShapeKind;
 use fuzzy_dsl::syntax::ast::VarKind;
 use fuzzy_dsl::validate::settings::SettingKey;
-use fuzzy_dsl::validate::shapes::ShapeKind;
 use lsp_types::{CompletionItem, CompletionItemKind, InsertTextFormat};
 
 use super::context::{Slot, TablePlace, slot};

@@ -4,9 +4,9 @@
 
 use fuzzy_dsl::Model;
 use fuzzy_dsl::model::Variable;
+use fuzzy_dsl::shapes::ShapeKind;
 use fuzzy_dsl::syntax::ast::{self, MfCall, Span, VarKind};
 use fuzzy_dsl::validate::settings::SettingKey;
-use fuzzy_dsl::validate::shapes::ShapeKind;
 
 use super::document::Document;
 use super::index::{Hit, Index, Occurrence, Target};
@@ -105,7 +105,7 @@ fn term(ix: &Index, model: Option<&Model>, var: &str, name: &str, text: &str) ->
             s.push_str(&format!("upper MF: {}\n\nlower MF: {}\n", call(&t.upper), call(lower)));
         }
         None => match ShapeKind::from_keyword(&t.upper.func.name).map(|k| k.spec().form) {
-            Some(fuzzy_dsl::validate::shapes::Form::Constructor) => {
+            Some(fuzzy_dsl::shapes::Form::Constructor) => {
                 s.push_str(&format!("IT2 set: {}\n", call(&t.upper)));
             }
             _ => s.push_str(&format!("type-1 (upper = lower): {}\n", call(&t.upper))),

@@ -3,9 +3,9 @@
 //! settings and shape calls, and the rule each use belongs to. Hover,
 //! definition, references and symbols are lookups in this index.
 
+use fuzzy_dsl::shapes::ShapeKind;
 use fuzzy_dsl::syntax::ast::{self, Controller, Item, Span, Table, VarKind};
 use fuzzy_dsl::validate::settings::SettingKey;
-use fuzzy_dsl::validate::shapes::ShapeKind;
 
 /// What a name stands for.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -6,8 +6,8 @@
 
 use fuzzy_dsl::core::{Defuzzifier, Hedge, SNorm, TNorm, TrAlgorithm};
 use fuzzy_dsl::model::{Coverage, Precision, Sampling, TypeReduction};
+use fuzzy_dsl::shapes::{Build, Form, ShapeKind};
 use fuzzy_dsl::validate::settings::{MAX_RESOLUTION, SettingKey};
-use fuzzy_dsl::validate::shapes::{Build, Form, ShapeKind};
 
 /// Keywords that start an item of a controller body.
 pub const ITEM_KEYWORDS: [&str; 3] = ["input", "output", "rules"];
@@ -125,33 +125,7 @@ pub fn setting_snippet(key: SettingKey) -> String {
 
 /// A shape in words.
 pub fn shape_words(kind: ShapeKind) -> &'static str {
-    match kind {
-        ShapeKind::Tri => "a triangle: feet `a`, `c`, peak `b`",
-        ShapeKind::Trap => "a trapezoid: feet `a`, `d`, plateau `b`..`c`",
-        ShapeKind::Gauss => "a Gaussian",
-        ShapeKind::GaussUncertainMean => {
-            "an IT2 Gaussian with uncertain mean in [`m1`, `m2`] (upper and lower MF from one call)"
-        }
-        ShapeKind::GaussUncertainSigma => {
-            "an IT2 Gaussian with uncertain width in [`s1`, `s2`] (upper and lower MF from one call)"
-        }
-        ShapeKind::Bell => "a generalised bell",
-        ShapeKind::Ramp => "a linear ramp from 0 at `start` to the height at `end`",
-        ShapeKind::Rectangle => "a rectangle over [`start`, `end`]",
-        ShapeKind::Sigmoid => "a sigmoid",
-        ShapeKind::Spike => "an exponential spike",
-        ShapeKind::Cosine => "a raised cosine",
-        ShapeKind::SShape => "a smooth S-shaped step",
-        ShapeKind::ZShape => "a smooth Z-shaped step",
-        ShapeKind::Concave => "a concave (hyperbolic) ramp",
-        ShapeKind::PiShape => "a smooth Π shape: an S rise and a Z fall",
-        ShapeKind::GaussProduct => "the product of two Gaussians",
-        ShapeKind::SigmoidProduct => "the product of two sigmoids",
-        ShapeKind::SigmoidDifference => "the difference of two sigmoids",
-        ShapeKind::Discrete => {
-            "piecewise linear through `(x, y)` points, constant beyond the first and last"
-        }
-    }
+    kind.spec().words
 }
 
 /// A shape's completion snippet: `tri(${1:a}, ${2:b}, ${3:c})`.

@@ -1,0 +1,73 @@
+//! The product of two sigmoids
+//! `sigmoid_product(left, rising, falling, right)` (FuzzyLite's
+//! `SigmoidProduct`, MATLAB's `psigmf`).
+
+use super::prelude::*;
+
+/// `h / ((1 + e^{−rising (x − left)}) (1 + e^{−falling (x − right)}))`
+/// (FuzzyLite's `SigmoidProduct`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SigmoidProduct {
+    /// Inflection of the first sigmoid.
+    pub left: f64,
+    /// Slope of the first sigmoid.
+    pub rising: f64,
+    /// Slope of the second sigmoid.
+    pub falling: f64,
+    /// Inflection of the second sigmoid.
+    pub right: f64,
+    /// Height.
+    pub h: f64,
+}
+
+impl Shape for SigmoidProduct {
+    const NAME: &'static str = "sigmoid_product";
+    const FLL: Option<&'static str> = Some("SigmoidProduct");
+    const PIECEWISE_LINEAR: bool = false;
+
+    #[inline(always)]
+    fn eval<F: Float>(&self, x: F, _: [F; 2]) -> F {
+        eval(x, F::lit(self.left), F::lit(self.rising), F::lit(self.falling), F::lit(self.right), F::lit(self.h))
+    }
+
+    fn support(&self) -> Option<(f64, f64)> {
+        None
+    }
+
+    fn breakpoints(&self) -> ([f64; 4], usize) {
+        ([self.left, self.right, 0.0, 0.0], 2)
+    }
+
+    fn peaks(&self) -> [f64; 2] {
+        [self.rising, self.falling]
+    }
+
+    #[cfg(feature = "std")]
+    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
+        None
+    }
+
+    #[cfg(feature = "std")]
+    fn positive_set(&self) -> Option<Piece> {
+        None
+    }
+
+    #[cfg(feature = "std")]
+    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
+        None
+    }
+}
+
+impl Callable for SigmoidProduct {
+    /// `left ≤ right`, both in the universe; any finite slopes.
+    const RULES: Rules = Rules { order: &[(0, 3)], located: &[0, 3], ..Rules::NONE };
+    const WORDS: &'static str = "the product of two sigmoids";
+}
+
+/// `h / ((1 + e^{−rising (x − left)}) (1 + e^{−falling (x − right)}))`.
+#[inline(always)]
+pub(super) fn eval<F: Float>(x: F, left: F, rising: F, falling: F, right: F, h: F) -> F {
+    let a = F::ONE + F::exp(-rising * (x - left));
+    let b = F::ONE + F::exp(-falling * (x - right));
+    h / (a * b)
+}
