@@ -9,7 +9,8 @@
 //! settings that came with them (`or`, `sampling`, `activation_threshold`,
 //! the type-1 defuzzifiers) and the `discrete` shape (input and output,
 //! type-1 and IT2) are covered by `specs/examples/*.fzl` (every
-//! construct, and the tipper under each defuzzifier) and by twelve random
+//! construct, and the tipper under each defuzzifier), every shape by
+//! `docs/shapes/shapes.fzl` (one input per shape), and by twelve random
 //! specs (`specs/random/`, made by `random_specs.rs`; `language.rs` checks
 //! that they are the generator's output).
 #![allow(clippy::unwrap_used)]
@@ -42,6 +43,9 @@ fuzzy_macros::controller!(
     and = min,
     sampling = endpoints
 );
+// Every shape of the language, as upper and lower MF (the spec of the
+// shape plots, one input per shape).
+fuzzy_macros::controller!(Shapes = "../docs/shapes/shapes.fzl");
 // The type-1 tipper under each defuzzifier.
 fuzzy_macros::controller!(Tipper = "../specs/examples/tipper_t1.fzl");
 fuzzy_macros::controller!(
@@ -188,17 +192,22 @@ fn compare<const N: usize, const M: usize>(
         assert!(got.iter().all(|y| y.lo.is_finite() && y.hi.is_finite()), "{x:?}: {got:?}");
         checked += 1;
     };
-    // Grid: 41 points per universe (ends included) plus specials, all combinations (N ≤ 2).
+    // Grid: 41 points per universe (ends included) plus specials, all
+    // combinations (for N ≤ 2; wider specs get the edges and random points).
+    let grid = if N <= 2 { 41 } else { 0 };
     let axes: Vec<Vec<f64>> = (0..N)
         .map(|i| {
             let u = spec.model().inputs[i].universe;
-            let mut a: Vec<f64> = (0..41).map(|k| u.sample(k, 41)).collect();
-            a.extend_from_slice(&SPECIAL);
+            let mut a: Vec<f64> = (0..grid).map(|k| u.sample(k, 41)).collect();
+            a.extend_from_slice(&SPECIAL[..grid.min(SPECIAL.len())]);
             a
         })
         .collect();
     let mut idx = [0usize; N];
     loop {
+        if grid == 0 {
+            break;
+        }
         let mut x = [0.0; N];
         for i in 0..N {
             x[i] = axes[i][idx[i]];
@@ -291,6 +300,12 @@ fn connectives_match_the_interpreter_bit_for_bit() {
         ],
     );
     compare(&coset, ConnectivesCoset::infer_array, 50_000);
+}
+
+#[test]
+fn every_shape_matches_the_interpreter_bit_for_bit() {
+    let n = compare(&interpreter("docs/shapes/shapes.fzl"), Shapes::infer_array, 20_000);
+    assert!(n > 20_000);
 }
 
 #[test]
