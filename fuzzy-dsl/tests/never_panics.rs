@@ -1,7 +1,7 @@
 //! `check` never panics, whatever the input, and whatever it accepts has
 //! finite parameters.
 
-use fuzzy_dsl::core::Mf;
+use fuzzy_dsl::shapes::Param;
 use fuzzy_dsl::validate::check;
 use proptest::prelude::*;
 
@@ -44,38 +44,14 @@ fn assert_finite(src: &str) {
         assert!(v.default.is_none_or(f64::is_finite));
         for t in &v.terms {
             for mf in [t.set.upper, t.set.lower] {
-                let params: Vec<f64> = match mf {
-                    Mf::Tri { a, b, c, h } => vec![a, b, c, h],
-                    Mf::Trap { a, b, c, d, h } => vec![a, b, c, d, h],
-                    Mf::Gauss { mean, sigma, h } => vec![mean, sigma, h],
-                    Mf::Bell { center, width, slope, h } => vec![center, width, slope, h],
-                    Mf::Ramp { start, end, h }
-                    | Mf::Rectangle { start, end, h }
-                    | Mf::SShape { start, end, h }
-                    | Mf::ZShape { start, end, h } => vec![start, end, h],
-                    Mf::Sigmoid { inflection, slope, h } => vec![inflection, slope, h],
-                    Mf::Concave { inflection, end, h } => vec![inflection, end, h],
-                    Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h } => {
-                        vec![bottom_left, top_left, top_right, bottom_right, h]
+                // Every field of whatever shape, from the registry.
+                let mut params = Vec::new();
+                mf.fields(|_, value| match value {
+                    Param::Number(v) => params.push(v),
+                    Param::Points(points) => {
+                        params.extend(points.iter().flat_map(|&(x, y)| [x, y]))
                     }
-                    Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h } => {
-                        vec![mean_a, sigma_a, mean_b, sigma_b, h]
-                    }
-                    Mf::SigmoidProduct { left, rising, falling, right, h }
-                    | Mf::SigmoidDifference { left, rising, falling, right, h } => {
-                        vec![left, rising, falling, right, h]
-                    }
-                    Mf::Spike { center, width, h } | Mf::Cosine { center, width, h } => {
-                        vec![center, width, h]
-                    }
-                    Mf::GaussPlateau { m1, m2, sigma, h }
-                    | Mf::GaussValley { m1, m2, sigma, h } => {
-                        vec![m1, m2, sigma, h]
-                    }
-                    Mf::Discrete { points, h } => {
-                        points.iter().flat_map(|&(x, y)| [x, y]).chain([h]).collect()
-                    }
-                };
+                });
                 assert!(params.iter().all(|p| p.is_finite()), "{mf:?}");
             }
         }

@@ -10,6 +10,7 @@ use fuzzy_dsl::core::{
     Interval, It2Set, Mf, TNorm, Universe, accumulate_max, accumulate_sum, aggregate, finish,
     firing, reduce_interval,
 };
+use fuzzy_dsl::shapes::{Build, ShapeKind};
 use proptest::prelude::*;
 
 /// Any `f64`, with the special values well represented.
@@ -32,50 +33,32 @@ fn slice() -> impl Strategy<Value = Vec<f64>> {
     prop::collection::vec(any_f64(), 0..24)
 }
 
+/// Any MF of any registered shape (the upper or the lower MF its `.fzl`
+/// function builds, so the constructors' halves too) with any numbers, and
+/// any point lists, unsorted and non-finite included (leaked: `Mf` borrows
+/// them for 'static; a few bytes per case in a test). Point lists shorter
+/// than the two validation requires are built directly.
 fn mf() -> BoxedStrategy<Mf> {
     let f = any_f64;
-    prop_oneof![
-        (f(), f(), f(), f()).prop_map(|(a, b, c, h)| Mf::Tri { a, b, c, h }),
-        (f(), f(), f(), f(), f()).prop_map(|(a, b, c, d, h)| Mf::Trap { a, b, c, d, h }),
-        (f(), f(), f()).prop_map(|(mean, sigma, h)| Mf::Gauss { mean, sigma, h }),
-        (f(), f(), f(), f()).prop_map(|(m1, m2, sigma, h)| Mf::GaussPlateau { m1, m2, sigma, h }),
-        (f(), f(), f(), f()).prop_map(|(m1, m2, sigma, h)| Mf::GaussValley { m1, m2, sigma, h }),
-        (f(), f(), f(), f()).prop_map(|(center, width, slope, h)| Mf::Bell {
-            center,
-            width,
-            slope,
-            h
-        }),
-        (f(), f(), f()).prop_map(|(start, end, h)| Mf::Ramp { start, end, h }),
-        (f(), f(), f()).prop_map(|(start, end, h)| Mf::Rectangle { start, end, h }),
-        (f(), f(), f()).prop_map(|(inflection, slope, h)| Mf::Sigmoid { inflection, slope, h }),
-        (f(), f(), f()).prop_map(|(center, width, h)| Mf::Spike { center, width, h }),
-        (f(), f(), f()).prop_map(|(center, width, h)| Mf::Cosine { center, width, h }),
-        (f(), f(), f()).prop_map(|(start, end, h)| Mf::SShape { start, end, h }),
-        (f(), f(), f()).prop_map(|(start, end, h)| Mf::ZShape { start, end, h }),
-        (f(), f(), f()).prop_map(|(inflection, end, h)| Mf::Concave { inflection, end, h }),
-        (f(), f(), f(), f(), f()).prop_map(
-            |(bottom_left, top_left, top_right, bottom_right, h)| {
-                Mf::PiShape { bottom_left, top_left, top_right, bottom_right, h }
-            }
-        ),
-        (f(), f(), f(), f(), f()).prop_map(|(mean_a, sigma_a, mean_b, sigma_b, h)| {
-            Mf::GaussProduct { mean_a, sigma_a, mean_b, sigma_b, h }
-        }),
-        (f(), f(), f(), f(), f()).prop_map(|(left, rising, falling, right, h)| {
-            Mf::SigmoidProduct { left, rising, falling, right, h }
-        }),
-        (f(), f(), f(), f(), f()).prop_map(|(left, rising, falling, right, h)| {
-            Mf::SigmoidDifference { left, rising, falling, right, h }
-        }),
-        // Any points, unsorted and non-finite included (leaked: `Mf` borrows
-        // them for 'static; a few bytes per case in a test).
-        (prop::collection::vec((f(), f()), 0..6), f()).prop_map(|(points, h)| Mf::Discrete {
-            points: Box::leak(points.into_boxed_slice()),
-            h
-        }),
-    ]
-    .boxed()
+    let registered = (
+        prop::sample::select(ShapeKind::ALL.to_vec()),
+        prop::collection::vec(f(), 8),
+        prop::collection::vec((f(), f()), 2..6),
+        f(),
+        any::<bool>(),
+    )
+        .prop_map(|(kind, numbers, points, h, lower)| {
+            let spec = kind.spec();
+            let set = match spec.build {
+                Build::Numbers(build) => build(&numbers[..spec.params.len()], h),
+                Build::Points(build) => build(Box::leak(points.into_boxed_slice()), h),
+            };
+            let set = set.expect("the right arity");
+            if lower { set.lower } else { set.upper }
+        });
+    let short = (prop::collection::vec((f(), f()), 0..2), f())
+        .prop_map(|(points, h)| Mf::Discrete { points: Box::leak(points.into_boxed_slice()), h });
+    prop_oneof![9 => registered, 1 => short].boxed()
 }
 
 fn interval() -> impl Strategy<Value = Interval> {
