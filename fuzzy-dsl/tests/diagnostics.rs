@@ -57,3 +57,11 @@ fn base_is_valid_without_warnings() {
     assert_eq!(checked.model.rules[1].text, "if d is S and a is P then v is F");
     assert_eq!(checked.model.outputs[0].default, Some(0.5));
 }
+
+/// The `.fzl` functions as an unknown function's help lists them: every
+/// registered shape in registry order (which starts with the paper's).
+fn shapes() -> String {
+    let all = fuzzy_dsl::shapes::ShapeKind::keywords();
+    assert_eq!(all[..4], ["tri", "trap", "gauss", "gauss_uncertain_mean"]);
+    all.join(", ")
+}

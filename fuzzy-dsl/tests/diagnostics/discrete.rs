@@ -2,7 +2,7 @@
 //! increasing and in the universe, `y` in [0, 1], the lower MF under the
 //! upper one, checked exactly at the union of both MFs' breakpoints).
 
-use super::{render, spec};
+use super::{render, shapes, spec};
 
 #[test]
 fn fewer_than_two_points() {
@@ -97,7 +97,8 @@ fn misspelled_discrete() {
   |
 2 |     input d [0, 2] m { S = discrte((0, 1), (2, 0)); B = tri(0, 2, 2); }
   |                            ^^^^^^^
-  = help: did you mean `discrete`? (membership functions: tri, trap, gauss, gauss_uncertain_mean, gauss_uncertain_sigma, bell, ramp, rectangle, sigmoid, spike, cosine, s_shape, z_shape, concave, pi_shape, gauss_product, sigmoid_product, sigmoid_difference, discrete)"#;
+  = help: did you mean `discrete`? (membership functions: {shapes})"#
+        .replace("{shapes}", &shapes());
     assert_eq!(render(&src), expected);
 }
 

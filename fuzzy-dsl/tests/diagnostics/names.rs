@@ -1,6 +1,6 @@
 //! Diagnostics: names.
 
-use super::{render, spec};
+use super::{render, shapes, spec};
 
 #[test]
 fn unknown_variable() {
@@ -58,7 +58,8 @@ fn unknown_mf_function() {
   |
 4 |     output v [0, 1] { Z = tri(0, 0, 1); F = triangle(0, 1, 1); }
   |                                             ^^^^^^^^
-  = help: membership functions: tri, trap, gauss, gauss_uncertain_mean, gauss_uncertain_sigma, bell, ramp, rectangle, sigmoid, spike, cosine, s_shape, z_shape, concave, pi_shape, gauss_product, sigmoid_product, sigmoid_difference, discrete"#;
+  = help: membership functions: {shapes}"#
+        .replace("{shapes}", &shapes());
     assert_eq!(render(&src), expected);
 }
 
