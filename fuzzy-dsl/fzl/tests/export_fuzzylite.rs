@@ -385,3 +385,64 @@ fn fuzzylite_evaluates_exported_discrete_terms_as_fzl_does() {
     eprintln!("discrete terms: max |fzl - fuzzylite| over {} inputs: {diff:e}", rows.len());
     assert!(diff < 1e-6, "fzl and FuzzyLite differ by {diff}");
 }
+
+#[test]
+fn fuzzylite_evaluates_exported_binary_terms_as_fzl_does() {
+    if !Path::new(FUZZYLITE).exists() {
+        eprintln!("SKIPPED: {FUZZYLITE} not found (`apt-get install -y fuzzylite`)");
+        return;
+    }
+    let dir = dir();
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../specs/examples/tipper_t1.fzl");
+    let base = std::fs::read_to_string(path).unwrap();
+    // A falling edge (1 for food ≤ 2) and a rising one with a height (0.9
+    // for food ≥ 7.5), its direction far beyond the range: only its side
+    // of `start` matters.
+    let replacements = [
+        ("rancid = trap(0, 0, 1, 3);", "rancid = binary(2, 0);"),
+        ("delicious = trap(7, 9, 10, 10);", "delicious = binary(7.5, 100) height 0.9;"),
+    ];
+    let mut text = base.clone();
+    for (old, new) in replacements {
+        assert!(text.contains(old), "the tipper changed: `{old}`");
+        text = text.replace(old, new);
+    }
+    let spec = dir.join("tipper_binary.fzl");
+    std::fs::write(&spec, text).unwrap();
+    let fll = export_fll(&spec);
+    let fll_text = std::fs::read_to_string(&fll).unwrap();
+    for term in ["term: rancid Binary 2 0\n", "term: delicious Binary 7.5 100 0.9\n"] {
+        assert!(fll_text.contains(term), "`{term}` not in\n{fll_text}");
+    }
+    let names = ["service", "food"];
+    let mut state = 23;
+    // The edges themselves and 10⁻³ to either side (FuzzyLite's tolerance
+    // is 10⁻⁶: it and the exact comparison agree there), and random inputs.
+    let mut rows: Vec<Vec<f64>> = [0.0, 1.999, 2.0, 2.001, 5.0, 7.499, 7.5, 7.501, 10.0]
+        .iter()
+        .flat_map(|&a| [vec![5.0, a], vec![2.0, a], vec![8.0, a]])
+        .collect();
+    rows.extend(
+        (0..300).map(|_| vec![uniform(&mut state, 0.0, 10.0), uniform(&mut state, 0.0, 10.0)]),
+    );
+    let (ours, theirs) = (fzl_rows(&spec, &names, &rows), fuzzylite_rows(&fll, &names, &rows));
+    assert_eq!(ours.len(), rows.len());
+    assert_eq!(theirs.len(), rows.len());
+    let diff = ours
+        .iter()
+        .flatten()
+        .zip(theirs.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    eprintln!("binary terms: max |fzl - fuzzylite| over {} inputs: {diff:e}", rows.len());
+    assert!(diff < 1e-6, "fzl and FuzzyLite differ by {diff}");
+    // The edges matter: without them the outputs differ at the edge inputs.
+    let plain = fzl_rows(Path::new(path), &names, &rows);
+    let moved = plain
+        .iter()
+        .flatten()
+        .zip(ours.iter().flatten())
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 1e-3, "the binary terms changed nothing ({moved})");
+}

@@ -8,7 +8,9 @@
 //!   FuzzyLite's parameter order (the `.fzl` shapes take the same) and its
 //!   optional trailing height, and `Discrete x1 y1 x2 y2 … [height]` as
 //!   `discrete((x1, y1), (x2, y2), …)` (its points must be sorted by
-//!   strictly increasing `x`: FuzzyLite does not sort them either);
+//!   strictly increasing `x`: FuzzyLite does not sort them either), and
+//!   `Binary start direction [height]` with a finite `direction` (FuzzyLite
+//!   writes the `±∞` it keeps: that `inf` is an error at its column);
 //! - one `RuleBlock` whose rules join antecedents with `and` / `or`, group
 //!   them with parentheses and modify them with `not`, `very`, `somewhat`,
 //!   `extremely`, `seldom`; consequents joined with `and`, an optional

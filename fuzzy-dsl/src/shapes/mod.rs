@@ -66,6 +66,7 @@ registry::shapes! {
     SigmoidProduct { left, rising, falling, right } = sigmoid_product::SigmoidProduct,
     SigmoidDifference { left, rising, falling, right } = sigmoid_difference::SigmoidDifference,
     Discrete { points: Points } = discrete::Discrete,
+    Binary { start, direction } = binary::Binary,
 }
 
 /// A point list `(x, y), …` borrowed for `'static`, so that [`Mf`] stays
