@@ -5,7 +5,7 @@
 //! rest of the crate asks of it through the [`Shape`] trait: support,
 //! breakpoints, grid peaks, coverage, FuzzyLite and FCL export, FOU
 //! scaling, and, for a `.fzl` function ([`Callable`]), its validation
-//! rules and words for the editor. The [`shapes!`](registry) list below
+//! rules and words for the editor. The `shapes!` list below (macro in `registry.rs`)
 //! generates from these the core's [`Mf`] enum (re-exported as
 //! [`crate::core::Mf`]), the conversions between `Mf` and the structs, the
 //! language's [`ShapeKind`] and each function's [`ShapeSpec`] (keyword,

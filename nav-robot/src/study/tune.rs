@@ -194,13 +194,9 @@ fn valid(set: &It2Set, u: Universe) -> bool {
         && points(&set.upper).is_some_and(|p| p[0] < p[3])
 }
 
-/// `[a, b, c, d]` of a triangle (`c = b`) or trapezoid.
+/// `[a, b, c, d]` of a triangle (`c = b`) or trapezoid ([`Mf::trapezoid`]).
 fn points(m: &Mf) -> Option<[f64; 4]> {
-    match *m {
-        Mf::Tri { a, b, c, .. } => Some([a, b, b, c]),
-        Mf::Trap { a, b, c, d, .. } => Some([a, b, c, d]),
-        _ => None,
-    }
+    m.trapezoid()
 }
 
 /// `m` with every point mapped by `f` (height kept).
