@@ -66,12 +66,6 @@ impl Shape for Binary {
         [self.start, self.start]
     }
 
-    /// Its vertical edge is no point list.
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
-
     /// `[start, ∞)` or `(−∞, start]`: `start` itself has full membership.
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
@@ -81,12 +75,8 @@ impl Shape for Binary {
             Piece { lo: f64::NEG_INFINITY, hi: self.start, lo_closed: true, hi_closed: true }
         })
     }
-
-    /// A crisp edge has no FOU width to scale.
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
+    // No FCL form (a vertical edge) and no FOU scaling (a crisp edge has
+    // no width to scale): the defaults.
 }
 
 impl Callable for Binary {

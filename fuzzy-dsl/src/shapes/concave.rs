@@ -37,10 +37,6 @@ impl Shape for Concave {
         [self.end, self.end]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     /// Validation requires `inflection ≠ end`: positive everywhere.
     #[cfg(feature = "std")]
@@ -48,10 +44,6 @@ impl Shape for Concave {
         None
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for Concave {

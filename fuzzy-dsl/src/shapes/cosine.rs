@@ -36,10 +36,6 @@ impl Shape for Cosine {
         [self.center, self.center]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
@@ -51,10 +47,6 @@ impl Shape for Cosine {
         })
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for Cosine {

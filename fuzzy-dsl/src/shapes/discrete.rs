@@ -78,10 +78,6 @@ impl Shape for Discrete {
         pieces(self.points).into_iter().map(Some).collect()
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for Discrete {

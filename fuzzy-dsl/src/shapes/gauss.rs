@@ -35,10 +35,6 @@ impl Shape for Gauss {
         [self.mean, self.mean]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     /// Positive everywhere (mathematically; far tails may underflow to 0).
     #[cfg(feature = "std")]

@@ -57,10 +57,6 @@ impl Shape for GaussPlateau {
         Ok(("GaussianProduct", vec![self.m1, self.sigma, self.m2, self.sigma]))
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {

@@ -173,9 +173,11 @@ pub trait Shape: Copy + Into<Mf> {
 
     /// The MF as an FCL point list (linear between points, constant
     /// beyond them, the height applied), repeated `x` allowed; `None` for
-    /// a curved shape or one with vertical edges.
+    /// a curved shape or one with vertical edges (the default).
     #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>>;
+    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
+        None
+    }
 
     /// Where the MF is positive (`None`: everywhere); for a shape whose
     /// positive set may have holes, the smallest piece holding it.
@@ -190,9 +192,12 @@ pub trait Shape: Copy + Into<Mf> {
 
     /// The set with this upper MF and `lower` with its FOU scaled by
     /// `scale ≥ 0`, not 1 (`crate::transform::fou`); `None`: the pair has
-    /// no FOU scaling.
+    /// no FOU scaling (the default).
     #[cfg(feature = "std")]
-    fn scale_fou(&self, lower: &Mf, scale: f64, universe: Universe) -> Option<It2Set>;
+    fn scale_fou(&self, lower: &Mf, scale: f64, universe: Universe) -> Option<It2Set> {
+        let _ = (lower, scale, universe);
+        None
+    }
 }
 
 /// A shape that is a `.fzl` function of its own (`tri(a, b, c)`): its

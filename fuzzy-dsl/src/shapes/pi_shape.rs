@@ -42,10 +42,6 @@ impl Shape for PiShape {
         [self.top_left, self.top_right]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
@@ -57,10 +53,6 @@ impl Shape for PiShape {
         })
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for PiShape {

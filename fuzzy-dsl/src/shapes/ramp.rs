@@ -47,10 +47,6 @@ impl Shape for Ramp {
         rising_or_falling(self.start, self.end)
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for Ramp {

@@ -35,21 +35,11 @@ impl Shape for Rectangle {
         [self.start, self.end]
     }
 
-    /// Its vertical edges are no point list.
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
-
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
         Some(Piece { lo: self.start, hi: self.end, lo_closed: true, hi_closed: true })
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for Rectangle {

@@ -42,10 +42,6 @@ impl Shape for SigmoidDifference {
         [self.rising, self.falling]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     /// Positive except where the two sigmoids cross (isolated points, not
     /// reported as gaps).
@@ -54,10 +50,6 @@ impl Shape for SigmoidDifference {
         None
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for SigmoidDifference {

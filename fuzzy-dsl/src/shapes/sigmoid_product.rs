@@ -42,20 +42,12 @@ impl Shape for SigmoidProduct {
         [self.rising, self.falling]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
         None
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for SigmoidProduct {

@@ -37,20 +37,12 @@ impl Shape for ZShape {
         [self.start, self.start]
     }
 
-    #[cfg(feature = "std")]
-    fn fcl(&self) -> Option<Vec<(f64, f64)>> {
-        None
-    }
 
     #[cfg(feature = "std")]
     fn positive_set(&self) -> Option<Piece> {
         Some(Piece { lo: f64::NEG_INFINITY, hi: self.end, lo_closed: true, hi_closed: false })
     }
 
-    #[cfg(feature = "std")]
-    fn scale_fou(&self, _: &Mf, _: f64, _: Universe) -> Option<It2Set> {
-        None
-    }
 }
 
 impl Callable for ZShape {
