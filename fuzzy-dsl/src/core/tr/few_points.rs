@@ -62,31 +62,20 @@ pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     }
 }
 
-/// The most points [`km_both`] compacts on the stack (centroid type
-/// reduction at up to this resolution).
-const MAX_SAMPLES: usize = 256;
-
-/// Both ends by KM over the points with weight ([`super::reduce_both`] for
-/// `algorithm = km`): centroid type reduction, where the samples outside the
-/// fired terms' supports carry none. The same bits as KM over all points
-/// (see the module documentation); longer problems are reduced as they are.
+/// Both ends by KM over the samples from the first to the last that carries
+/// weight ([`super::reduce_both`] for `algorithm = km`): centroid type
+/// reduction, where the samples outside the fired terms' supports carry
+/// none. The same bits as KM over all points (see the module
+/// documentation: a weightless point changes no sum KM forms); the
+/// weightless points between are kept (they add `+0`), so that nothing is
+/// copied.
 #[inline(always)]
 pub fn km_both<F: Float>(x: &[F], lo: &[F], up: &[F]) -> crate::core::Interval<F> {
-    let n = x.len();
-    if n > MAX_SAMPLES {
-        return super::both(super::km::km_with, x, lo, up);
-    }
-    let (mut cx, mut cl, mut cu) =
-        ([F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES], [F::ZERO; MAX_SAMPLES]);
-    let mut m = 0;
-    for i in 0..n {
-        cx[m] = x[i];
-        cl[m] = lo[i];
-        cu[m] = up[i];
-        m += ((up[i] > F::ZERO) | (lo[i] != F::ZERO)) as usize;
-    }
-    if m == 0 {
+    let n = x.len().min(lo.len()).min(up.len());
+    let weighted = |i: &usize| (up[*i] > F::ZERO) | (lo[*i] != F::ZERO);
+    let Some(start) = (0..n).find(weighted) else {
         return crate::core::Interval::new(F::NAN, F::NAN);
-    }
-    super::both(super::km::km_with, &cx[..m], &cl[..m], &cu[..m])
+    };
+    let end = (start..n).rev().find(weighted).map_or(n, |e| e + 1);
+    super::both(super::km::km_with, &x[start..end], &lo[start..end], &up[start..end])
 }
