@@ -215,7 +215,22 @@ pub(super) fn items(
             #[must_use]
             #[allow(unused_doc_comments)]
             pub fn infer_interval(#args) -> #interval {
-                #body
+                /// The inference, run by `dispatch` compiled for the best
+                /// instruction set the CPU has (the same bits in every variant).
+                struct __One {
+                    #(#inputs: #ft,)*
+                    out: #interval,
+                }
+                impl #krate::core::lanes::Kernel for __One {
+                    #[inline(always)]
+                    fn run(&mut self) {
+                        let __One { #(#inputs,)* .. } = *self;
+                        self.out = { #body };
+                    }
+                }
+                let mut __one = __One { #(#inputs,)* out: #interval::default() };
+                #krate::core::lanes::dispatch(&mut __one);
+                __one.out
             }
 
             /// [`Self::infer_interval`] with the inputs as an array in declaration order

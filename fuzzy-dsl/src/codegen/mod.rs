@@ -41,7 +41,10 @@
 //! rules that can be non-zero there (the others are exactly `[0, 0]`, and
 //! skipping them changes no bit). `infer_lanes` / `infer_batch_simd` run the
 //! dense pipeline on 8 inputs side by side ([`crate::core::lanes`]), with
-//! the same bits per lane. `precision = f32` emits the same code over
+//! the same bits per lane. `infer_interval` itself runs through
+//! [`crate::core::lanes::dispatch`] too, so that a build for the baseline
+//! CPU still evaluates one inference with AVX2 or AVX-512 where the CPU has
+//! them (the same bits). `precision = f32` emits the same code over
 //! `f32` (the core's [`crate::core::Float`] instance; no lanes).
 //!
 //! ```

@@ -296,29 +296,70 @@ pub trait Kernel {
 pub fn dispatch<K: Kernel>(kernel: &mut K) {
     #[cfg(all(feature = "std", target_arch = "x86_64"))]
     {
-        if std::is_x86_feature_detected!("avx512f")
-            && std::is_x86_feature_detected!("avx512dq")
-            && std::is_x86_feature_detected!("avx512vl")
-            && std::is_x86_feature_detected!("avx2")
-        {
-            // SAFETY: the CPU has every feature `with_avx512` enables
-            // (detected just above).
-            #[allow(unsafe_code)]
-            unsafe {
-                with_avx512(kernel)
-            };
-            return;
-        }
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2 (detected just above).
-            #[allow(unsafe_code)]
-            unsafe {
-                with_avx2(kernel)
-            };
-            return;
+        match level() {
+            Level::Avx512 => {
+                // SAFETY: the CPU has every feature `with_avx512` enables
+                // (detected by `level`).
+                #[allow(unsafe_code)]
+                unsafe {
+                    with_avx512(kernel)
+                };
+                return;
+            }
+            Level::Avx2 => {
+                // SAFETY: the CPU has AVX2 (detected by `level`).
+                #[allow(unsafe_code)]
+                unsafe {
+                    with_avx2(kernel)
+                };
+                return;
+            }
+            Level::Baseline => {}
         }
     }
     kernel.run();
+}
+
+/// The instruction sets [`dispatch`] chooses between.
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Level {
+    Baseline,
+    Avx2,
+    Avx512,
+}
+
+/// The best [`Level`] this CPU has, detected once and cached (single calls
+/// of `infer_interval` dispatch too, so the check is one relaxed load).
+#[cfg(all(feature = "std", target_arch = "x86_64"))]
+#[inline(always)]
+fn level() -> Level {
+    use core::sync::atomic::{AtomicU8, Ordering};
+    /// 0: not detected yet; else `Level as u8 + 1`.
+    static LEVEL: AtomicU8 = AtomicU8::new(0);
+    let l = match LEVEL.load(Ordering::Relaxed) {
+        0 => {
+            let l = if std::is_x86_feature_detected!("avx512f")
+                && std::is_x86_feature_detected!("avx512dq")
+                && std::is_x86_feature_detected!("avx512vl")
+                && std::is_x86_feature_detected!("avx2")
+            {
+                Level::Avx512
+            } else if std::is_x86_feature_detected!("avx2") {
+                Level::Avx2
+            } else {
+                Level::Baseline
+            };
+            LEVEL.store(l as u8 + 1, Ordering::Relaxed);
+            return l;
+        }
+        v => v,
+    };
+    match l {
+        3 => Level::Avx512,
+        2 => Level::Avx2,
+        _ => Level::Baseline,
+    }
 }
 
 #[cfg(all(feature = "std", target_arch = "x86_64"))]
