@@ -219,18 +219,18 @@ pub(super) fn items(
                 /// instruction set the CPU has (the same bits in every variant).
                 struct __One {
                     #(#inputs: #ft,)*
-                    out: #interval,
+                    __out: #interval,
                 }
                 impl #krate::core::lanes::Kernel for __One {
                     #[inline(always)]
                     fn run(&mut self) {
                         let __One { #(#inputs,)* .. } = *self;
-                        self.out = { #body };
+                        self.__out = { #body };
                     }
                 }
-                let mut __one = __One { #(#inputs,)* out: #interval::default() };
+                let mut __one = __One { #(#inputs,)* __out: #interval::default() };
                 #krate::core::lanes::dispatch(&mut __one);
-                __one.out
+                __one.__out
             }
 
             /// [`Self::infer_interval`] with the inputs as an array in declaration order
