@@ -243,22 +243,43 @@ pub(crate) fn both<F: Float>(
 /// The switch point for the mean `y = num / den` (`den > 0`): the number of
 /// points `x_i ≤ y`, decided as `x_i · den ≤ num` so that the iterations
 /// need no division (one division gives the final end). `x` ascending.
+///
+/// `x_i · den` is non-decreasing in `i` (`x` ascending, `den > 0`, and
+/// rounding is monotone), so the count is the partition point of that
+/// predicate, and any exact way of finding it gives the same number:
+/// - few points (centre of sets): a branch-free count, which vectorises;
+/// - more (centroid type reduction over the sampled universe): a guess by
+///   linear interpolation between the first and the last point (exact up
+///   to rounding for evenly spaced samples), then moved one point at a time
+///   until `x_{k−1} · den ≤ num < x_k · den` holds: O(1) steps for the
+///   samples, where the count was a pass over all of them per KM
+///   iteration, and never more than `n` steps whatever the points.
 #[inline(always)]
 pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
-    if x.len() <= 256 {
-        // Branch-free count, which vectorises: centre of sets (a few points)
-        // and centroid type reduction at the usual resolutions (101); a
-        // binary search's unpredictable branches cost more there. The same
-        // count either way (`x_i · den` is non-decreasing).
+    let n = x.len();
+    if n <= 16 {
         let mut k = 0;
         for &xi in x {
             k += (xi * den <= num) as usize;
         }
-        k
-    } else {
-        // partition_point is a binary search: O(log n), no allocation.
-        x.partition_point(|&xi| xi * den <= num)
+        return k;
     }
+    let (first, last) = (x[0], x[n - 1]);
+    let span = last - first;
+    let mut k = if span > F::ZERO {
+        let t = (num / den - first) / span * F::lit((n - 1) as f64);
+        // Saturating: negative and NaN guesses give 0, large ones n.
+        ((t.to_f64() + 1.0) as usize).min(n)
+    } else {
+        0
+    };
+    while k > 0 && !(x[k - 1] * den <= num) {
+        k -= 1;
+    }
+    while k < n && x[k] * den <= num {
+        k += 1;
+    }
+    k
 }
 
 /// `(Σ x_i (up_i − lo_i), Σ (up_i − lo_i))` over `i ∈ [from, to)`: what the
@@ -339,4 +360,35 @@ pub(crate) fn switched_sums<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], k
         den += w;
     }
     (num, den)
+}
+
+#[cfg(test)]
+mod tests {
+    /// The interpolated switch count is the plain count of `x_i · den ≤ num`
+    /// on evenly spaced, uneven, tied and negative points, for means below,
+    /// inside and above them, exactly on points, and for tiny `den`.
+    #[test]
+    fn switch_count_is_the_count_of_points_below_the_mean() {
+        let mut sets: Vec<Vec<f64>> = vec![
+            (0..101).map(|k| k as f64 / 100.0 * 0.5).collect(),
+            (0..40).map(|k| -3.0 + (k * k) as f64 / 100.0).collect(),
+            vec![0.5; 30],
+            (0..25).map(|k| if k < 12 { -1.0 } else { 2.0 + k as f64 }).collect(),
+            (0..17).map(|k| (k as f64).exp()).collect(),
+        ];
+        sets.push((0..1001).map(|k| -0.06 + k as f64 * 1.769e-3).collect());
+        for x in &sets {
+            let (lo, hi) = (x[0], x[x.len() - 1]);
+            let mut means: Vec<f64> =
+                (0..=60).map(|j| lo - 1.0 + (hi - lo + 2.0) * j as f64 / 60.0).collect();
+            means.extend(x.iter().copied());
+            for y in means {
+                for den in [1.0, 0.37, 3.0e-9, 1.0e7] {
+                    let num = y * den;
+                    let plain = x.iter().filter(|&&xi| xi * den <= num).count();
+                    assert_eq!(super::switch_count(x, num, den), plain, "y = {y}, den = {den}");
+                }
+            }
+        }
+    }
 }
