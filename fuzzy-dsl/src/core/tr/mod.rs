@@ -264,7 +264,9 @@ pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
         }
         return k;
     }
-    let (first, last) = (x[0], x[n - 1]);
+    let (Some(&first), Some(&last)) = (x.first(), x.last()) else {
+        return 0;
+    };
     let span = last - first;
     let mut k = if span > F::ZERO {
         let t = (num / den - first) / span * F::lit((n - 1) as f64);
@@ -273,10 +275,11 @@ pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
     } else {
         0
     };
-    while k > 0 && !(x[k - 1] * den <= num) {
+    let below = |i: usize| x.get(i).is_some_and(|&xi| xi * den <= num);
+    while k > 0 && !below(k - 1) {
         k -= 1;
     }
-    while k < n && x[k] * den <= num {
+    while k < n && below(k) {
         k += 1;
     }
     k
@@ -363,6 +366,7 @@ pub(crate) fn switched_sums<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], k
 }
 
 #[cfg(test)]
+#[allow(clippy::indexing_slicing)]
 mod tests {
     /// The interpolated switch count is the plain count of `x_i · den ≤ num`
     /// on evenly spaced, uneven, tied and negative points, for means below,
