@@ -100,6 +100,9 @@ fn mf_lanes(mf: &Mf, x: &Lanes, nan: &[bool; LANES]) -> Lanes {
     match *mf {
         Mf::Tri { a, b, c, h } => trap_lanes([a, b, b, c], h, mf.slopes(), x, nan),
         Mf::Trap { a, b, c, d, h } => trap_lanes([a, b, c, d], h, mf.slopes(), x, nan),
+        // Every other shape, present or future, lane by lane. (Matching on
+        // `mf.trapezoid()` instead, which needs no arm per shape, made
+        // `batch1024_simd` 4.5 times slower: 43.8 against 9.6 ns.)
         _ => {
             let mut out = [0.0; LANES];
             for l in 0..LANES {
@@ -111,7 +114,7 @@ fn mf_lanes(mf: &Mf, x: &Lanes, nan: &[bool; LANES]) -> Lanes {
     }
 }
 
-/// `h ·` the unit trapezoid (`mf/trap.rs`, the same expressions) in every
+/// `h ·` the unit trapezoid (`shapes/trap.rs`, the same expressions) in every
 /// lane, as a sequence of branch-free passes: the rising and the falling
 /// edge (`(x − a) / (b − a)` as a product with the precomputed reciprocal,
 /// or the shoulder's 0/1), their minimum, the clamp to `[0, 1]`.
