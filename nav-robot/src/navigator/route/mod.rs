@@ -48,7 +48,7 @@ use crate::controllers::{Controllers, LoadedChoice, WheelController};
 use crate::geometry::{Vec2, wrap_angle};
 use crate::scenario::Scenario;
 use echo_map::EchoMap;
-use plan::{Route, dist, line_of_sight, shortest_route};
+use plan::{Route, Search, dist, line_of_sight};
 
 /// `fuzzy-route` in the registry.
 pub const ROUTE: NavigatorEntry = NavigatorEntry {
@@ -115,6 +115,8 @@ pub struct RouteNavigator {
     governor: NavigatorConfig,
     map: Option<EchoMap>,
     route: Option<Route>,
+    /// A*'s buffers, reused by every replanning.
+    search: Search,
     steps: usize,
     failures: usize,
     /// Readings of the last two steps and the forward speed commanded then.
@@ -163,6 +165,7 @@ impl RouteNavigator {
             governor: NavigatorConfig::default(),
             map: None,
             route: None,
+            search: Search::default(),
             steps: 0,
             failures: 0,
             history: [(Vec::new(), 0.0), (Vec::new(), 0.0)],
@@ -276,7 +279,7 @@ impl RouteNavigator {
         let c = self.config;
         let Some(map) = &self.map else { return };
         let (w, h) = map.size();
-        self.route = shortest_route(map, from, to, c.free_radius, w * h);
+        self.route = self.search.route(map, from, to, c.free_radius, w * h);
         if self.route.is_some() {
             self.failures = 0;
         } else {

@@ -53,7 +53,7 @@ pub struct Route {
 /// target close to an obstacle is still reached, by the controllers' final
 /// approach); `None` when
 /// there is none (or either end is off the grid). At most `budget` cells are
-/// expanded.
+/// expanded. ([`Search::route`] with fresh buffers.)
 pub fn shortest_route(
     map: &EchoMap,
     from: Vec2,
@@ -61,87 +61,116 @@ pub fn shortest_route(
     free_radius: f64,
     budget: usize,
 ) -> Option<Route> {
-    let s = map.cell_of(from)?;
-    let g = map.cell_of(to)?;
-    let (w, h) = map.size();
-    let cell = map.cell();
-    let passable = |c: (usize, usize)| {
-        if !map.blocked(c) {
-            return true;
+    Search::default().route(map, from, to, free_radius, budget)
+}
+
+/// A*'s buffers (cost so far, parents, open list), kept between searches so
+/// that replanning every few steps does not allocate them again.
+#[derive(Debug, Clone, Default)]
+pub struct Search {
+    best: Vec<f64>,
+    parent: Vec<usize>,
+    heap: BinaryHeap<Open>,
+}
+
+impl Search {
+    /// [`shortest_route`], reusing these buffers.
+    pub fn route(
+        &mut self,
+        map: &EchoMap,
+        from: Vec2,
+        to: Vec2,
+        free_radius: f64,
+        budget: usize,
+    ) -> Option<Route> {
+        let s = map.cell_of(from)?;
+        let g = map.cell_of(to)?;
+        let (w, h) = map.size();
+        let cell = map.cell();
+        let passable = |c: (usize, usize)| {
+            if !map.blocked(c) {
+                return true;
+            }
+            let p = map.centre(c);
+            dist(p, from) <= free_radius || dist(p, to) <= free_radius
+        };
+        let heur = |c: (usize, usize)| {
+            let dx = (c.0 as f64 - g.0 as f64).abs();
+            let dy = (c.1 as f64 - g.1 as f64).abs();
+            cell * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
+        };
+        let n = w * h;
+        let Search { best, parent, heap } = self;
+        best.clear();
+        best.resize(n, f64::INFINITY);
+        parent.clear();
+        parent.resize(n, usize::MAX);
+        heap.clear();
+        let si = map.index(s);
+        best[si] = 0.0;
+        heap.push(Open { f: heur(s), g: 0.0, i: si });
+        let mut expanded = 0;
+        let gi = map.index(g);
+        while let Some(Open { g: gc, i, .. }) = heap.pop() {
+            if gc > best[i] {
+                continue;
+            }
+            if i == gi {
+                break;
+            }
+            expanded += 1;
+            if expanded > budget {
+                return None;
+            }
+            let (x, y) = (i % w, i / w);
+            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                let (nx, ny) = (x as i64 + dx, y as i64 + dy);
+                if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
+                    continue;
+                }
+                let c = (nx as usize, ny as usize);
+                if !passable(c) {
+                    continue;
+                }
+                // No corner cutting between two blocked cells.
+                if dx != 0
+                    && dy != 0
+                    && (!passable((nx as usize, y)) || !passable((x, ny as usize)))
+                {
+                    continue;
+                }
+                let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 * cell } else { cell };
+                // Cells near an echo cost more, so routes keep their distance
+                // where there is room.
+                let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
+                let j = map.index(c);
+                let ng = gc + step;
+                if ng < best[j] {
+                    best[j] = ng;
+                    parent[j] = i;
+                    heap.push(Open { f: ng + heur(c), g: ng, i: j });
+                }
+            }
         }
-        let p = map.centre(c);
-        dist(p, from) <= free_radius || dist(p, to) <= free_radius
-    };
-    let heur = |c: (usize, usize)| {
-        let dx = (c.0 as f64 - g.0 as f64).abs();
-        let dy = (c.1 as f64 - g.1 as f64).abs();
-        cell * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
-    };
-    let n = w * h;
-    let mut best = vec![f64::INFINITY; n];
-    let mut parent = vec![usize::MAX; n];
-    let mut heap = BinaryHeap::new();
-    let si = map.index(s);
-    best[si] = 0.0;
-    heap.push(Open { f: heur(s), g: 0.0, i: si });
-    let mut expanded = 0;
-    let gi = map.index(g);
-    while let Some(Open { g: gc, i, .. }) = heap.pop() {
-        if gc > best[i] {
-            continue;
-        }
-        if i == gi {
-            break;
-        }
-        expanded += 1;
-        if expanded > budget {
+        if !best[gi].is_finite() {
             return None;
         }
-        let (x, y) = (i % w, i / w);
-        for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1)] {
-            let (nx, ny) = (x as i64 + dx, y as i64 + dy);
-            if nx < 0 || ny < 0 || nx >= w as i64 || ny >= h as i64 {
-                continue;
+        let mut points = vec![to];
+        let mut i = gi;
+        while i != si {
+            i = parent[i];
+            if i == usize::MAX {
+                return None;
             }
-            let c = (nx as usize, ny as usize);
-            if !passable(c) {
-                continue;
-            }
-            // No corner cutting between two blocked cells.
-            if dx != 0 && dy != 0 && (!passable((nx as usize, y)) || !passable((x, ny as usize))) {
-                continue;
-            }
-            let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 * cell } else { cell };
-            // Cells near an echo cost more, so routes keep their distance
-            // where there is room.
-            let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
-            let j = map.index(c);
-            let ng = gc + step;
-            if ng < best[j] {
-                best[j] = ng;
-                parent[j] = i;
-                heap.push(Open { f: ng + heur(c), g: ng, i: j });
+            if i != si {
+                points.push(map.centre((i % w, i / w)));
             }
         }
+        points.push(from);
+        points.reverse();
+        let length = points.windows(2).map(|p| dist(p[0], p[1])).sum();
+        Some(Route { points, length })
     }
-    if !best[gi].is_finite() {
-        return None;
-    }
-    let mut points = vec![to];
-    let mut i = gi;
-    while i != si {
-        i = parent[i];
-        if i == usize::MAX {
-            return None;
-        }
-        if i != si {
-            points.push(map.centre((i % w, i / w)));
-        }
-    }
-    points.push(from);
-    points.reverse();
-    let length = points.windows(2).map(|p| dist(p[0], p[1])).sum();
-    Some(Route { points, length })
 }
 
 /// Euclidean distance.
