@@ -19,6 +19,9 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 
 mod handwritten;
+mod inputs;
+
+use inputs::inputs;
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -29,17 +32,6 @@ use integration_tests::{
     FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtF32, FlcRtOutput, interpreter,
     interpreter_with,
 };
-
-/// 64 inputs spread over the universes (deterministic).
-fn inputs(lo: [f64; 2], hi: [f64; 2], n: usize) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|k| {
-            let a = (k * 37 % n) as f64 / n as f64;
-            let b = (k * 11 % n) as f64 / n as f64;
-            [lo[0] + a * (hi[0] - lo[0]), lo[1] + b * (hi[1] - lo[1])]
-        })
-        .collect()
-}
 
 fn bench_pair(
     c: &mut Criterion,

@@ -15,6 +15,9 @@
 #![allow(clippy::unwrap_used, missing_docs)]
 
 mod handwritten;
+mod inputs;
+
+use inputs::inputs;
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -24,17 +27,6 @@ use integration_tests::{
     FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtExhaustiveOutput, FlcRtF32, FlcRtOutput,
     interpreter, interpreter_with,
 };
-
-/// The inputs of `inference.rs`.
-fn inputs(lo: [f64; 2], hi: [f64; 2], n: usize) -> Vec<[f64; 2]> {
-    (0..n)
-        .map(|k| {
-            let a = (k * 37 % n) as f64 / n as f64;
-            let b = (k * 11 % n) as f64 / n as f64;
-            [lo[0] + a * (hi[0] - lo[0]), lo[1] + b * (hi[1] - lo[1])]
-        })
-        .collect()
-}
 
 /// The fastest of 300 runs of `reps` calls of `f(k)`, `k` cycling over
 /// 0..64, in ns per call (or per element, with `per` elements per call).
