@@ -24,8 +24,9 @@ use crate::core::Interval;
 /// ```
 ///
 /// where `x_0`, `x_{n−1}` are the first and last points with `up > 0`,
-/// and the end is the midpoint of its two bounds, each bound clipped to
-/// `[x_0, x_{n−1}]` (the correction can reach past the weighted points;
+/// and the end is the midpoint of its two bounds, `y⁰`, `yᴺ` and each
+/// bound clipped to `[x_0, x_{n−1}]` (the correction can reach past the
+/// weighted points, and rounding can put a weighted mean an ulp outside;
 /// PyIT2FLS does not clip). Where `A + B = 0` (all the
 /// weight sits on one point) the correction is 0, not NaN (PyIT2FLS returns
 /// NaN there). Where `Σ lo = 0` the bounds are undefined and the exact KM end
@@ -69,6 +70,21 @@ pub fn bounds<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> Option<Inter
         i1 -= 1;
     }
     let (first, last) = (x[i0], x[i1]);
+    // The weighted means lie in [first, last]; rounding can put one an ulp
+    // outside, and a bound clipped to the hull would then cross its other
+    // bound (the left end above the right, by an ulp, with one point
+    // weighted). Clipped into the hull, min(y⁰, yᴺ) ≤ max(y⁰, yᴺ) keeps
+    // y_l ≤ y_r exactly.
+    let clip = |y: F| {
+        if y < first {
+            first
+        } else if y > last {
+            last
+        } else {
+            y
+        }
+    };
+    let (y0, yn) = (clip(y0), clip(yn));
     let (wa, wb) = match side {
         Side::Left => (lo, up),
         Side::Right => (up, lo),
@@ -95,4 +111,21 @@ pub fn bounds<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> Option<Inter
             Interval::new(inner, if outer > last { last } else { outer })
         }
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_weighted_point_gives_that_point_at_both_ends() {
+        // -0.958 · 0.07 / 0.07 and -0.958 · 0.21 / 0.21 both round to
+        // -0.9580000000000001, an ulp below the only point. Unclipped, the
+        // left end was the midpoint of -0.958 and that (-0.958) and the right
+        // end that value itself: y_l > y_r by an ulp.
+        let (x, lo, up) = ([-0.958f64], [0.07], [0.21]);
+        let yl = wu_mendel(Side::Left, &x, &lo, &up);
+        let yr = wu_mendel(Side::Right, &x, &lo, &up);
+        assert_eq!((yl, yr), (-0.958, -0.958));
+    }
 }
