@@ -29,7 +29,6 @@ pub(super) fn infer_body(
     plan: &Plan,
     names: &Names,
 ) -> Result<TokenStream, CodegenError> {
-    let t = t_norm(plan.t_norm);
     let ftp = &names.ftp;
     let sparse = sparse_arms(model, plan).is_some();
     let (memberships, rules) = if sparse {
@@ -56,16 +55,7 @@ pub(super) fn infer_body(
     let interval = &names.interval;
     let fields = &names.outputs;
     let krate = &names.krate;
-    // The t-norm constant, if anything uses it.
-    let t_used = plan.type_reduction == TypeReduction::Centroid
-        || model.rules.iter().any(|r| r.antecedent.uses_and());
-    let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
-    let s = s_norm(plan.s_norm);
-    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
-        quote!(const __S: fz::SNorm = #s;)
-    } else {
-        TokenStream::new()
-    };
+    let (t, s) = norm_consts(model, plan);
     Ok(quote! {
         use #krate::core as fz;
         #t
@@ -656,16 +646,7 @@ fn lanes_reduce(
 /// the array of each output's `IntervalLanes`.
 pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
     let krate = &names.krate;
-    let t = t_norm(plan.t_norm);
-    let t_used = plan.type_reduction == TypeReduction::Centroid
-        || model.rules.iter().any(|r| r.antecedent.uses_and());
-    let t = if t_used { quote!(const __T: fz::TNorm = #t;) } else { TokenStream::new() };
-    let s = s_norm(plan.s_norm);
-    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
-        quote!(const __S: fz::SNorm = #s;)
-    } else {
-        TokenStream::new()
-    };
+    let (t, s) = norm_consts(model, plan);
     let used = used_inputs(model);
     let mut body = TokenStream::new();
     for (i, var) in model.inputs.iter().enumerate() {
@@ -767,4 +748,24 @@ fn gather(order: &[usize], hi: bool) -> TokenStream {
 
 fn term_list(v: &crate::model::Variable, order: &[usize]) -> String {
     order.iter().map(|&t| v.terms[t].name.as_str()).collect::<Vec<_>>().join(", ")
+}
+
+/// The `__T` (t-norm) and `__S` (s-norm) constants of a body, each only
+/// when something uses it: `and` or centroid aggregation, `or`.
+fn norm_consts(model: &Model, plan: &Plan) -> (TokenStream, TokenStream) {
+    let t_used = plan.type_reduction == TypeReduction::Centroid
+        || model.rules.iter().any(|r| r.antecedent.uses_and());
+    let t = if t_used {
+        let t = t_norm(plan.t_norm);
+        quote!(const __T: fz::TNorm = #t;)
+    } else {
+        TokenStream::new()
+    };
+    let s = if model.rules.iter().any(|r| r.antecedent.uses_or()) {
+        let s = s_norm(plan.s_norm);
+        quote!(const __S: fz::SNorm = #s;)
+    } else {
+        TokenStream::new()
+    };
+    (t, s)
 }

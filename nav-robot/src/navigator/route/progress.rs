@@ -12,11 +12,17 @@ use crate::geometry::Vec2;
 use std::collections::HashSet;
 
 /// Cells visited, and when progress was last made.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct Progress {
     visited: HashSet<(i64, i64)>,
     nearest: f64,
     since: f64,
+}
+
+impl Default for Progress {
+    fn default() -> Self {
+        Progress { visited: HashSet::new(), nearest: f64::INFINITY, since: 0.0 }
+    }
 }
 
 impl Progress {
@@ -38,13 +44,11 @@ impl Progress {
     /// ```
     pub fn stalled(&mut self, p: Vec2, d: f64, t: f64, cell: f64, patience: f64) -> bool {
         let key = ((p[0] / cell).floor() as i64, (p[1] / cell).floor() as i64);
-        let first = self.visited.is_empty();
-        if self.visited.insert(key) || first || d < self.nearest {
+        // Non-short-circuit `|`: the cell is recorded either way.
+        if self.visited.insert(key) | (d < self.nearest) {
             self.since = t;
         }
-        if first || d < self.nearest {
-            self.nearest = d;
-        }
+        self.nearest = self.nearest.min(d);
         t - self.since > patience
     }
 
