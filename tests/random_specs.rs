@@ -1,6 +1,9 @@
 //! A generator of random valid `.fzl` specs that use the rule-condition
-//! constructs (`or`, parentheses, `not`, hedges, weights), the shapes
-//! `tri`, `trap`, `gauss` and `discrete` (type-1 or IT2), and the settings
+//! constructs (`or`, parentheses, `not`, hedges, weights), every shape of
+//! the registry (`tri`, `trap`, `gauss` and `discrete` drawn by hand, every
+//! other one from its [`ShapeSpec`](fuzzy_dsl::shapes::ShapeSpec), so a
+//! shape added to the registry is drawn here without a change; type-1 or
+//! IT2), and the settings
 //! (`or`, `sampling`, `activation_threshold`, `defuzzifier` on type-1
 //! specs, every type reduction and algorithm).
 //!
@@ -66,7 +69,8 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
     // shoulders).
     let clamp = |x: f64| round(x).clamp(lo, hi);
     let h = if rng.below(3) == 0 { rng.range(0.5, 0.95) } else { 1.0 };
-    match rng.below(4) {
+    match rng.below(5) {
+        4 => registered(rng, (lo, hi), centre, width, type1, h),
         0 => {
             let a = clamp(centre - width);
             let c = clamp(centre + width);
@@ -134,6 +138,66 @@ fn term(rng: &mut Rng, (lo, hi): (f64, f64), centre: f64, width: f64, type1: boo
             format!("{upper} lower gauss({}, {}) height {}", n(centre), n(s2.max(0.005)), n(h))
         }
     }
+}
+
+/// A term of a shape drawn from the registry by its facts alone: located
+/// parameters near `centre` in the universe, positive ones up to `width`,
+/// the rest slopes of either sign; chained parameters sorted (and nudged
+/// apart where strict or distinct). The lower MF is the same call at
+/// height `h`, below the upper everywhere. Draws the validator refuses are
+/// retried by [`spec`].
+fn registered(
+    rng: &mut Rng,
+    (lo, hi): (f64, f64),
+    centre: f64,
+    width: f64,
+    type1: bool,
+    h: f64,
+) -> String {
+    use fuzzy_dsl::shapes::{Build, Form, ShapeKind};
+    let kinds: Vec<ShapeKind> = ShapeKind::ALL
+        .into_iter()
+        .filter(|k| matches!(k.spec().build, Build::Numbers(_)))
+        .filter(|k| !(type1 && matches!(k.spec().form, Form::Constructor)))
+        .collect();
+    let spec = kinds[rng.below(kinds.len())].spec();
+    let mut v: Vec<f64> = (0..spec.params.len())
+        .map(|i| {
+            if spec.located.contains(&i) {
+                rng.range(centre - width, centre + width).clamp(lo, hi)
+            } else if spec.positive.contains(&i) {
+                rng.range(0.05, width.max(0.06))
+            } else {
+                let sign = if rng.below(2) == 0 { -1.0 } else { 1.0 };
+                sign * rng.range(1.0 / width, 8.0 / width)
+            }
+        })
+        .collect();
+    // The chained parameters (`order` pairs), ascending in chain order.
+    let mut chain: Vec<usize> = Vec::new();
+    for &(i, j) in spec.order {
+        for k in [i, j] {
+            if !chain.contains(&k) {
+                chain.push(k);
+            }
+        }
+    }
+    let mut sorted: Vec<f64> = chain.iter().map(|&k| v[k]).collect();
+    sorted.sort_by(f64::total_cmp);
+    for (n, (&k, x)) in chain.iter().zip(sorted).enumerate() {
+        v[k] = if spec.strict { round(x + 0.001 * n as f64) } else { x };
+    }
+    for &(i, j) in spec.distinct {
+        if v[i] == v[j] {
+            v[j] = round(v[j] + 0.01);
+        }
+    }
+    let args = v.iter().map(|&x| n(x)).collect::<Vec<_>>().join(", ");
+    let call = format!("{}({args})", spec.keyword);
+    if type1 || matches!(spec.form, Form::Constructor) {
+        return call;
+    }
+    format!("{call} lower {call} height {}", n(h))
 }
 
 /// A random condition over `inputs`, at most `depth` connectives deep.

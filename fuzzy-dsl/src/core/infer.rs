@@ -184,4 +184,5 @@ pub fn reduce_interval<F: Float>(
         lo: super::tr::reduce(alg, super::Side::Left, xl, lo_l, up_l),
         hi: super::tr::reduce(alg, super::Side::Right, xr, lo_r, up_r),
     }
+    .ordered()
 }

@@ -35,6 +35,21 @@ impl<F: Float> Interval<F> {
         Interval { lo: x, hi: x }
     }
 
+    /// The interval with its ends in order: where rounding left `lo` above
+    /// `hi` (both ends of one set computed by different sums, an ulp or so
+    /// apart when the set is type-1 or nearly), both become the midpoint.
+    /// NaN ends are kept.
+    ///
+    /// ```
+    /// use fuzzy_dsl::core::Interval;
+    /// assert_eq!(Interval::new(0.3, 0.1).ordered(), Interval::point(0.2));
+    /// assert_eq!(Interval::new(0.1, 0.3).ordered(), Interval::new(0.1, 0.3));
+    /// ```
+    #[inline(always)]
+    pub fn ordered(self) -> Self {
+        if self.lo > self.hi { Interval::point(self.midpoint()) } else { self }
+    }
+
     /// `(lo + hi) / 2`: the crisp output of an IT2 system.
     pub fn midpoint(self) -> F {
         (self.lo + self.hi) / F::lit(2.0)

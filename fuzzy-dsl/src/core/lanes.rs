@@ -272,10 +272,11 @@ fn switch_point(
     }
 }
 
-/// [`super::finish`] lane by lane.
+/// The ends put in order ([`Interval::ordered`], as
+/// [`super::reduce_interval`] does), then [`super::finish`], lane by lane.
 #[inline(always)]
 pub fn finish(y: IntervalLanes, default: f64) -> IntervalLanes {
-    y.map(|i| super::finish(i, default))
+    y.map(|i| super::finish(i.ordered(), default))
 }
 
 /// A batch of lane work for [`dispatch`]: generated code implements it with

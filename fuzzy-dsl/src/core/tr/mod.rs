@@ -194,7 +194,10 @@ impl<F: Float> Sums<F> {
 /// Both ends `[y_l, y_r]` over the same points and weights (centroid type
 /// reduction), sharing the sums of [`Sums::of`] between the two ends where
 /// the algorithm starts from them (KM, EIASC, exhaustive); the same result,
-/// bit for bit, as two calls of [`reduce`].
+/// bit for bit, as two calls of [`reduce`], put in order
+/// ([`Interval::ordered`](crate::core::Interval::ordered)): over a type-1
+/// set the two ends are the same number computed by different sums, and
+/// can come out an ulp the wrong way round.
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, reduce_both, Side, TrAlgorithm};
@@ -216,7 +219,7 @@ pub fn reduce_both<F: Float>(
     if n == 0 || lo.len() != n || up.len() != n {
         return crate::core::Interval::new(F::NAN, F::NAN);
     }
-    match alg {
+    let y = match alg {
         TrAlgorithm::Km => few_points::km_both(x, lo, up),
         TrAlgorithm::Eiasc => both(eiasc::eiasc_with, x, lo, up),
         TrAlgorithm::Exhaustive => both(exhaustive::exhaustive_with, x, lo, up),
@@ -224,7 +227,8 @@ pub fn reduce_both<F: Float>(
             reduce(alg, Side::Left, x, lo, up),
             reduce(alg, Side::Right, x, lo, up),
         ),
-    }
+    };
+    y.ordered()
 }
 
 /// Both ends by `end` with the sums computed once. `end` is a function item
