@@ -163,9 +163,16 @@ RuleBlock: rb
     let imported = fuzzy_dsl::interop::fll_import::import(fll).unwrap();
     assert!(imported.fzl.contains("A = binary(1, 4) height 0.5;"), "{}", imported.fzl);
     assert!(imported.fzl.contains("B = binary(1, 0);"), "{}", imported.fzl);
-    // FuzzyLite writes the direction it keeps, ±∞: an error at its column.
-    let err = fuzzy_dsl::interop::fll_import::import(&fll.replace("Binary 1 0", "Binary 1 -inf"))
+    // FuzzyLite writes the direction it keeps, ±∞: `start ± 1` here, the
+    // same side of `start`.
+    let infinite = fll.replace("Binary 1 4", "Binary 1 inf").replace("Binary 1 0", "Binary 1 -inf");
+    let imported = fuzzy_dsl::interop::fll_import::import(&infinite).unwrap();
+    assert!(imported.fzl.contains("A = binary(1, 2) height 0.5;"), "{}", imported.fzl);
+    assert!(imported.fzl.contains("B = binary(1, 0);"), "{}", imported.fzl);
+    // A NaN direction (FuzzyLite's term is then 0 everywhere) is an error
+    // at its column.
+    let err = fuzzy_dsl::interop::fll_import::import(&fll.replace("Binary 1 0", "Binary 1 nan"))
         .unwrap_err()
         .to_string();
-    assert_eq!(err, "5:20: expected a finite number, found `-inf`");
+    assert_eq!(err, "5:20: expected a finite number, `inf` or `-inf`, found `nan`");
 }

@@ -25,23 +25,41 @@ fn dimmer_imports_as_the_hand_converted_spec_and_as_fuzzylite_computes() {
     }
     assert!(imported.warnings.iter().any(|w| w.contains("`default: nan`")));
 
-    if !std::path::Path::new("/usr/bin/fuzzylite").exists() {
-        eprintln!(
-            "SKIPPED the FuzzyLite comparison: /usr/bin/fuzzylite not found (`apt-get install -y fuzzylite`)"
-        );
-        return;
+    let Some(theirs) = fuzzylite(std::path::Path::new(DIMMER), "ambient", &xs) else { return };
+    for (&x, &y) in xs.iter().zip(&theirs) {
+        let ours = spec.eval(&[x]).unwrap()[0];
+        assert!((ours - y).abs() < 1e-6, "ambient {x}: {ours} vs FuzzyLite {y}");
     }
+}
+
+const FUZZYLITE: &str = "/usr/bin/fuzzylite";
+
+/// A scratch directory of this test process.
+fn scratch() -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("fzl-import-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let fld = dir.join("ambient.fld");
+    dir
+}
+
+/// FuzzyLite's first output for the engine in `fll` at each of `xs` of
+/// its one input `input`; `None` (saying so on stderr) without its binary.
+fn fuzzylite(fll: &std::path::Path, input: &str, xs: &[f64]) -> Option<Vec<f64>> {
+    if !std::path::Path::new(FUZZYLITE).exists() {
+        eprintln!(
+            "SKIPPED the FuzzyLite comparison: {FUZZYLITE} not found (`apt-get install -y fuzzylite`)"
+        );
+        return None;
+    }
+    let fld = scratch().join(format!("{input}.fld"));
     let data: Vec<String> =
-        std::iter::once("ambient".to_string()).chain(xs.iter().map(f64::to_string)).collect();
+        std::iter::once(input.to_string()).chain(xs.iter().map(f64::to_string)).collect();
     std::fs::write(&fld, data.join("\n") + "\n").unwrap();
-    let out = Command::new("/usr/bin/fuzzylite")
-        .args(["-i", DIMMER, "-of", "fld", "-d", fld.to_str().unwrap(), "-decimals", "12"])
+    let out = Command::new(FUZZYLITE)
+        .args(["-i", fll.to_str().unwrap(), "-of", "fld", "-d", fld.to_str().unwrap()])
+        .args(["-decimals", "12"])
         .output()
         .unwrap();
-    assert!(out.status.success());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let theirs: Vec<f64> = String::from_utf8(out.stdout)
         .unwrap()
         .lines()
@@ -49,10 +67,87 @@ fn dimmer_imports_as_the_hand_converted_spec_and_as_fuzzylite_computes() {
         .map(|l| l.split_whitespace().nth(1).unwrap().parse().unwrap())
         .collect();
     assert_eq!(theirs.len(), xs.len());
-    for (&x, &y) in xs.iter().zip(&theirs) {
-        let ours = spec.eval(&[x]).unwrap()[0];
-        assert!((ours - y).abs() < 1e-6, "ambient {x}: {ours} vs FuzzyLite {y}");
+    Some(theirs)
+}
+
+/// A rising and a falling `Binary` edge with FuzzyLite's `inf` / `-inf`
+/// direction, as FuzzyLite's own FLL exporter writes them.
+const BINARY_INF: &str = "Engine: edges
+InputVariable: x
+  enabled: true
+  range: 0 10
+  lock-range: false
+  term: high Binary 4 inf
+  term: low Binary 6 -inf 0.5
+  term: mid Triangle 2 5 8
+OutputVariable: y
+  enabled: true
+  range: 0 1
+  lock-range: false
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0.5
+  lock-previous: false
+  term: L Triangle 0 0 0.5
+  term: M Triangle 0.2 0.5 0.8
+  term: H Triangle 0.5 1 1
+RuleBlock: rb
+  enabled: true
+  conjunction: Minimum
+  disjunction: Maximum
+  implication: Minimum
+  activation: General
+  rule: if x is high and x is not low then y is H
+  rule: if x is low then y is L
+  rule: if x is mid then y is M with 0.5
+";
+
+/// `Binary 4 inf` and `Binary 6 -inf` import (as `binary(4, 5)` and
+/// `binary(6, 5)`, `ShapeSpec::sides`), and the imported spec computes
+/// what FuzzyLite computes from the original FLL on a grid through both
+/// edges.
+#[test]
+fn binary_terms_with_infinite_directions_import_as_fuzzylite_computes() {
+    let dir = scratch();
+    let original = dir.join("edges.fll");
+    std::fs::write(&original, BINARY_INF).unwrap();
+    let imported = import(BINARY_INF).unwrap();
+    for term in ["high = binary(4, 5);", "low = binary(6, 5) height 0.5;"] {
+        assert!(imported.fzl.contains(term), "`{term}` not in\n{}", imported.fzl);
     }
+    let spec = Spec::from_source("imported.fzl", &imported.fzl).unwrap();
+    // Every 0.05 (4 and 6 among them), and 10⁻³ either side of both edges
+    // (FuzzyLite's tolerance is 10⁻⁶).
+    let mut xs: Vec<f64> = (0..=200).map(|k| k as f64 / 20.0).collect();
+    xs.extend([3.999, 4.001, 5.999, 6.001]);
+    let ours: Vec<f64> = xs.iter().map(|&x| spec.eval(&[x]).unwrap()[0]).collect();
+    // The edges matter: the output jumps across each.
+    let at = |x: f64| ours[xs.iter().position(|&v| v == x).unwrap()];
+    assert!((at(4.001) - at(3.999)).abs() > 0.05, "{} {}", at(3.999), at(4.001));
+    assert!((at(6.001) - at(5.999)).abs() > 0.05, "{} {}", at(5.999), at(6.001));
+    // FuzzyLite's own export of the engine writes the infinities as it
+    // reads them, and imports the same.
+    if std::path::Path::new(FUZZYLITE).exists() {
+        let exported = dir.join("edges_fuzzylite.fll");
+        let out = Command::new(FUZZYLITE)
+            .args(["-i", original.to_str().unwrap(), "-o", exported.to_str().unwrap()])
+            .args(["-of", "fll"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&exported).unwrap();
+        for term in ["term: high Binary 4.000 inf\n", "term: low Binary 6.000 -inf 0.500\n"] {
+            assert!(text.contains(term), "`{term}` not in\n{text}");
+        }
+        let again = Spec::from_source("imported.fzl", &import(&text).unwrap().fzl).unwrap();
+        for (&x, &y) in xs.iter().zip(&ours) {
+            assert_eq!(again.eval(&[x]).unwrap()[0].to_bits(), y.to_bits(), "x = {x}");
+        }
+    }
+    let Some(theirs) = fuzzylite(&original, "x", &xs) else { return };
+    let diff = ours.iter().zip(&theirs).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    eprintln!("Binary ±inf: max |fzl - fuzzylite| over {} inputs: {diff:e}", xs.len());
+    assert!(diff < 1e-6, "fzl and FuzzyLite differ by {diff}");
 }
 
 const BASE: &str = "Engine: e

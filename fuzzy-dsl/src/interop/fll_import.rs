@@ -9,8 +9,13 @@
 //!   optional trailing height, and `Discrete x1 y1 x2 y2 … [height]` as
 //!   `discrete((x1, y1), (x2, y2), …)` (its points must be sorted by
 //!   strictly increasing `x`: FuzzyLite does not sort them either), and
-//!   `Binary start direction [height]` with a finite `direction` (FuzzyLite
-//!   writes the `±∞` it keeps: that `inf` is an error at its column);
+//!   `Binary start direction [height]`, whose `direction` only matters by
+//!   its side of `start` ([`crate::shapes::ShapeSpec::sides`]): FuzzyLite
+//!   writes the `inf` or `-inf` it keeps there, imported as `start + 1` or
+//!   `start - 1` (`binary(4, 5)` for `Binary 4 inf`: independent of the
+//!   range, which may end at `start`; `+inf` and `infinity` read as `inf`),
+//!   and NaN there, or `±inf` in any other parameter, is an error at its
+//!   column;
 //! - one `RuleBlock` whose rules join antecedents with `and` / `or`, group
 //!   them with parentheses and modify them with `not`, `very`, `somewhat`,
 //!   `extremely`, `seldom`; consequents joined with `and`, an optional
@@ -337,7 +342,29 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
                     continue;
                 }
                 let n = spec.params.len();
-                let params: Vec<String> = (3..3 + n).map(number).collect::<Result<_, _>>()?;
+                let mut params = Vec::with_capacity(n);
+                for k in 0..n {
+                    // A parameter that only names a side of another
+                    // (`binary`'s `direction`) may be FuzzyLite's `±inf`:
+                    // a finite point on that side means the same.
+                    let of = spec.sides.iter().find(|s| s.0 == k).map(|s| s.1);
+                    let infinite = match (of, arg(3 + k)) {
+                        (Some(of), Some((c, s))) => match s.parse::<f64>() {
+                            Ok(v) if v.is_finite() => None,
+                            Ok(v) if v.is_infinite() => Some((of, c, s, v > 0.0)),
+                            _ => return Err(syntax(c, "a finite number, `inf` or `-inf`", s)),
+                        },
+                        _ => None,
+                    };
+                    let Some((of, c, s, right)) = infinite else {
+                        params.push(number(3 + k)?);
+                        continue;
+                    };
+                    let reference: f64 = number(3 + of)?.parse().unwrap_or(f64::NAN);
+                    let point = side_point(reference, right)
+                        .ok_or_else(|| syntax(c, "a side with a finite point on it", s))?;
+                    params.push(super::num(point));
+                }
                 let mut t = format!("{name} = {func}({})", params.join(", "));
                 if w.len() == 3 + n + 1 {
                     t.push_str(&format!(" height {}", number(3 + n)?));
@@ -467,6 +494,23 @@ pub fn import(fll: &str) -> Result<Imported, ImportError> {
     Ok(Imported { fzl, warnings })
 }
 
+/// A finite point right of `reference` (`right`) or left of it, for a
+/// parameter that only matters by its side of `reference`
+/// ([`crate::shapes::ShapeSpec::sides`]): `reference ± 1`, the next `f64`
+/// where `± 1` rounds back to `reference` (`|reference| ≥ 2⁵³`); `None` when
+/// there is none (`reference` is `±f64::MAX` on its outer side, or NaN).
+fn side_point(reference: f64, right: bool) -> Option<f64> {
+    let step = if right { reference + 1.0 } else { reference - 1.0 };
+    let point = if step != reference {
+        step
+    } else if right {
+        reference.next_up()
+    } else {
+        reference.next_down()
+    };
+    (point.is_finite() && point != reference).then_some(point)
+}
+
 /// The words of a rule with parentheses split off as words of their own,
 /// each with its 1-based column.
 fn rule_words<'a>(w: &[(usize, &'a str)]) -> Vec<(usize, &'a str)> {
@@ -589,6 +633,109 @@ fn rule(w: &[(usize, &str)], line: usize) -> Result<String, ImportError> {
                 return Ok(out.replace("( ", "("));
             }
             Some((c, other)) => return Err(syntax(c, "`and`, `or`, `then` or `with`", other)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// An engine whose input `x` on `[0, 10]` has the terms `terms`.
+    fn engine(terms: &str) -> String {
+        format!(
+            "Engine: e
+InputVariable: x
+  range: 0 10
+{terms}
+OutputVariable: y
+  range: 0 1
+  aggregation: Maximum
+  defuzzifier: Centroid 100
+  default: 0.5
+  term: L Triangle 0 0 1
+RuleBlock: rb
+  conjunction: Minimum
+  implication: Minimum
+  activation: General
+  rule: if x is A then y is L
+  rule: if x is B then y is L
+"
+        )
+    }
+
+    fn fzl(terms: &str) -> String {
+        import(&engine(terms)).unwrap_or_else(|e| panic!("{terms}: {e}")).fzl
+    }
+
+    fn error(terms: &str) -> String {
+        import(&engine(terms)).map(|i| i.fzl).expect_err(terms).to_string()
+    }
+
+    /// `Binary`'s direction only matters by its side of `start`
+    /// (`ShapeSpec::sides`): FuzzyLite's `inf` / `-inf` (as its exporter
+    /// writes them, `4.000` included) become `start ± 1`, whatever the range.
+    #[test]
+    fn an_infinite_binary_direction_becomes_start_plus_or_minus_one() {
+        let out = fzl("  term: A Binary 4.000 inf\n  term: B Binary 4.000 -inf 0.500");
+        assert!(out.contains("A = binary(4.000, 5);"), "{out}");
+        assert!(out.contains("B = binary(4.000, 3) height 0.500;"), "{out}");
+        // The other spellings Rust reads as infinities (FuzzyLite 6 itself
+        // reads only `inf` and `-inf`).
+        let out = fzl("  term: A Binary 2.5 +inf\n  term: B Binary 7.5 -infinity");
+        assert!(out.contains("A = binary(2.5, 3.5);"), "{out}");
+        assert!(out.contains("B = binary(7.5, 6.5);"), "{out}");
+        let out = fzl("  term: A Binary 0 Infinity\n  term: B Binary 10 inf");
+        assert!(out.contains("A = binary(0, 1);"), "{out}");
+        // At the range's end: `start + 1` lies outside it, as `direction` may.
+        assert!(out.contains("B = binary(10, 11);"), "{out}");
+        // A finite direction is kept as written.
+        let out = fzl("  term: A Binary 4 1e9\n  term: B Binary 4 -7");
+        assert!(out.contains("A = binary(4, 1e9);"), "{out}");
+        assert!(out.contains("B = binary(4, -7);"), "{out}");
+    }
+
+    #[test]
+    fn the_side_point_is_finite_and_on_its_side() {
+        assert_eq!(side_point(4.0, true), Some(5.0));
+        assert_eq!(side_point(4.0, false), Some(3.0));
+        assert_eq!(side_point(-0.5, true), Some(0.5));
+        // Where `± 1` rounds back: the next `f64` that way.
+        let big = 2f64.powi(60);
+        assert_eq!(side_point(big, true), Some(big + 256.0));
+        assert_eq!(side_point(-big, false), Some(-big - 256.0));
+        // Below a power of two the spacing halves.
+        assert_eq!(side_point(big, false), Some(big - 128.0));
+        assert_eq!(side_point(f64::MAX, true), None);
+        assert_eq!(side_point(f64::MIN, false), None);
+        assert_eq!(side_point(f64::MAX, false), Some(f64::MAX.next_down()));
+        assert_eq!(side_point(f64::NAN, true), None);
+    }
+
+    /// NaN in `direction`, `±inf` anywhere else: located errors.
+    #[test]
+    fn other_non_finite_parameters_are_located_errors() {
+        let cases = [
+            (
+                "  term: A Binary 4 nan",
+                "4:20: expected a finite number, `inf` or `-inf`, found `nan`",
+            ),
+            ("  term: A Binary inf 5", "4:18: expected a finite number, found `inf`"),
+            ("  term: A Binary -inf inf", "4:18: expected a finite number, found `-inf`"),
+            ("  term: A Binary nan inf", "4:18: expected a finite number, found `nan`"),
+            ("  term: A Binary 4 inf inf", "4:24: expected a finite number, found `inf`"),
+            ("  term: A Binary 4 inf nan", "4:24: expected a finite number, found `nan`"),
+            ("  term: A Triangle 0 inf 10", "4:22: expected a finite number, found `inf`"),
+            ("  term: A Gaussian 5 -inf", "4:22: expected a finite number, found `-inf`"),
+            ("  term: A Ramp nan 10", "4:16: expected a finite number, found `nan`"),
+            (
+                "  term: A Binary 1.7976931348623157e308 inf",
+                "4:41: expected a side with a finite point on it, found `inf`",
+            ),
+        ];
+        for (terms, want) in cases {
+            let terms = format!("{terms}\n  term: B Binary 5 -inf");
+            assert_eq!(error(&terms), want, "{terms}");
         }
     }
 }

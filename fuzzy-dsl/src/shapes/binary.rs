@@ -81,8 +81,10 @@ impl Shape for Binary {
 
 impl Callable for Binary {
     /// `direction ≠ start`; `start` in the universe (`direction` only
-    /// names a side: it may lie outside).
-    const RULES: Rules = Rules { distinct: &[(0, 1)], located: &[0], ..Rules::NONE };
+    /// names a side of `start`: it may lie outside, and FLL import reads
+    /// FuzzyLite's `±inf` there).
+    const RULES: Rules =
+        Rules { distinct: &[(0, 1)], located: &[0], sides: &[(1, 0)], ..Rules::NONE };
     const WORDS: &'static str =
         "a crisp edge: the height from `start` on towards `direction`, 0 on the other side";
 }

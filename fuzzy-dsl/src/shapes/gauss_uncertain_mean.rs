@@ -19,6 +19,7 @@ impl Constructor for GaussUncertainMean {
         distinct: &[],
         positive: &[2],
         located: &[0, 1],
+        sides: &[],
         form: Form::Constructor,
         build: Build::Numbers(|v, h| match *v {
             [m1, m2, sigma] => Some(It2Set {

@@ -19,6 +19,7 @@ impl Constructor for GaussUncertainSigma {
         distinct: &[],
         positive: &[1, 2],
         located: &[0],
+        sides: &[],
         form: Form::Constructor,
         build: Build::Numbers(|v, h| match *v {
             [mean, s1, s2] => Some(It2Set {

@@ -229,12 +229,17 @@ pub struct Rules {
     pub positive: &'static [usize],
     /// Parameters that must lie in the variable's universe.
     pub located: &'static [usize],
+    /// Pairs `(i, j)`: parameter `i` only matters by which side of
+    /// parameter `j` it lies on (`binary`'s `direction` and `start`), so
+    /// any value on that side means the same; FLL import writes a finite
+    /// one for FuzzyLite's `±inf` there.
+    pub sides: &'static [(usize, usize)],
 }
 
 impl Rules {
     /// No checks.
     pub const NONE: Rules =
-        Rules { order: &[], strict: false, distinct: &[], positive: &[], located: &[] };
+        Rules { order: &[], strict: false, distinct: &[], positive: &[], located: &[], sides: &[] };
 }
 
 /// What a shape's call defines.
@@ -289,6 +294,9 @@ pub struct ShapeSpec {
     pub positive: &'static [usize],
     /// Parameters that must lie in the variable's universe.
     pub located: &'static [usize],
+    /// Pairs `(i, j)`: parameter `i` only matters by which side of
+    /// parameter `j` it lies on ([`Rules::sides`]).
+    pub sides: &'static [(usize, usize)],
     /// Single MF or IT2 constructor.
     pub form: Form,
     /// The arguments' form, and the set built from checked values.
@@ -313,6 +321,7 @@ pub const fn callable_spec<S: Callable>(
         distinct: S::RULES.distinct,
         positive: S::RULES.positive,
         located: S::RULES.located,
+        sides: S::RULES.sides,
         form: Form::Single,
         build,
         words: S::WORDS,
@@ -402,8 +411,13 @@ mod tests {
             for &(i, j) in spec.order {
                 assert!(i < spec.params.len() && j < spec.params.len(), "{}", spec.keyword);
             }
-            for &(i, j) in spec.distinct {
+            for &(i, j) in spec.distinct.iter().chain(spec.sides) {
                 assert!(i < spec.params.len() && j < spec.params.len(), "{}", spec.keyword);
+            }
+            for &(i, j) in spec.sides {
+                // A side is of another parameter, which is itself a number
+                // (not a side of a third: the import resolves one level).
+                assert!(i != j && !spec.sides.iter().any(|s| s.0 == j), "{}", spec.keyword);
             }
             for &i in spec.positive.iter().chain(spec.located) {
                 assert!(i < spec.params.len(), "{}", spec.keyword);
