@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use crate::core::{
-    Defuzzifier, Interval, accumulate_max, accumulate_sum, activate, aggregate, defuzzify,
-    disjunction, finish, firing, reduce_interval, segment,
+    Defuzzifier, Interval, TrAlgorithm, accumulate_max, accumulate_sum, activate, aggregate,
+    defuzzify, disjunction, finish, firing, reduce_interval, segment,
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
-use crate::plan::flat::{Condition, FlatPlan};
+use crate::plan::flat::FlatPlan;
 use crate::plan::{Op, Plan};
 
 /// Why a spec could not be loaded.
@@ -202,31 +202,48 @@ impl Spec {
         let Scratch { memberships: mu, stack, mask, term_firing: acc, lo_l, up_l, lo_r, up_r } =
             scratch;
         let (plan, fp) = (&self.plan, &self.flat);
-        mu.clear();
-        mu.resize(fp.n_memberships, Interval::ZERO);
-        mask.clear();
-        mask.resize(fp.words, !0);
+        // Only live terms are written and, in conjunctions, read: the table
+        // is cleared only when a program may read the others.
+        if mu.len() != fp.n_memberships {
+            mu.clear();
+            mu.resize(fp.n_memberships, Interval::ZERO);
+        } else if fp.reads_dead_terms {
+            mu.fill(Interval::ZERO);
+        }
+        if let Some(one) = mu.get_mut(fp.one) {
+            *one = Interval::new(1.0, 1.0);
+        }
+        let table = fp.combinations.as_ref();
+        if table.is_none() {
+            refill(mask, fp.words, !0);
+        }
         // 1. Each input clamped and placed in its sparse-firing segment;
         //    only that segment's live terms are evaluated (the others are
-        //    exactly [0, 0]), and only the rules that no input's segment
-        //    forces to [0, 0] stay in the mask.
-        for (((v, segs), &x), &base) in
-            m.inputs.iter().zip(&plan.segments).zip(inputs).zip(&fp.segment_base)
+        //    exactly [0, 0]); the segments give the combination whose
+        //    rules can fire (or, without a table, the mask of those rules).
+        let mut combination = 0usize;
+        for (((v, segs), &x), input) in
+            m.inputs.iter().zip(&plan.segments).zip(inputs).zip(&fp.inputs)
         {
             let (x, s) = match v.universe.clamp(x) {
                 Some(x) => (x, segment(x, &segs.cuts)),
                 None => (0.0, segs.nan()),
             };
-            let g = base + s;
+            let g = input.segments + s;
             let live = fp.live_start.get(g..g + 2).unwrap_or(&[0, 0]);
-            for &k in fp.live_terms.get(live[0]..live[1]).unwrap_or(&[]) {
-                if let (Some(slot), Some((set, slopes))) = (mu.get_mut(k), fp.sets.get(k)) {
-                    *slot = set.eval_with_slopes(x, slopes);
+            for term in fp.live_terms.get(live[0]..live[1]).unwrap_or(&[]) {
+                if let Some(slot) = mu.get_mut(term.slot) {
+                    *slot = term.eval.eval(x);
                 }
             }
-            let words = fp.rule_masks.get(g * fp.words..(g + 1) * fp.words).unwrap_or(&[]);
-            for (w, &bits) in mask.iter_mut().zip(words) {
-                *w &= bits;
+            if table.is_some() {
+                combination = combination.wrapping_add(s.wrapping_mul(input.stride));
+            } else {
+                let own = input.masks + s * fp.words;
+                let words = fp.rule_masks.get(own..own + fp.words).unwrap_or(&[]);
+                for (w, &bits) in mask.iter_mut().zip(words) {
+                    *w &= bits;
+                }
             }
         }
         // 2–3. Each live rule's firing interval (a rule-table conjunction
@@ -234,39 +251,50 @@ impl Spec {
         //    program), times its weight (not applied when 1, as in generated
         //    code), after the activation threshold; merged into its
         //    consequent terms in rule order.
-        acc.clear();
-        acc.resize(fp.n_output_terms, Interval::ZERO);
+        refill(acc, fp.n_output_terms, Interval::ZERO);
         let t = plan.activation_threshold;
         let centre_of_sets = plan.type_reduction == TypeReduction::CentreOfSets;
-        for (w, &word) in mask.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                let r = w * 64 + bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                let (Some(rule), Some(cond)) = (plan.rules.get(r), fp.conditions.get(r)) else {
-                    break;
-                };
-                let f = match *cond {
-                    Condition::Conjunction { start, end } => {
-                        let clauses = fp.clauses.get(start..end).unwrap_or(&[]);
-                        let mut it =
-                            clauses.iter().map(|&k| mu.get(k).copied().unwrap_or_default());
+        let (nc, no) = (fp.clauses_per_rule, fp.consequents_per_rule);
+        let mut fire = |r: usize| {
+            let Some(rule) = fp.rules.get(r) else { return };
+            let mu_at = |k: usize| mu.get(k).copied().unwrap_or_default();
+            let f = if rule.program {
+                self.run_program(stack, mu, r)
+            } else {
+                match *fp.clauses.get(r * nc..(r + 1) * nc).unwrap_or(&[]) {
+                    // A rule table's cell over two inputs.
+                    [a, b] => firing(plan.t_norm, mu_at(a), mu_at(b)),
+                    ref clauses => {
+                        let mut it = clauses.iter().map(|&k| mu_at(k));
                         let first = it.next().unwrap_or_default();
                         it.fold(first, |a, b| firing(plan.t_norm, a, b))
                     }
-                    Condition::Program => self.run_program(stack, mu, rule),
-                };
-                let f = if rule.weight == 1.0 { f } else { f.scale(rule.weight) };
-                let f = if t > 0.0 { activate(f, t) } else { f };
-                let cs = fp.consequent_start.get(r..r + 2).unwrap_or(&[0, 0]);
-                for &c in fp.consequents.get(cs[0]..cs[1]).unwrap_or(&[]) {
-                    if let Some(a) = acc.get_mut(c) {
-                        if centre_of_sets {
-                            accumulate_sum(a, f);
-                        } else {
-                            accumulate_max(a, f);
-                        }
+                }
+            };
+            let f = if rule.weight == 1.0 { f } else { f.scale(rule.weight) };
+            let f = if t > 0.0 { activate(f, t) } else { f };
+            for &c in fp.consequents.get(r * no..(r + 1) * no).unwrap_or(&[]) {
+                if let Some(a) = acc.get_mut(c) {
+                    if centre_of_sets {
+                        accumulate_sum(a, f);
+                    } else {
+                        accumulate_max(a, f);
                     }
+                }
+            }
+        };
+        if let Some(table) = table {
+            let c = combination;
+            let range = table.start.get(c..c.wrapping_add(2)).unwrap_or(&[0, 0]);
+            for &r in table.rules.get(range[0]..range[1]).unwrap_or(&[]) {
+                fire(r);
+            }
+        } else {
+            for (w, &word) in mask.iter().enumerate() {
+                let mut bits = word;
+                while bits != 0 {
+                    fire(w * 64 + bits.trailing_zeros() as usize);
+                    bits &= bits - 1;
                 }
             }
         }
@@ -276,25 +304,9 @@ impl Spec {
             let alg = plan.algorithm;
             let r = match plan.type_reduction {
                 TypeReduction::CentreOfSets => {
-                    gather(lo_l, up_l, acc, &op.order_l);
-                    gather(lo_r, up_r, acc, &op.order_r);
-                    reduce_interval(alg, &op.cl_sorted, lo_l, up_l, &op.cr_sorted, lo_r, up_r)
+                    reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r])
                 }
-                TypeReduction::Centroid => {
-                    let n = op.samples.len();
-                    lo_l.clear();
-                    lo_l.resize(n, 0.0);
-                    up_l.clear();
-                    up_l.resize(n, 0.0);
-                    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo_l, up_l);
-                    match plan.defuzzifier {
-                        Defuzzifier::Centroid => {
-                            crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
-                        }
-                        // Type-1 only (validated): lower = upper.
-                        d => defuzzify(d, alg, &op.samples, up_l),
-                    }
-                }
+                TypeReduction::Centroid => reduce_centroid(plan, op, acc, lo_l, up_l),
             };
             // 5. Default when nothing fired.
             *y = finish(r, op.default);
@@ -304,12 +316,8 @@ impl Spec {
 
     /// A rule condition's postfix program on the memberships `mu`: hedges,
     /// `and` by the t-norm, `or` by the s-norm.
-    fn run_program(
-        &self,
-        stack: &mut Vec<Interval>,
-        mu: &[Interval],
-        r: &crate::plan::RulePlan,
-    ) -> Interval {
+    fn run_program(&self, stack: &mut Vec<Interval>, mu: &[Interval], rule: usize) -> Interval {
+        let Some(r) = self.plan.rules.get(rule) else { return Interval::ZERO };
         stack.clear();
         stack.reserve(self.plan.stack_depth);
         for op in self.plan.ops.get(r.start..r.end).unwrap_or(&[]) {
@@ -330,6 +338,110 @@ impl Spec {
             }
         }
         stack.pop().unwrap_or(Interval::ZERO)
+    }
+}
+
+/// Centre-of-sets type reduction of one output from its terms' merged
+/// firings `acc`. KM (the default) over at most 8 terms runs on arrays
+/// ([`reduce_terms`]) with the algorithm a constant, so that only its code
+/// is on the path; the rest gathers into the scratch buffers.
+#[inline(always)]
+fn reduce_centre_of_sets(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    [lo_l, up_l, lo_r, up_r]: [&mut Vec<f64>; 4],
+) -> Interval {
+    const KM: TrAlgorithm = TrAlgorithm::Km;
+    match (alg, op.n_terms) {
+        (KM, 1) => reduce_terms::<1>(KM, op, acc),
+        (KM, 2) => reduce_terms::<2>(KM, op, acc),
+        (KM, 3) => reduce_terms::<3>(KM, op, acc),
+        (KM, 4) => reduce_terms::<4>(KM, op, acc),
+        (KM, 5) => reduce_terms::<5>(KM, op, acc),
+        (KM, 6) => reduce_terms::<6>(KM, op, acc),
+        (KM, 7) => reduce_terms::<7>(KM, op, acc),
+        (KM, 8) => reduce_terms::<8>(KM, op, acc),
+        _ => reduce_gathered(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
+    }
+}
+
+/// [`reduce_centre_of_sets`] for any algorithm and number of terms: the
+/// firings gathered into the centroid orders in `bufs`.
+#[inline(never)]
+fn reduce_gathered(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    [lo_l, up_l, lo_r, up_r]: [&mut Vec<f64>; 4],
+) -> Interval {
+    gather(lo_l, up_l, acc, &op.order_l);
+    gather(lo_r, up_r, acc, &op.order_r);
+    reduce_interval(alg, &op.cl_sorted, lo_l, up_l, &op.cr_sorted, lo_r, up_r)
+}
+
+/// Centroid type reduction of one output: the fired consequents aggregated
+/// on the sampled universe (into `lo`, `up`), then reduced. Not inlined:
+/// it keeps the centre-of-sets path of [`Spec::eval_with`] compact.
+#[inline(never)]
+fn reduce_centroid(
+    plan: &Plan,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    lo: &mut Vec<f64>,
+    up: &mut Vec<f64>,
+) -> Interval {
+    let n = op.samples.len();
+    lo.clear();
+    lo.resize(n, 0.0);
+    up.clear();
+    up.resize(n, 0.0);
+    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo, up);
+    match plan.defuzzifier {
+        Defuzzifier::Centroid => crate::core::tr::reduce_both(plan.algorithm, &op.samples, lo, up),
+        // Type-1 only (validated): lower = upper.
+        d => defuzzify(d, plan.algorithm, &op.samples, up),
+    }
+}
+
+/// Centre-of-sets type reduction of an output with `N` terms (its merged
+/// firings `acc`), on arrays of that length, as generated code calls it: the
+/// same [`reduce_interval`], with the lengths known to the compiler so that
+/// the few-point compaction and closed forms unroll. One function per
+/// length, not inlined: [`Spec::eval_with`] stays compact.
+#[inline(never)]
+fn reduce_terms<const N: usize>(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+) -> Interval {
+    let (Ok(cl), Ok(cr), Ok(ol), Ok(or)) = (
+        <&[f64; N]>::try_from(op.cl_sorted.as_slice()),
+        <&[f64; N]>::try_from(op.cr_sorted.as_slice()),
+        <&[usize; N]>::try_from(op.order_l.as_slice()),
+        <&[usize; N]>::try_from(op.order_r.as_slice()),
+    ) else {
+        return Interval::new(f64::NAN, f64::NAN);
+    };
+    let at = |t: usize| acc.get(t).copied().unwrap_or_default();
+    let (lo_l, up_l) = (ol.map(|t| at(t).lo), ol.map(|t| at(t).hi));
+    if ol == or {
+        // The usual case (the terms' `c_l` and `c_r` in the same order):
+        // both ends see the same weight arrays, as in generated code, so
+        // what the two ends compute from the weights alone is shared.
+        return reduce_interval(alg, cl, &lo_l, &up_l, cr, &lo_l, &up_l);
+    }
+    let (lo_r, up_r) = (or.map(|t| at(t).lo), or.map(|t| at(t).hi));
+    reduce_interval(alg, cl, &lo_l, &up_l, cr, &lo_r, &up_r)
+}
+
+/// `v` as `n` copies of `value`, allocating only when its length changes.
+fn refill<T: Copy>(v: &mut Vec<T>, n: usize, value: T) {
+    if v.len() == n {
+        v.fill(value);
+    } else {
+        v.clear();
+        v.resize(n, value);
     }
 }
 

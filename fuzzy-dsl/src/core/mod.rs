@@ -48,7 +48,7 @@ pub use infer::{
 };
 pub use input::{Universe, segment};
 pub use interval::Interval;
-pub use mf::{It2Set, Mf};
+pub use mf::{It2Set, Mf, Trapezoid};
 pub use snorm::{SNorm, disjunction};
 pub use tnorm::TNorm;
 pub use tr::{Side, TrAlgorithm};

@@ -42,6 +42,7 @@ macro_rules! visitor {
         }
     };
 }
+pub(crate) use trap::eval as trapezoid;
 pub(crate) use visitor;
 
 registry::shapes! {
@@ -148,6 +149,9 @@ pub trait Shape: Copy + Into<Mf> {
 
     /// `[a, b, c, d]` of a shape that is the trapezoid `h · trap(a, b, c,
     /// d)` (a triangle: `c = b`), for the tri/trap FOU scaling and tuners.
+    /// Such a shape evaluates by `trap::eval` on these parameters with its
+    /// [`Shape::slopes`], bit for bit: the interpreter evaluates it so
+    /// ([`crate::core::Trapezoid`]; tested in `core::mf`).
     fn trapezoid(&self) -> Option<[f64; 4]> {
         None
     }

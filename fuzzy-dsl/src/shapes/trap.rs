@@ -147,10 +147,12 @@ pub(super) fn unit<F: Float>(x: F, a: F, b: F, c: F, d: F, inv_rise: F, inv_fall
     }
 }
 
-/// `h` times the unit trapezoid on `(a, b, c, d)`.
+/// `h` times the unit trapezoid on `(a, b, c, d)`: how the triangle and
+/// the trapezoid evaluate (and [`crate::core::Trapezoid::eval`], the
+/// interpreter's form of either).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn eval<F: Float>(x: F, a: F, b: F, c: F, d: F, h: F, [r, f]: [F; 2]) -> F {
+pub(crate) fn eval<F: Float>(x: F, a: F, b: F, c: F, d: F, h: F, [r, f]: [F; 2]) -> F {
     h * unit(x, a, b, c, d, r, f)
 }
 

@@ -17,7 +17,7 @@ visitor!(Support() -> Option<(f64, f64)>, |s| s.support());
 visitor!(PiecewiseLinear() -> bool, |s| { let _ = s; S::PIECEWISE_LINEAR });
 visitor!(Breakpoints() -> ([f64; 4], usize), |s| s.breakpoints());
 visitor!(Points() -> &'static [(f64, f64)], |s| s.points());
-visitor!(Trapezoid() -> Option<[f64; 4]>, |s| s.trapezoid());
+visitor!(TrapezoidParams() -> Option<[f64; 4]>, |s| s.trapezoid());
 visitor!(Peaks() -> [f64; 2], |s| s.peaks());
 visitor!(Name() -> &'static str, |s| { let _ = s; S::NAME });
 
@@ -90,7 +90,7 @@ impl Mf {
     /// `[a, b, c, d]` of a triangle (`c = b`) or trapezoid; `None` for the
     /// other shapes.
     pub fn trapezoid(&self) -> Option<[f64; 4]> {
-        self.visit(Trapezoid())
+        self.visit(TrapezoidParams())
     }
 
     /// Where the MF peaks (a triangle's apex twice, a trapezoid's plateau
@@ -103,6 +103,54 @@ impl Mf {
     /// constructor builds, a name in words (`gauss plateau`).
     pub fn name(&self) -> &'static str {
         self.visit(Name())
+    }
+}
+
+/// A triangle or trapezoid MF as the parameters its evaluation takes: the
+/// trapezoid `h · trap(a, b, c, d)` (a triangle `(a, b, c)` is `(a, b, b,
+/// c)`) and its [`Mf::slopes`]. [`Trapezoid::eval`] is the same function
+/// the shape's own evaluation calls, so the same bits, without the
+/// dispatch over every shape: the interpreter's plan keeps its terms in
+/// this form where it can (`fuzzy_dsl::plan::flat`).
+///
+/// ```
+/// use fuzzy_dsl::core::Mf;
+/// let m = Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 0.8 };
+/// let t = m.as_trapezoid().unwrap();
+/// assert_eq!((t.b, t.c), (0.6, 0.6));
+/// assert_eq!(t.eval(0.3).to_bits(), m.eval(0.3).to_bits());
+/// assert!(Mf::Gauss { mean: 0.0, sigma: 1.0, h: 1.0 }.as_trapezoid().is_none());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trapezoid {
+    /// Left foot.
+    pub a: f64,
+    /// Left end of the plateau.
+    pub b: f64,
+    /// Right end of the plateau.
+    pub c: f64,
+    /// Right foot.
+    pub d: f64,
+    /// Height.
+    pub h: f64,
+    /// The MF's [`Mf::slopes`].
+    pub slopes: [f64; 2],
+}
+
+impl Trapezoid {
+    /// The membership degree of `x`, which must not be NaN (the shape's
+    /// evaluation after [`Mf::eval`]'s NaN test).
+    #[inline(always)]
+    pub fn eval(&self, x: f64) -> f64 {
+        crate::shapes::trapezoid(x, self.a, self.b, self.c, self.d, self.h, self.slopes)
+    }
+}
+
+impl Mf {
+    /// The MF as a [`Trapezoid`], if its shape is one ([`Mf::trapezoid`]).
+    pub fn as_trapezoid(&self) -> Option<Trapezoid> {
+        let [a, b, c, d] = self.trapezoid()?;
+        Some(Trapezoid { a, b, c, d, h: self.height(), slopes: self.slopes() })
     }
 }
 
@@ -183,5 +231,41 @@ impl It2Set {
     /// Whether the set is type-1 (lower = upper).
     pub fn is_type1(&self) -> bool {
         self.upper == self.lower
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Mf;
+
+    /// [`Trapezoid::eval`](super::Trapezoid::eval) gives the shape's own
+    /// bits for triangles and trapezoids with and without shoulders, at
+    /// their breakpoints, between them and outside, ±∞ included; only
+    /// triangles and trapezoids are trapezoids.
+    #[test]
+    fn trapezoid_form_evaluates_as_the_shape() {
+        let shapes = [
+            Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 0.8 },
+            Mf::Tri { a: 0.0, b: 0.0, c: 0.05, h: 1.0 },
+            Mf::Tri { a: -0.5, b: 0.5, c: 0.5, h: 1.0 },
+            Mf::Trap { a: 0.0, b: 0.0, c: 0.05, d: 0.3, h: 1.0 },
+            Mf::Trap { a: 0.8, b: 2.0, c: 6.0, d: 6.0, h: 0.8 },
+            Mf::Trap { a: -1.0, b: -0.3, c: 0.2, d: 1.7, h: 0.6 },
+            Mf::Trap { a: 1.0, b: 1.0, c: 1.0, d: 1.0, h: 1.0 },
+        ];
+        for m in shapes {
+            let t = m.as_trapezoid().expect("a triangle or trapezoid");
+            let mut xs: Vec<f64> = (0..=400).map(|k| -2.0 + k as f64 * 0.02).collect();
+            xs.extend([t.a, t.b, t.c, t.d, f64::INFINITY, f64::NEG_INFINITY]);
+            for x in xs {
+                assert_eq!(t.eval(x).to_bits(), m.eval(x).to_bits(), "{m:?} at {x}");
+            }
+        }
+        let others = [
+            Mf::Gauss { mean: 0.0, sigma: 1.0, h: 1.0 },
+            Mf::Ramp { start: 0.0, end: 1.0, h: 1.0 },
+            Mf::Rectangle { start: 0.0, end: 1.0, h: 1.0 },
+        ];
+        assert!(others.iter().all(|m| m.as_trapezoid().is_none()));
     }
 }
