@@ -91,8 +91,11 @@ pub struct Spec {
 pub struct Scratch {
     memberships: Vec<Interval>,
     stack: Vec<Interval>,
-    /// The live rules (bit `r` of word `r / 64`).
+    /// The live rules (bit `r` of word `r / 64`), without a combination
+    /// table.
     mask: Vec<u64>,
+    /// The live rules' indices, from `mask`.
+    live_rules: Vec<usize>,
     term_firing: Vec<Interval>,
     lo_l: Vec<f64>,
     up_l: Vec<f64>,
@@ -199,8 +202,17 @@ impl Spec {
                 got: out.len(),
             });
         }
-        let Scratch { memberships: mu, stack, mask, term_firing: acc, lo_l, up_l, lo_r, up_r } =
-            scratch;
+        let Scratch {
+            memberships: mu,
+            stack,
+            mask,
+            live_rules,
+            term_firing: acc,
+            lo_l,
+            up_l,
+            lo_r,
+            up_r,
+        } = scratch;
         let (plan, fp) = (&self.plan, &self.flat);
         // Only live terms are written and, in conjunctions, read: the table
         // is cleared only when a program may read the others.
@@ -255,8 +267,27 @@ impl Spec {
         let t = plan.activation_threshold;
         let centre_of_sets = plan.type_reduction == TypeReduction::CentreOfSets;
         let (nc, no) = (fp.clauses_per_rule, fp.consequents_per_rule);
-        let mut fire = |r: usize| {
-            let Some(rule) = fp.rules.get(r) else { return };
+        let live: &[usize] = match table {
+            Some(table) => {
+                let c = combination;
+                let range = table.start.get(c..c.wrapping_add(2)).unwrap_or(&[0, 0]);
+                table.rules.get(range[0]..range[1]).unwrap_or(&[])
+            }
+            None => {
+                live_rules.clear();
+                live_rules.reserve(fp.rules.len());
+                for (w, &word) in mask.iter().enumerate() {
+                    let mut bits = word;
+                    while bits != 0 {
+                        live_rules.push(w * 64 + bits.trailing_zeros() as usize);
+                        bits &= bits - 1;
+                    }
+                }
+                live_rules
+            }
+        };
+        for &r in live {
+            let Some(rule) = fp.rules.get(r) else { break };
             let mu_at = |k: usize| mu.get(k).copied().unwrap_or_default();
             let f = if rule.program {
                 self.run_program(stack, mu, r)
@@ -280,21 +311,6 @@ impl Spec {
                     } else {
                         accumulate_max(a, f);
                     }
-                }
-            }
-        };
-        if let Some(table) = table {
-            let c = combination;
-            let range = table.start.get(c..c.wrapping_add(2)).unwrap_or(&[0, 0]);
-            for &r in table.rules.get(range[0]..range[1]).unwrap_or(&[]) {
-                fire(r);
-            }
-        } else {
-            for (w, &word) in mask.iter().enumerate() {
-                let mut bits = word;
-                while bits != 0 {
-                    fire(w * 64 + bits.trailing_zeros() as usize);
-                    bits &= bits - 1;
                 }
             }
         }
