@@ -8,7 +8,7 @@ use crate::core::{
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
-use crate::plan::flat::FlatPlan;
+use crate::plan::flat::{FlatPlan, Point};
 use crate::plan::{Op, Plan};
 
 /// Why a spec could not be loaded.
@@ -314,14 +314,25 @@ impl Spec {
                 }
             }
         }
-        for ((op, y), &off) in plan.outputs.iter().zip(out.iter_mut()).zip(&fp.output_offset) {
-            let acc = acc.get(off..off + op.n_terms).unwrap_or(&[]);
+        let all = &acc[..];
+        for (o, ((op, y), &off)) in
+            plan.outputs.iter().zip(out.iter_mut()).zip(&fp.output_offset).enumerate()
+        {
+            let acc = all.get(off..off + op.n_terms).unwrap_or(&[]);
             // 4. Type reduction.
             let alg = plan.algorithm;
             let r = match plan.type_reduction {
-                TypeReduction::CentreOfSets => {
-                    reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r])
-                }
+                TypeReduction::CentreOfSets => match table {
+                    Some(table) if alg == TrAlgorithm::Km && op.n_terms <= 8 => {
+                        let at = (combination.wrapping_mul(plan.outputs.len()) + o) * 2;
+                        let range = table.points_start.get(at..at.wrapping_add(3));
+                        let range = range.unwrap_or(&[0, 0, 0]);
+                        let left = table.points.get(range[0]..range[1]).unwrap_or(&[]);
+                        let right = table.points.get(range[1]..range[2]).unwrap_or(&[]);
+                        reduce_points(left, right, all)
+                    }
+                    _ => reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
+                },
                 TypeReduction::Centroid => reduce_centroid(plan, op, acc, lo_l, up_l),
             };
             // 5. Default when nothing fired.
@@ -418,6 +429,42 @@ fn reduce_centroid(
         // Type-1 only (validated): lower = upper.
         d => defuzzify(d, plan.algorithm, &op.samples, up),
     }
+}
+
+/// Centre-of-sets KM of one output over the points that can carry weight
+/// ([`crate::plan::flat::Combinations::points`]: the same bits as over all
+/// its terms), with the merged firings `acc` of all output terms.
+#[inline(always)]
+fn reduce_points(left: &[Point], right: &[Point], acc: &[Interval]) -> Interval {
+    match left.len() {
+        0 => Interval::new(f64::NAN, f64::NAN),
+        1 => reduce_few::<1>(left, right, acc),
+        2 => reduce_few::<2>(left, right, acc),
+        3 => reduce_few::<3>(left, right, acc),
+        4 => reduce_few::<4>(left, right, acc),
+        5 => reduce_few::<5>(left, right, acc),
+        6 => reduce_few::<6>(left, right, acc),
+        7 => reduce_few::<7>(left, right, acc),
+        _ => reduce_few::<8>(left, right, acc),
+    }
+}
+
+/// [`reduce_points`] over `N` points, on arrays of that length.
+#[inline(never)]
+fn reduce_few<const N: usize>(left: &[Point], right: &[Point], acc: &[Interval]) -> Interval {
+    let (Ok(l), Ok(r)) = (<&[Point; N]>::try_from(left), <&[Point; N]>::try_from(right)) else {
+        return Interval::new(f64::NAN, f64::NAN);
+    };
+    let at = |p: &Point| acc.get(p.term).copied().unwrap_or_default();
+    let (xl, lo_l, up_l) = (l.map(|p| p.x), l.map(|p| at(&p).lo), l.map(|p| at(&p).hi));
+    let xr = r.map(|p| p.x);
+    if l.iter().zip(r).all(|(a, b)| a.term == b.term) {
+        // The usual case (`c_l` and `c_r` in the same order): both ends on
+        // the same weight arrays, as in generated code.
+        return reduce_interval(TrAlgorithm::Km, &xl, &lo_l, &up_l, &xr, &lo_l, &up_l);
+    }
+    let (lo_r, up_r) = (r.map(|p| at(&p).lo), r.map(|p| at(&p).hi));
+    reduce_interval(TrAlgorithm::Km, &xl, &lo_l, &up_l, &xr, &lo_r, &up_r)
 }
 
 /// Centre-of-sets type reduction of an output with `N` terms (its merged

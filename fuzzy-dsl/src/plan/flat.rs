@@ -94,13 +94,33 @@ pub struct FlatInput {
 
 /// Per combination of the inputs' segments (index `Σ segment_i ·
 /// stride_i`), the rules that can fire.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Combinations {
     /// Per combination and one past the end: where its rules start in
     /// `rules`.
     pub start: Vec<usize>,
     /// Rule indices, ascending per combination.
     pub rules: Vec<usize>,
+    /// Per combination, output and end (`(c · n_outputs + o) · 2`, `+ 1`
+    /// for the right end), and one past the end: where the points that can
+    /// carry weight start in `points` (centre of sets; otherwise empty).
+    pub points_start: Vec<usize>,
+    /// The points of centre-of-sets type reduction that can carry weight:
+    /// the output terms some rule of the combination concludes, in the
+    /// order of the end's centroids (`c_l` ascending for the left end,
+    /// `c_r` for the right). Every other term fires exactly `[0, 0]`, and
+    /// KM drops weightless points before it reduces (`core::tr`'s few-point
+    /// KM), so KM over these points gives the same bits as over all.
+    pub points: Vec<Point>,
+}
+
+/// A point of centre-of-sets type reduction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Point {
+    /// The term, as an index into the output-term table.
+    pub term: usize,
+    /// Its centroid end (`c_l` or `c_r`).
+    pub x: f64,
 }
 
 /// The largest combination table built (entries); beyond it the rule
@@ -250,6 +270,15 @@ impl FlatPlan {
             consequents.extend(padded(head, consequents_per_rule, spare_acc));
         }
         let reads_dead_terms = rules.iter().any(|r| r.program);
+        let combinations = combinations.map(|mut table| {
+            if plan.type_reduction == crate::model::TypeReduction::CentreOfSets {
+                let per_rule = |r: usize| {
+                    consequents.get(r * consequents_per_rule..(r + 1) * consequents_per_rule)
+                };
+                add_points(&mut table, plan, &output_offset, per_rule);
+            }
+            table
+        });
         FlatPlan {
             term_offset,
             n_memberships: n_terms + 1,
@@ -305,5 +334,33 @@ fn combinations(
         }
     }
     start.push(rules.len());
-    Some(Combinations { start, rules })
+    Some(Combinations { start, rules, points_start: Vec::new(), points: Vec::new() })
+}
+
+/// Fills [`Combinations::points`]: per combination and output, the terms
+/// its rules conclude (`consequents(r)`: rule `r`'s output-term indices),
+/// in each end's centroid order.
+fn add_points<'a>(
+    table: &mut Combinations,
+    plan: &Plan,
+    output_offset: &[usize],
+    consequents: impl Fn(usize) -> Option<&'a [usize]>,
+) {
+    let n = table.start.len().saturating_sub(1);
+    for c in 0..n {
+        let rules = table.rules.get(table.start[c]..table.start[c + 1]).unwrap_or(&[]);
+        let concluded: Vec<usize> =
+            rules.iter().flat_map(|&r| consequents(r).unwrap_or(&[]).iter().copied()).collect();
+        for (op, &off) in plan.outputs.iter().zip(output_offset) {
+            for (order, xs) in [(&op.order_l, &op.cl_sorted), (&op.order_r, &op.cr_sorted)] {
+                table.points_start.push(table.points.len());
+                for (&t, &x) in order.iter().zip(xs) {
+                    if concluded.contains(&(off + t)) {
+                        table.points.push(Point { term: off + t, x });
+                    }
+                }
+            }
+        }
+    }
+    table.points_start.push(table.points.len());
 }
