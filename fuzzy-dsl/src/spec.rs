@@ -322,17 +322,13 @@ impl Spec {
             // 4. Type reduction.
             let alg = plan.algorithm;
             let r = match plan.type_reduction {
-                TypeReduction::CentreOfSets => match table {
-                    Some(table) if alg == TrAlgorithm::Km && op.n_terms <= 8 => {
-                        let at = (combination.wrapping_mul(plan.outputs.len()) + o) * 2;
-                        let range = table.points_start.get(at..at.wrapping_add(3));
-                        let range = range.unwrap_or(&[0, 0, 0]);
-                        let left = table.points.get(range[0]..range[1]).unwrap_or(&[]);
-                        let right = table.points.get(range[1]..range[2]).unwrap_or(&[]);
-                        reduce_points(left, right, all)
+                TypeReduction::CentreOfSets => {
+                    let points = table.filter(|_| alg == TrAlgorithm::Km && op.n_terms <= 8);
+                    match points.and_then(|t| t.points(combination, plan.outputs.len(), o)) {
+                        Some((left, right)) => reduce_points(left, right, all),
+                        None => reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
                     }
-                    _ => reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
-                },
+                }
                 TypeReduction::Centroid => reduce_centroid(plan, op, acc, lo_l, up_l),
             };
             // 5. Default when nothing fired.
@@ -514,4 +510,117 @@ fn gather(lo: &mut Vec<f64>, up: &mut Vec<f64>, f: &[Interval], order: &[usize])
     up.clear();
     lo.extend(order.iter().map(|&t| f[t].lo));
     up.extend(order.iter().map(|&t| f[t].hi));
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::{Scratch, Spec};
+    use crate::core::{Interval, TrAlgorithm};
+    use crate::model::TypeReduction;
+
+    /// The specs of the repository the tables are checked on, by path from
+    /// the crate.
+    const SPECS: [&str; 5] = [
+        "../specs/flc_rt.fzl",
+        "../specs/flc_ro.fzl",
+        "../specs/route_turn.fzl",
+        "../specs/examples/connectives_it2.fzl",
+        "../specs/examples/tipper_t1.fzl",
+    ];
+
+    /// Inputs spread over each universe, its ends, beyond them, ±∞ and NaN.
+    fn inputs(spec: &Spec) -> Vec<Vec<f64>> {
+        let per_input: Vec<Vec<f64>> = spec
+            .model()
+            .inputs
+            .iter()
+            .map(|v| {
+                let (lo, hi) = (v.universe.lo, v.universe.hi);
+                let mut xs: Vec<f64> = (0..=40).map(|k| lo + (hi - lo) * k as f64 / 40.0).collect();
+                xs.extend([lo - 1.0, hi + 1.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+                xs
+            })
+            .collect();
+        // Every input at every value, the others cycling through theirs.
+        (0..per_input.iter().map(Vec::len).max().unwrap_or(0) * 7)
+            .map(|k| {
+                per_input
+                    .iter()
+                    .enumerate()
+                    .map(|(i, xs)| xs[(k * (2 * i + 1)) % xs.len()])
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn eval(spec: &Spec, x: &[f64]) -> Vec<(u64, u64)> {
+        let mut out = vec![Interval::ZERO; spec.model().outputs.len()];
+        spec.eval_with(&mut Scratch::default(), x, &mut out).unwrap();
+        out.iter().map(|y| (y.lo.to_bits(), y.hi.to_bits())).collect()
+    }
+
+    /// The interpreter's shortcuts change no bit: the same results with the
+    /// combination table's type-reduction points dropped (KM over every
+    /// term of the output), and with the whole table dropped (the AND of
+    /// the segments' rule masks walked, as for specs whose table would be
+    /// too large), for the repository's specs under centre of sets (KM and
+    /// EKM) and centroid. The table path itself is checked against the
+    /// generated code by `tests/differential.rs`.
+    #[test]
+    fn combination_table_and_its_points_change_no_bit() {
+        for path in SPECS {
+            let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+            let loaded = Spec::from_file(&file).unwrap();
+            let variants = [
+                (TypeReduction::CentreOfSets, TrAlgorithm::Km),
+                (TypeReduction::CentreOfSets, TrAlgorithm::Ekm),
+                (TypeReduction::Centroid, TrAlgorithm::Km),
+            ];
+            for (type_reduction, algorithm) in variants {
+                let mut s = loaded.model().settings;
+                (s.type_reduction, s.algorithm) = (type_reduction, algorithm);
+                if s.defuzzifier != crate::core::Defuzzifier::Centroid {
+                    continue;
+                }
+                let spec = loaded.clone().with_settings(s);
+                let table = spec.flat.combinations.clone().unwrap();
+                assert_eq!(
+                    table.points.is_empty(),
+                    type_reduction != TypeReduction::CentreOfSets,
+                    "{path}"
+                );
+                let mut no_points = spec.clone();
+                if let Some(t) = no_points.flat.combinations.as_mut() {
+                    t.points_start.clear();
+                }
+                let mut no_table = spec.clone();
+                no_table.flat.combinations = None;
+                for x in inputs(&spec) {
+                    let want = eval(&spec, &x);
+                    assert_eq!(eval(&no_points, &x), want, "{path} {s:?} at {x:?}");
+                    assert_eq!(eval(&no_table, &x), want, "{path} {s:?} at {x:?}");
+                }
+            }
+        }
+    }
+
+    /// FLC-RT's table, counted by hand from its rule table and MFs: 5
+    /// segments of `d_rt` (cuts 0.1, 0.3, 0.8, 1.5) and 8 of `theta_rt`
+    /// (cuts −1.6, −0.8, −0.5, 0, 0.5, 0.8, 1.6), each with its NaN segment:
+    /// 6 · 9 = 54 combinations; at most 2 live terms per input segment, so
+    /// at most 4 of the 15 rules per combination.
+    #[test]
+    fn flc_rt_table_has_54_combinations_of_at_most_4_rules() {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../specs/flc_rt.fzl");
+        let spec = Spec::from_file(file).unwrap();
+        let table = spec.flat.combinations.as_ref().unwrap();
+        assert_eq!(table.start.len(), 54 + 1);
+        let most = table.start.windows(2).map(|w| w[1] - w[0]).max();
+        assert_eq!(most, Some(4));
+        // d_rt in (0.1, 0.3] (S, M) and theta_rt in (−0.5, 0] (N, Z):
+        // rules S/N, S/Z, M/N, M/Z = 2, 3, 7, 8 (1-based), segment 1 + 3 · 6.
+        let c = 1 + 3 * 6;
+        assert_eq!(&table.rules[table.start[c]..table.start[c + 1]], &[1, 2, 6, 7]);
+    }
 }

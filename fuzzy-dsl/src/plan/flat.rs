@@ -114,6 +114,18 @@ pub struct Combinations {
     pub points: Vec<Point>,
 }
 
+impl Combinations {
+    /// The points of output `o` (of `n_outputs`) that can carry weight in
+    /// combination `c`, for the left and the right end; `None` when the
+    /// table has none (not centre of sets).
+    #[inline(always)]
+    pub fn points(&self, c: usize, n_outputs: usize, o: usize) -> Option<(&[Point], &[Point])> {
+        let at = c.checked_mul(n_outputs)?.checked_add(o)?.checked_mul(2)?;
+        let range = self.points_start.get(at..at.checked_add(3)?)?;
+        Some((self.points.get(range[0]..range[1])?, self.points.get(range[1]..range[2])?))
+    }
+}
+
 /// A point of centre-of-sets type reduction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Point {
