@@ -5,12 +5,15 @@
 //!
 //! - memberships live in one table, input after input (`term_offset`),
 //!   then a slot that holds `[1, 1]` ([`FlatPlan::one`]);
-//! - per input segment (NaN segment included): its live terms, and a bit
-//!   mask of the rules that input does not force to `[0, 0]`;
+//! - per input segment (NaN segment included): its live terms, each with
+//!   its evaluation ([`TermEval`]: triangles and trapezoids by their
+//!   parameters, without the dispatch over every shape), and a bit mask of
+//!   the rules that input does not force to `[0, 0]`;
 //! - per combination of the inputs' segments (when there are not too many,
 //!   [`Combinations`]): the rules that no input's segment forces to
-//!   `[0, 0]`, in rule order; otherwise the AND of the segments' masks is
-//!   walked;
+//!   `[0, 0]`, in rule order, and for centre of sets the output terms they
+//!   conclude, the only points KM can weight; otherwise the AND of the
+//!   segments' masks is walked and KM runs over every term;
 //! - a rule whose condition is a left fold of `and` over plain clauses
 //!   (every rule of a rule table) is a list of membership indices, folded
 //!   with [`crate::core::firing`] in that order (the order of its postfix
