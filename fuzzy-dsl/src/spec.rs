@@ -3,12 +3,12 @@
 use std::path::{Path, PathBuf};
 
 use crate::core::{
-    Defuzzifier, Interval, accumulate_max, accumulate_sum, activate, aggregate, defuzzify,
-    disjunction, finish, firing, reduce_interval, segment,
+    Defuzzifier, Interval, TrAlgorithm, accumulate_max, accumulate_sum, activate, aggregate,
+    defuzzify, disjunction, finish, firing, reduce_interval, segment,
 };
 use crate::diagnostic::Diagnostics;
 use crate::model::{Model, TypeReduction};
-use crate::plan::flat::{Condition, FlatPlan};
+use crate::plan::flat::{FlatPlan, Point};
 use crate::plan::{Op, Plan};
 
 /// Why a spec could not be loaded.
@@ -91,8 +91,11 @@ pub struct Spec {
 pub struct Scratch {
     memberships: Vec<Interval>,
     stack: Vec<Interval>,
-    /// The live rules (bit `r` of word `r / 64`).
+    /// The live rules (bit `r` of word `r / 64`), without a combination
+    /// table.
     mask: Vec<u64>,
+    /// The live rules' indices, from `mask`.
+    live_rules: Vec<usize>,
     term_firing: Vec<Interval>,
     lo_l: Vec<f64>,
     up_l: Vec<f64>,
@@ -199,34 +202,60 @@ impl Spec {
                 got: out.len(),
             });
         }
-        let Scratch { memberships: mu, stack, mask, term_firing: acc, lo_l, up_l, lo_r, up_r } =
-            scratch;
+        let Scratch {
+            memberships: mu,
+            stack,
+            mask,
+            live_rules,
+            term_firing: acc,
+            lo_l,
+            up_l,
+            lo_r,
+            up_r,
+        } = scratch;
         let (plan, fp) = (&self.plan, &self.flat);
-        mu.clear();
-        mu.resize(fp.n_memberships, Interval::ZERO);
-        mask.clear();
-        mask.resize(fp.words, !0);
+        // Only live terms are written and, in conjunctions, read: the table
+        // is cleared only when a program may read the others.
+        if mu.len() != fp.n_memberships {
+            mu.clear();
+            mu.resize(fp.n_memberships, Interval::ZERO);
+        } else if fp.reads_dead_terms {
+            mu.fill(Interval::ZERO);
+        }
+        if let Some(one) = mu.get_mut(fp.one) {
+            *one = Interval::new(1.0, 1.0);
+        }
+        let table = fp.combinations.as_ref();
+        if table.is_none() {
+            refill(mask, fp.words, !0);
+        }
         // 1. Each input clamped and placed in its sparse-firing segment;
         //    only that segment's live terms are evaluated (the others are
-        //    exactly [0, 0]), and only the rules that no input's segment
-        //    forces to [0, 0] stay in the mask.
-        for (((v, segs), &x), &base) in
-            m.inputs.iter().zip(&plan.segments).zip(inputs).zip(&fp.segment_base)
+        //    exactly [0, 0]); the segments give the combination whose
+        //    rules can fire (or, without a table, the mask of those rules).
+        let mut combination = 0usize;
+        for (((v, segs), &x), input) in
+            m.inputs.iter().zip(&plan.segments).zip(inputs).zip(&fp.inputs)
         {
             let (x, s) = match v.universe.clamp(x) {
                 Some(x) => (x, segment(x, &segs.cuts)),
                 None => (0.0, segs.nan()),
             };
-            let g = base + s;
+            let g = input.segments + s;
             let live = fp.live_start.get(g..g + 2).unwrap_or(&[0, 0]);
-            for &k in fp.live_terms.get(live[0]..live[1]).unwrap_or(&[]) {
-                if let (Some(slot), Some((set, slopes))) = (mu.get_mut(k), fp.sets.get(k)) {
-                    *slot = set.eval_with_slopes(x, slopes);
+            for term in fp.live_terms.get(live[0]..live[1]).unwrap_or(&[]) {
+                if let Some(slot) = mu.get_mut(term.slot) {
+                    *slot = term.eval.eval(x);
                 }
             }
-            let words = fp.rule_masks.get(g * fp.words..(g + 1) * fp.words).unwrap_or(&[]);
-            for (w, &bits) in mask.iter_mut().zip(words) {
-                *w &= bits;
+            if table.is_some() {
+                combination = combination.wrapping_add(s.wrapping_mul(input.stride));
+            } else {
+                let own = input.masks + s * fp.words;
+                let words = fp.rule_masks.get(own..own + fp.words).unwrap_or(&[]);
+                for (w, &bits) in mask.iter_mut().zip(words) {
+                    *w &= bits;
+                }
             }
         }
         // 2–3. Each live rule's firing interval (a rule-table conjunction
@@ -234,67 +263,73 @@ impl Spec {
         //    program), times its weight (not applied when 1, as in generated
         //    code), after the activation threshold; merged into its
         //    consequent terms in rule order.
-        acc.clear();
-        acc.resize(fp.n_output_terms, Interval::ZERO);
+        refill(acc, fp.n_output_terms, Interval::ZERO);
         let t = plan.activation_threshold;
         let centre_of_sets = plan.type_reduction == TypeReduction::CentreOfSets;
-        for (w, &word) in mask.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                let r = w * 64 + bits.trailing_zeros() as usize;
-                bits &= bits - 1;
-                let (Some(rule), Some(cond)) = (plan.rules.get(r), fp.conditions.get(r)) else {
-                    break;
-                };
-                let f = match *cond {
-                    Condition::Conjunction { start, end } => {
-                        let clauses = fp.clauses.get(start..end).unwrap_or(&[]);
-                        let mut it =
-                            clauses.iter().map(|&k| mu.get(k).copied().unwrap_or_default());
+        let (nc, no) = (fp.clauses_per_rule, fp.consequents_per_rule);
+        let live: &[usize] = match table {
+            Some(table) => {
+                let c = combination;
+                let range = table.start.get(c..c.wrapping_add(2)).unwrap_or(&[0, 0]);
+                table.rules.get(range[0]..range[1]).unwrap_or(&[])
+            }
+            None => {
+                live_rules.clear();
+                live_rules.reserve(fp.rules.len());
+                for (w, &word) in mask.iter().enumerate() {
+                    let mut bits = word;
+                    while bits != 0 {
+                        live_rules.push(w * 64 + bits.trailing_zeros() as usize);
+                        bits &= bits - 1;
+                    }
+                }
+                live_rules
+            }
+        };
+        for &r in live {
+            let Some(rule) = fp.rules.get(r) else { break };
+            let mu_at = |k: usize| mu.get(k).copied().unwrap_or_default();
+            let f = if rule.program {
+                self.run_program(stack, mu, r)
+            } else {
+                match *fp.clauses.get(r * nc..(r + 1) * nc).unwrap_or(&[]) {
+                    // A rule table's cell over two inputs.
+                    [a, b] => firing(plan.t_norm, mu_at(a), mu_at(b)),
+                    ref clauses => {
+                        let mut it = clauses.iter().map(|&k| mu_at(k));
                         let first = it.next().unwrap_or_default();
                         it.fold(first, |a, b| firing(plan.t_norm, a, b))
                     }
-                    Condition::Program => self.run_program(stack, mu, rule),
-                };
-                let f = if rule.weight == 1.0 { f } else { f.scale(rule.weight) };
-                let f = if t > 0.0 { activate(f, t) } else { f };
-                let cs = fp.consequent_start.get(r..r + 2).unwrap_or(&[0, 0]);
-                for &c in fp.consequents.get(cs[0]..cs[1]).unwrap_or(&[]) {
-                    if let Some(a) = acc.get_mut(c) {
-                        if centre_of_sets {
-                            accumulate_sum(a, f);
-                        } else {
-                            accumulate_max(a, f);
-                        }
+                }
+            };
+            let f = if rule.weight == 1.0 { f } else { f.scale(rule.weight) };
+            let f = if t > 0.0 { activate(f, t) } else { f };
+            for &c in fp.consequents.get(r * no..(r + 1) * no).unwrap_or(&[]) {
+                if let Some(a) = acc.get_mut(c) {
+                    if centre_of_sets {
+                        accumulate_sum(a, f);
+                    } else {
+                        accumulate_max(a, f);
                     }
                 }
             }
         }
-        for ((op, y), &off) in plan.outputs.iter().zip(out.iter_mut()).zip(&fp.output_offset) {
-            let acc = acc.get(off..off + op.n_terms).unwrap_or(&[]);
+        let all = &acc[..];
+        for (o, ((op, y), &off)) in
+            plan.outputs.iter().zip(out.iter_mut()).zip(&fp.output_offset).enumerate()
+        {
+            let acc = all.get(off..off + op.n_terms).unwrap_or(&[]);
             // 4. Type reduction.
             let alg = plan.algorithm;
             let r = match plan.type_reduction {
                 TypeReduction::CentreOfSets => {
-                    gather(lo_l, up_l, acc, &op.order_l);
-                    gather(lo_r, up_r, acc, &op.order_r);
-                    reduce_interval(alg, &op.cl_sorted, lo_l, up_l, &op.cr_sorted, lo_r, up_r)
-                }
-                TypeReduction::Centroid => {
-                    let n = op.samples.len();
-                    lo_l.clear();
-                    lo_l.resize(n, 0.0);
-                    up_l.clear();
-                    up_l.resize(n, 0.0);
-                    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo_l, up_l);
-                    match plan.defuzzifier {
-                        Defuzzifier::Centroid => {
-                            crate::core::tr::reduce_both(alg, &op.samples, lo_l, up_l)
-                        }
-                        // Type-1 only (validated): lower = upper.
-                        d => defuzzify(d, alg, &op.samples, up_l),
+                    let points = table.filter(|_| alg == TrAlgorithm::Km && op.n_terms <= 8);
+                    match points.and_then(|t| t.points(combination, plan.outputs.len(), o)) {
+                        Some((left, right)) => reduce_points(left, right, all),
+                        None => reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
                     }
                 }
+                TypeReduction::Centroid => reduce_centroid(plan, op, acc, lo_l, up_l),
             };
             // 5. Default when nothing fired.
             *y = finish(r, op.default);
@@ -304,12 +339,8 @@ impl Spec {
 
     /// A rule condition's postfix program on the memberships `mu`: hedges,
     /// `and` by the t-norm, `or` by the s-norm.
-    fn run_program(
-        &self,
-        stack: &mut Vec<Interval>,
-        mu: &[Interval],
-        r: &crate::plan::RulePlan,
-    ) -> Interval {
+    fn run_program(&self, stack: &mut Vec<Interval>, mu: &[Interval], rule: usize) -> Interval {
+        let Some(r) = self.plan.rules.get(rule) else { return Interval::ZERO };
         stack.clear();
         stack.reserve(self.plan.stack_depth);
         for op in self.plan.ops.get(r.start..r.end).unwrap_or(&[]) {
@@ -333,10 +364,263 @@ impl Spec {
     }
 }
 
+/// Centre-of-sets type reduction of one output from its terms' merged
+/// firings `acc`. KM (the default) over at most 8 terms runs on arrays
+/// ([`reduce_terms`]) with the algorithm a constant, so that only its code
+/// is on the path; the rest gathers into the scratch buffers.
+#[inline(always)]
+fn reduce_centre_of_sets(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    [lo_l, up_l, lo_r, up_r]: [&mut Vec<f64>; 4],
+) -> Interval {
+    const KM: TrAlgorithm = TrAlgorithm::Km;
+    match (alg, op.n_terms) {
+        (KM, 1) => reduce_terms::<1>(KM, op, acc),
+        (KM, 2) => reduce_terms::<2>(KM, op, acc),
+        (KM, 3) => reduce_terms::<3>(KM, op, acc),
+        (KM, 4) => reduce_terms::<4>(KM, op, acc),
+        (KM, 5) => reduce_terms::<5>(KM, op, acc),
+        (KM, 6) => reduce_terms::<6>(KM, op, acc),
+        (KM, 7) => reduce_terms::<7>(KM, op, acc),
+        (KM, 8) => reduce_terms::<8>(KM, op, acc),
+        _ => reduce_gathered(alg, op, acc, [lo_l, up_l, lo_r, up_r]),
+    }
+}
+
+/// [`reduce_centre_of_sets`] for any algorithm and number of terms: the
+/// firings gathered into the centroid orders in `bufs`.
+#[inline(never)]
+fn reduce_gathered(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    [lo_l, up_l, lo_r, up_r]: [&mut Vec<f64>; 4],
+) -> Interval {
+    gather(lo_l, up_l, acc, &op.order_l);
+    gather(lo_r, up_r, acc, &op.order_r);
+    reduce_interval(alg, &op.cl_sorted, lo_l, up_l, &op.cr_sorted, lo_r, up_r)
+}
+
+/// Centroid type reduction of one output: the fired consequents aggregated
+/// on the sampled universe (into `lo`, `up`), then reduced. Not inlined:
+/// it keeps the centre-of-sets path of [`Spec::eval_with`] compact.
+#[inline(never)]
+fn reduce_centroid(
+    plan: &Plan,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+    lo: &mut Vec<f64>,
+    up: &mut Vec<f64>,
+) -> Interval {
+    let n = op.samples.len();
+    lo.clear();
+    lo.resize(n, 0.0);
+    up.clear();
+    up.resize(n, 0.0);
+    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo, up);
+    match plan.defuzzifier {
+        Defuzzifier::Centroid => crate::core::tr::reduce_both(plan.algorithm, &op.samples, lo, up),
+        // Type-1 only (validated): lower = upper.
+        d => defuzzify(d, plan.algorithm, &op.samples, up),
+    }
+}
+
+/// Centre-of-sets KM of one output over the points that can carry weight
+/// ([`crate::plan::flat::Combinations::points`]: the same bits as over all
+/// its terms), with the merged firings `acc` of all output terms.
+#[inline(always)]
+fn reduce_points(left: &[Point], right: &[Point], acc: &[Interval]) -> Interval {
+    match left.len() {
+        0 => Interval::new(f64::NAN, f64::NAN),
+        1 => reduce_few::<1>(left, right, acc),
+        2 => reduce_few::<2>(left, right, acc),
+        3 => reduce_few::<3>(left, right, acc),
+        4 => reduce_few::<4>(left, right, acc),
+        5 => reduce_few::<5>(left, right, acc),
+        6 => reduce_few::<6>(left, right, acc),
+        7 => reduce_few::<7>(left, right, acc),
+        _ => reduce_few::<8>(left, right, acc),
+    }
+}
+
+/// [`reduce_points`] over `N` points, on arrays of that length.
+#[inline(never)]
+fn reduce_few<const N: usize>(left: &[Point], right: &[Point], acc: &[Interval]) -> Interval {
+    let (Ok(l), Ok(r)) = (<&[Point; N]>::try_from(left), <&[Point; N]>::try_from(right)) else {
+        return Interval::new(f64::NAN, f64::NAN);
+    };
+    let at = |p: &Point| acc.get(p.term).copied().unwrap_or_default();
+    let (xl, lo_l, up_l) = (l.map(|p| p.x), l.map(|p| at(&p).lo), l.map(|p| at(&p).hi));
+    let xr = r.map(|p| p.x);
+    if l.iter().zip(r).all(|(a, b)| a.term == b.term) {
+        // The usual case (`c_l` and `c_r` in the same order): both ends on
+        // the same weight arrays, as in generated code.
+        return reduce_interval(TrAlgorithm::Km, &xl, &lo_l, &up_l, &xr, &lo_l, &up_l);
+    }
+    let (lo_r, up_r) = (r.map(|p| at(&p).lo), r.map(|p| at(&p).hi));
+    reduce_interval(TrAlgorithm::Km, &xl, &lo_l, &up_l, &xr, &lo_r, &up_r)
+}
+
+/// Centre-of-sets type reduction of an output with `N` terms (its merged
+/// firings `acc`), on arrays of that length, as generated code calls it: the
+/// same [`reduce_interval`], with the lengths known to the compiler so that
+/// the few-point compaction and closed forms unroll. One function per
+/// length, not inlined: [`Spec::eval_with`] stays compact.
+#[inline(never)]
+fn reduce_terms<const N: usize>(
+    alg: TrAlgorithm,
+    op: &crate::plan::OutputPlan,
+    acc: &[Interval],
+) -> Interval {
+    let (Ok(cl), Ok(cr), Ok(ol), Ok(or)) = (
+        <&[f64; N]>::try_from(op.cl_sorted.as_slice()),
+        <&[f64; N]>::try_from(op.cr_sorted.as_slice()),
+        <&[usize; N]>::try_from(op.order_l.as_slice()),
+        <&[usize; N]>::try_from(op.order_r.as_slice()),
+    ) else {
+        return Interval::new(f64::NAN, f64::NAN);
+    };
+    let at = |t: usize| acc.get(t).copied().unwrap_or_default();
+    let (lo_l, up_l) = (ol.map(|t| at(t).lo), ol.map(|t| at(t).hi));
+    if ol == or {
+        // The usual case (the terms' `c_l` and `c_r` in the same order):
+        // both ends see the same weight arrays, as in generated code, so
+        // what the two ends compute from the weights alone is shared.
+        return reduce_interval(alg, cl, &lo_l, &up_l, cr, &lo_l, &up_l);
+    }
+    let (lo_r, up_r) = (or.map(|t| at(t).lo), or.map(|t| at(t).hi));
+    reduce_interval(alg, cl, &lo_l, &up_l, cr, &lo_r, &up_r)
+}
+
+/// `v` as `n` copies of `value`, allocating only when its length changes.
+fn refill<T: Copy>(v: &mut Vec<T>, n: usize, value: T) {
+    if v.len() == n {
+        v.fill(value);
+    } else {
+        v.clear();
+        v.resize(n, value);
+    }
+}
+
 /// The merged firing intervals permuted into a centroid order.
 fn gather(lo: &mut Vec<f64>, up: &mut Vec<f64>, f: &[Interval], order: &[usize]) {
     lo.clear();
     up.clear();
     lo.extend(order.iter().map(|&t| f[t].lo));
     up.extend(order.iter().map(|&t| f[t].hi));
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::{Scratch, Spec};
+    use crate::core::{Interval, TrAlgorithm};
+    use crate::model::TypeReduction;
+
+    /// The specs of the repository the tables are checked on, by path from
+    /// the crate.
+    const SPECS: [&str; 5] = [
+        "../specs/flc_rt.fzl",
+        "../specs/flc_ro.fzl",
+        "../specs/route_turn.fzl",
+        "../specs/examples/connectives_it2.fzl",
+        "../specs/examples/tipper_t1.fzl",
+    ];
+
+    /// Inputs spread over each universe, its ends, beyond them, ±∞ and NaN.
+    fn inputs(spec: &Spec) -> Vec<Vec<f64>> {
+        let per_input: Vec<Vec<f64>> = spec
+            .model()
+            .inputs
+            .iter()
+            .map(|v| {
+                let (lo, hi) = (v.universe.lo, v.universe.hi);
+                let mut xs: Vec<f64> = (0..=40).map(|k| lo + (hi - lo) * k as f64 / 40.0).collect();
+                xs.extend([lo - 1.0, hi + 1.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+                xs
+            })
+            .collect();
+        // Every input at every value, the others cycling through theirs.
+        (0..per_input.iter().map(Vec::len).max().unwrap_or(0) * 7)
+            .map(|k| {
+                per_input
+                    .iter()
+                    .enumerate()
+                    .map(|(i, xs)| xs[(k * (2 * i + 1)) % xs.len()])
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn eval(spec: &Spec, x: &[f64]) -> Vec<(u64, u64)> {
+        let mut out = vec![Interval::ZERO; spec.model().outputs.len()];
+        spec.eval_with(&mut Scratch::default(), x, &mut out).unwrap();
+        out.iter().map(|y| (y.lo.to_bits(), y.hi.to_bits())).collect()
+    }
+
+    /// The interpreter's shortcuts change no bit: the same results with the
+    /// combination table's type-reduction points dropped (KM over every
+    /// term of the output), and with the whole table dropped (the AND of
+    /// the segments' rule masks walked, as for specs whose table would be
+    /// too large), for the repository's specs under centre of sets (KM and
+    /// EKM) and centroid. The table path itself is checked against the
+    /// generated code by `tests/differential.rs`.
+    #[test]
+    fn combination_table_and_its_points_change_no_bit() {
+        for path in SPECS {
+            let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(path);
+            let loaded = Spec::from_file(&file).unwrap();
+            let variants = [
+                (TypeReduction::CentreOfSets, TrAlgorithm::Km),
+                (TypeReduction::CentreOfSets, TrAlgorithm::Ekm),
+                (TypeReduction::Centroid, TrAlgorithm::Km),
+            ];
+            for (type_reduction, algorithm) in variants {
+                let mut s = loaded.model().settings;
+                (s.type_reduction, s.algorithm) = (type_reduction, algorithm);
+                if s.defuzzifier != crate::core::Defuzzifier::Centroid {
+                    continue;
+                }
+                let spec = loaded.clone().with_settings(s);
+                let table = spec.flat.combinations.clone().unwrap();
+                assert_eq!(
+                    table.points.is_empty(),
+                    type_reduction != TypeReduction::CentreOfSets,
+                    "{path}"
+                );
+                let mut no_points = spec.clone();
+                if let Some(t) = no_points.flat.combinations.as_mut() {
+                    t.points_start.clear();
+                }
+                let mut no_table = spec.clone();
+                no_table.flat.combinations = None;
+                for x in inputs(&spec) {
+                    let want = eval(&spec, &x);
+                    assert_eq!(eval(&no_points, &x), want, "{path} {s:?} at {x:?}");
+                    assert_eq!(eval(&no_table, &x), want, "{path} {s:?} at {x:?}");
+                }
+            }
+        }
+    }
+
+    /// FLC-RT's table, counted by hand from its rule table and MFs: 5
+    /// segments of `d_rt` (cuts 0.1, 0.3, 0.8, 1.5) and 8 of `theta_rt`
+    /// (cuts −1.6, −0.8, −0.5, 0, 0.5, 0.8, 1.6), each with its NaN segment:
+    /// 6 · 9 = 54 combinations; at most 2 live terms per input segment, so
+    /// at most 4 of the 15 rules per combination.
+    #[test]
+    fn flc_rt_table_has_54_combinations_of_at_most_4_rules() {
+        let file = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../specs/flc_rt.fzl");
+        let spec = Spec::from_file(file).unwrap();
+        let table = spec.flat.combinations.as_ref().unwrap();
+        assert_eq!(table.start.len(), 54 + 1);
+        let most = table.start.windows(2).map(|w| w[1] - w[0]).max();
+        assert_eq!(most, Some(4));
+        // d_rt in (0.1, 0.3] (S, M) and theta_rt in (−0.5, 0] (N, Z):
+        // rules S/N, S/Z, M/N, M/Z = 2, 3, 7, 8 (1-based), segment 1 + 3 · 6.
+        let c = 1 + 3 * 6;
+        assert_eq!(&table.rules[table.start[c]..table.start[c + 1]], &[1, 2, 6, 7]);
+    }
 }
