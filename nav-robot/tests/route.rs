@@ -211,5 +211,8 @@ vertices = [[2.2, 0.7], [3.8, 0.7], [3.8, 0.8], [2.2, 0.8]]
     let m = Sim::new(sc.clone(), route(ControllerChoice::default()).build(&sc)).run().metrics;
     assert_eq!(Outcome::of(&m), Outcome::GaveUp, "{m:?}");
     assert!(m.gave_up && !m.reached && !m.collision);
-    assert!(m.time_s < 150.0, "gave up only after {} s", m.time_s);
+    // Each lap round the box at a wider radius (the tight cost keeps the
+    // route off the walls) is new ground, so it takes a few laps; still far
+    // short of the 600 s limit.
+    assert!(m.time_s < 300.0, "gave up only after {} s", m.time_s);
 }

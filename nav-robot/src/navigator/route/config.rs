@@ -20,6 +20,14 @@ pub struct RouteConfig {
     /// Route cells within this distance of an echo cost 2.5 times as much,
     /// so routes keep clear where there is room, metres.
     pub caution: f64,
+    /// Route cells within this distance of an echo leave the body little
+    /// room (the footprint's circumscribed radius is 0.334 m) and cost
+    /// `tight_cost` more per metre, metres.
+    pub tight: f64,
+    /// Extra cost per metre through a cell within `tight` of an echo (on
+    /// top of the caution cost), so that a route squeezes through a gap
+    /// only where the way round is several times longer.
+    pub tight_cost: f64,
     /// Echoes farther than this are not mapped (the 30° cone smears them
     /// across more than a corridor's width), metres.
     pub map_range: f64,
@@ -51,9 +59,14 @@ pub struct RouteConfig {
     /// Cell size of the progress monitor's grid, metres.
     pub progress_cell: f64,
     /// The guard remembers echo points for this long, seconds (0: this
-    /// scan's only). Longer memories made the dev scenes time out: each
-    /// echo is spread over its cone, and remembered cones close gaps.
+    /// scan's only), unless a reading sees past one first
+    /// ([`recall`](super::recall)): a face met at an angle stops echoing
+    /// once the robot turns along it.
     pub guard_memory: f64,
+    /// A reading sees past a remembered echo point only when it looks at
+    /// it from within this angle of the direction it was seen from
+    /// (from farther off, the surface may be specular to it), radians.
+    pub guard_view_tol: f64,
     /// Echoes farther than this are not given to the guard, metres.
     pub guard_range: f64,
     /// The guard keeps the footprint this far from every echo point, metres.
@@ -73,6 +86,8 @@ impl Default for RouteConfig {
             margin: 6.0,
             inflate: 0.26,
             caution: 0.6,
+            tight: 0.34,
+            tight_cost: 3.0,
             map_range: 2.0,
             replan_every: 3,
             lookahead: 0.5,
@@ -84,7 +99,8 @@ impl Default for RouteConfig {
             give_up_after: 30,
             give_up_time: 60.0,
             progress_cell: 1.0,
-            guard_memory: 0.0,
+            guard_memory: 3.0,
+            guard_view_tol: 0.35,
             guard_range: 1.5,
             guard_margin: 0.03,
             trail_len: 40,
@@ -110,6 +126,8 @@ impl RouteConfig {
             ("margin", self.margin, 0.0, 50.0),
             ("inflate", self.inflate, 0.0, 2.0),
             ("caution", self.caution, 0.0, 3.0),
+            ("tight", self.tight, 0.0, 3.0),
+            ("tight_cost", self.tight_cost, 0.0, 1000.0),
             ("map_range", self.map_range, 0.0, 10.0),
             ("lookahead", self.lookahead, 0.0, 10.0),
             ("free_radius", self.free_radius, 0.0, 2.0),
@@ -119,6 +137,7 @@ impl RouteConfig {
             ("give_up_time", self.give_up_time, 0.0, 1e6),
             ("progress_cell", self.progress_cell, 0.01, 10.0),
             ("guard_memory", self.guard_memory, 0.0, 60.0),
+            ("guard_view_tol", self.guard_view_tol, 0.0, 3.15),
             ("guard_range", self.guard_range, 0.0, 10.0),
             ("guard_margin", self.guard_margin, 0.0, 0.5),
         ];

@@ -6,6 +6,12 @@
 //! specular reflection at grazing incidence loses evidence slowly, one point
 //! per pass-through.
 //!
+//! An echo's evidence goes only to the points of its arc that the free
+//! space does not explain away ([`EchoMap::explained`]): a doorway's jamb
+//! seen by an oblique sonar smears its arc across the gap, and a sonar
+//! that looks through the gap in the same scan says that part of the arc
+//! is empty.
+//!
 //! Each cell also counts the occupied cells within the inflation radius, so
 //! that "is this cell too close to an echo for the robot's centre?" is one
 //! lookup. Counts are updated when a cell changes state, never rebuilt.
@@ -28,6 +34,13 @@ pub struct EchoMap {
     w: usize,
     h: usize,
     score: Vec<u8>,
+    /// The scan that last crossed each cell with a ray short of its echo
+    /// (0: none yet).
+    crossed: Vec<u32>,
+    /// Free-space evidence: rays that crossed the cell short of their echo.
+    free: Vec<u8>,
+    /// The current scan's number, from 1 ([`EchoMap::begin_scan`]).
+    scan: u32,
     /// Occupied cells within `inflate` cells (Chebyshev disk clipped to a
     /// circle) of each cell.
     near: Vec<u16>,
@@ -37,6 +50,12 @@ pub struct EchoMap {
     near_soft: Vec<u16>,
     /// Offsets of the caution disk.
     soft_disk: Vec<(i32, i32)>,
+    /// Occupied cells within the tight radius of each cell.
+    near_tight: Vec<u16>,
+    /// Offsets of the tight disk (empty unless [`EchoMap::with_tight`]).
+    tight_disk: Vec<(i32, i32)>,
+    /// Extra cost per metre through a cell within the tight radius.
+    tight_cost: f64,
 }
 
 /// The cell offsets within `radius_m` of a cell.
@@ -67,11 +86,33 @@ impl EchoMap {
             w,
             h,
             score: vec![0; w * h],
+            crossed: vec![0; w * h],
+            scan: 0,
+            free: vec![0; w * h],
             near: vec![0; w * h],
             disk: disk(inflate_m, cell),
             near_soft: vec![0; w * h],
             soft_disk: disk(caution_m, cell),
+            near_tight: vec![0; w * h],
+            tight_disk: Vec::new(),
+            tight_cost: 0.0,
         }
+    }
+
+    /// The map with a tight radius of `tight_m` metres, through whose
+    /// cells a route costs `extra` more per metre (see
+    /// [`EchoMap::tight_cost`]). Call it on a new map, before any evidence.
+    pub fn with_tight(mut self, tight_m: f64, extra: f64) -> EchoMap {
+        self.tight_disk = disk(tight_m, self.cell);
+        self.tight_cost = extra;
+        self
+    }
+
+    /// The extra cost per metre of a route through the cell: the tight
+    /// cost when an occupied cell lies within the tight radius, else 0.
+    pub fn tight_cost(&self, c: (usize, usize)) -> f64 {
+        let tight = self.near_tight.get(self.index(c)).is_some_and(|&n| n > 0);
+        if tight { self.tight_cost } else { 0.0 }
     }
 
     /// True when an occupied cell lies within the caution radius.
@@ -123,6 +164,26 @@ impl EchoMap {
         self.score.get(self.index(c)).is_some_and(|&s| s >= OCCUPIED)
     }
 
+    /// Starts a new scan: [`EchoMap::crossed`] forgets the rays of the last.
+    pub fn begin_scan(&mut self) {
+        self.scan = self.scan.wrapping_add(1).max(1);
+    }
+
+    /// True when an echo's evidence on its arc should not go to the cell
+    /// containing `p`: a ray of this scan crossed the cell short of its
+    /// echo (nothing that echoes is there now), or rays have crossed it
+    /// more often than echoes put evidence on it and it is not occupied
+    /// (see [`EchoMap::pass_through`]). The echo came from some other point
+    /// of its arc (after Elfes 1987: the occupied evidence goes to the
+    /// arc's cells that are not known to be empty).
+    pub fn explained(&self, p: Vec2) -> bool {
+        self.cell_of(p).is_some_and(|c| {
+            let i = self.index(c);
+            self.crossed[i] == self.scan
+                || (self.score[i] < OCCUPIED && self.free[i] > self.score[i])
+        })
+    }
+
     fn set(&mut self, c: (usize, usize), s: u8) {
         let i = self.index(c);
         let Some(old) = self.score.get(i).copied() else { return };
@@ -145,6 +206,7 @@ impl EchoMap {
         };
         update(&mut self.near, &self.disk);
         update(&mut self.near_soft, &self.soft_disk);
+        update(&mut self.near_tight, &self.tight_disk);
     }
 
     /// Adds the evidence of an echo at `p`.
@@ -163,6 +225,9 @@ impl EchoMap {
     /// Removes `k` points of evidence from every cell: what is not seen
     /// again is forgotten (a mover's trail behind the robot, a phantom).
     pub fn fade(&mut self, k: u8) {
+        for f in &mut self.free {
+            *f = f.saturating_sub(k);
+        }
         for i in 0..self.score.len() {
             let s = self.score[i];
             if s > 0 {
@@ -186,7 +251,10 @@ impl EchoMap {
                 continue;
             }
             last = Some(c);
-            let s = self.score[self.index(c)];
+            let i = self.index(c);
+            self.crossed[i] = self.scan;
+            self.free[i] = self.free[i].saturating_add(1).min(MAX_SCORE);
+            let s = self.score[i];
             if s > 0 {
                 self.set(c, s - 1);
             }
@@ -228,5 +296,52 @@ mod tests {
         assert!(!m.occupied(c));
         assert_eq!(m.cell_of([-0.1, 0.5]), None);
         assert_eq!(m.cell_of([f64::NAN, 0.5]), None);
+    }
+
+    #[test]
+    fn a_ray_of_this_scan_or_more_rays_than_echoes_explain_a_cell_away() {
+        let mut m = EchoMap::new([0.0, 0.0], [2.0, 2.0], 0.1, 0.25, 0.5);
+        let (gap, wall) = ([1.05, 1.05], [1.05, 1.55]);
+        m.begin_scan();
+        assert!(!m.explained(gap), "nothing seen yet");
+        // A ray along y = 1.05 crosses the gap's cell in this scan.
+        m.pass_through([0.0, 1.05], [2.0, 1.05]);
+        assert!(m.explained(gap) && !m.explained(wall));
+        // Next scan: no ray this time, but one crossing against no
+        // evidence (free 1 > score 0) still explains it away.
+        m.begin_scan();
+        assert!(m.explained(gap));
+        // Three echoes (score 3 > free 1): no longer explained ...
+        for _ in 0..3 {
+            m.add(gap, 1);
+        }
+        assert!(!m.explained(gap));
+        // ... until a ray of the scan crosses it (score 2 now, free 2).
+        m.pass_through([0.0, 1.05], [2.0, 1.05]);
+        assert!(m.explained(gap));
+        // An occupied cell is explained away only by this scan's rays.
+        m.begin_scan();
+        for _ in 0..6 {
+            m.add(wall, 1);
+        }
+        m.pass_through([0.0, 1.55], [2.0, 1.55]);
+        assert!(m.occupied((10, 15)) && m.explained(wall));
+        m.begin_scan();
+        assert!(!m.explained(wall), "occupied (score 5, free 1), no ray this scan");
+    }
+
+    #[test]
+    fn cells_near_an_echo_cost_the_tight_cost() {
+        let mut m = EchoMap::new([0.0, 0.0], [2.0, 2.0], 0.1, 0.15, 0.5).with_tight(0.32, 3.0);
+        m.echo([1.05, 1.05]);
+        m.echo([1.05, 1.05]);
+        // 0.3 m away (three cells): within 0.32 m, tight; 0.4 m: not.
+        assert_eq!(m.tight_cost((13, 10)), 3.0);
+        assert_eq!(m.tight_cost((14, 10)), 0.0);
+        // Without `with_tight` no cell costs extra.
+        let mut plain = EchoMap::new([0.0, 0.0], [2.0, 2.0], 0.1, 0.15, 0.5);
+        plain.echo([1.05, 1.05]);
+        plain.echo([1.05, 1.05]);
+        assert_eq!(plain.tight_cost((11, 10)), 0.0);
     }
 }

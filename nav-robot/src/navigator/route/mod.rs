@@ -7,8 +7,9 @@
 //! controllers as its core and gives them a better target:
 //!
 //! 1. **Memory** ([`echo_map`]): every echo nearer than `map_range` is
-//!    written into a grid in the world frame; readings that pass through a
-//!    cell remove evidence, so a mover's trace fades.
+//!    written into a grid in the world frame, on the points of its arc that
+//!    the scan's free space does not explain away; readings that pass
+//!    through a cell remove evidence, so a mover's trace fades.
 //! 2. **Route** ([`plan`]): the shortest path through cells no echo blocks,
 //!    unknown space counting as free (the freespace assumption), replanned
 //!    every few steps. In a static world each replanning either reaches the
@@ -25,8 +26,9 @@
 //!    FLC-RT alone circles a target behind it), backing off first when the
 //!    front is near.
 //! 4. **Guard** ([`guard`]): every command's footprint is swept over one
-//!    period against this scan's echoes and replaced by a safe fallback
-//!    when it would touch one; reversing only into the robot's own trail.
+//!    period against the recent echoes that no reading has seen past since
+//!    ([`recall`]) and replaced by a safe fallback when it would touch one;
+//!    reversing only into the robot's own trail.
 //! 5. **Progress** ([`progress`]): no new ground and no nearer approach for
 //!    `give_up_time`, or no route left: the navigator gives up (the outcome
 //!    `gave-up`).
@@ -36,13 +38,14 @@ pub mod echo_map;
 pub mod guard;
 pub mod plan;
 pub mod progress;
+pub mod recall;
 
 pub use config::RouteConfig;
 
 use super::fuzzy::{NavigatorConfig, govern};
 use super::{
-    Command, EchoMemory, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError,
-    NavigatorFactory, Observation, Rgb, cone_offsets, front_min, target_errors,
+    Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError, NavigatorFactory,
+    Observation, Rgb, cone_offsets, front_min, target_errors,
 };
 use crate::controllers::{Controllers, LoadedChoice, WheelController};
 use crate::geometry::{Vec2, wrap_angle};
@@ -122,8 +125,9 @@ pub struct RouteNavigator {
     /// Readings of the last two steps and the forward speed commanded then.
     history: [(Vec<f64>, f64); 2],
     last_v: f64,
-    /// Echo points of the last `guard_memory` seconds, for the guard.
-    recent: EchoMemory,
+    /// Echo points of the last `guard_memory` seconds that no reading has
+    /// seen past since, for the guard.
+    recent: recall::Recall,
     /// Beam offsets the guard spreads each echo over.
     offsets: Vec<f64>,
     /// The guard's echo points this step (kept to reuse its allocation).
@@ -170,7 +174,7 @@ impl RouteNavigator {
             failures: 0,
             history: [(Vec::new(), 0.0), (Vec::new(), 0.0)],
             last_v: 0.0,
-            recent: EchoMemory::default(),
+            recent: recall::Recall::default(),
             offsets: cone_offsets(cone_deg, 3),
             guard_points: Vec::new(),
             trail: guard::Trail::default(),
@@ -216,28 +220,53 @@ impl RouteNavigator {
             let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
             let lo = [p[0].min(t[0]) - c.margin, p[1].min(t[1]) - c.margin];
             let hi = [p[0].max(t[0]) + c.margin, p[1].max(t[1]) + c.margin];
-            EchoMap::new(lo, hi, c.cell, c.inflate, c.caution)
+            EchoMap::new(lo, hi, c.cell, c.inflate, c.caution).with_tight(c.tight, c.tight_cost)
         });
         let (s, co) = obs.pose.theta.sin_cos();
         let half = self.cone / 2.0;
-        for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges) {
-            if !(r < self.max_range) {
+        // The echo came from somewhere on the arc of radius r across the
+        // cone, and nothing nearer echoed on any ray of it. Free space
+        // first (Elfes 1987): one point off every cell the five rays cross
+        // short of the arc, for every reading of the scan. Then the echo's
+        // evidence goes to the arc points that the free space does not
+        // explain away (a jamb's echo smeared across a doorway that another
+        // sonar looks through), or to all five when it explains them all.
+        let readings = || {
+            obs.ring
+                .mounts()
+                .iter()
+                .zip(obs.ring.axes())
+                .zip(&obs.scan.ranges)
+                .filter(|(_, r)| **r < self.max_range)
+                .map(|((m, a), &r)| {
+                    let o = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+                    (o, obs.pose.theta + a, r)
+                })
+        };
+        const ARC: [f64; 5] = [-1.0, -0.5, 0.0, 0.5, 1.0];
+        let ray = |o: Vec2, dir: f64, d: f64| {
+            let (ds, dc) = dir.sin_cos();
+            [o[0] + d * dc, o[1] + d * ds]
+        };
+        map.begin_scan();
+        for (o, dir, r) in readings() {
+            let clear_to = r.min(c.map_range) - 1.5 * c.cell;
+            if clear_to > 0.0 {
+                for k in ARC {
+                    map.pass_through(o, ray(o, dir + k * half, clear_to));
+                }
+            }
+        }
+        for (o, dir, r) in readings() {
+            if r > c.map_range {
                 continue;
             }
-            let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
-            // The echo came from somewhere on the arc of radius r across the
-            // cone, and nothing nearer echoed on any ray of it: one point of
-            // evidence on each of five arc points, and one point off every
-            // cell the five rays cross short of the arc.
-            let clear_to = r.min(c.map_range) - 1.5 * c.cell;
-            for k in [-1.0, -0.5, 0.0, 0.5, 1.0] {
-                let (ds, dc) = (obs.pose.theta + a + k * half).sin_cos();
-                let at = |d: f64| [origin[0] + d * dc, origin[1] + d * ds];
-                if clear_to > 0.0 {
-                    map.pass_through(origin, at(clear_to));
-                }
-                if r <= c.map_range {
-                    map.add(at(r), 1);
+            let arc = ARC.map(|k| ray(o, dir + k * half, r));
+            let explained = arc.map(|q| map.explained(q));
+            let all = explained.iter().all(|&e| e);
+            for (q, e) in arc.into_iter().zip(explained) {
+                if all || !e {
+                    map.add(q, 1);
                 }
             }
         }
@@ -321,6 +350,8 @@ impl Navigator for RouteNavigator {
             obs.scan,
             c.guard_range.min(self.max_range),
             &self.offsets,
+            self.cone / 2.0,
+            c.guard_view_tol,
         );
         let p = [obs.pose.x, obs.pose.y];
         let blocked_ahead = self.waypoint(p).is_none_or(|(wp, _)| {

@@ -141,8 +141,10 @@ impl Search {
                 }
                 let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 * cell } else { cell };
                 // Cells near an echo cost more, so routes keep their distance
-                // where there is room.
+                // where there is room, and squeeze the body through a gap
+                // only where the way round is much longer.
                 let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
+                let step = step * (1.0 + map.tight_cost(c));
                 let j = map.index(c);
                 let ng = gc + step;
                 if ng < best[j] {
@@ -224,5 +226,37 @@ mod tests {
             m.echo([2.05, 0.05 + 0.1 * k as f64]);
         }
         assert!(shortest_route(&m, [1.05, 1.05], [3.05, 1.05], 0.2, 100_000).is_none());
+    }
+
+    #[test]
+    fn a_tight_gap_is_taken_only_when_the_way_round_is_much_longer() {
+        // A wall x = 2 from y = 0 to 4 with a 0.5 m gap at y ∈ [1.8, 2.3]
+        // (cells 18–22 empty): the centre row y = 2.05 keeps 0.3 m from the
+        // gap's edges, outside the 0.25 m inflation but inside the 0.35 m
+        // tight radius. The way round, over the top at y ≈ 4.3, is about
+        // 2·√(1² + 2.25²) ≈ 4.9 m against 2 m through the gap.
+        let wall = |tight_cost: f64| {
+            let mut m =
+                EchoMap::new([0.0, 0.0], [4.0, 5.0], 0.1, 0.25, 0.25).with_tight(0.35, tight_cost);
+            for k in (0..40).filter(|k| !(18..=22).contains(k)) {
+                m.echo([2.05, 0.05 + 0.1 * k as f64]);
+                m.echo([2.05, 0.05 + 0.1 * k as f64]);
+            }
+            m
+        };
+        let through = |m: &EchoMap| {
+            let r = shortest_route(m, [1.05, 2.05], [3.05, 2.05], 0.2, 1_000_000).unwrap();
+            (r.points.iter().all(|p| p[1] < 3.0), r.length)
+        };
+        // Along y = 2.05 the cells x ∈ {1.95, 2.05, 2.15} lie within 0.35 m
+        // of the jambs' cells (x = 2.05, y = 1.75 and 2.35): 0.3 m of tight
+        // cells. With no tight cost, or 10 (2 + 0.3 · 10 = 5 m, no more than
+        // the way round): through the gap.
+        let (gap, len) = through(&wall(0.0));
+        assert!(gap && (len - 2.0).abs() < 1e-9, "{len}");
+        assert!(through(&wall(10.0)).0);
+        // Tight cost 30: 2 + 0.3 · 30 = 11 m through the gap, about 5 round.
+        let (gap, len) = through(&wall(30.0));
+        assert!(!gap && len > 4.5, "{len}");
     }
 }
