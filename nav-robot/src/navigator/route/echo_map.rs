@@ -164,7 +164,7 @@ impl EchoMap {
         self.score.get(self.index(c)).is_some_and(|&s| s >= OCCUPIED)
     }
 
-    /// Starts a new scan: [`EchoMap::crossed`] forgets the rays of the last.
+    /// Starts a new scan: `EchoMap::crossed` forgets the rays of the last.
     pub fn begin_scan(&mut self) {
         self.scan = self.scan.wrapping_add(1).max(1);
     }
