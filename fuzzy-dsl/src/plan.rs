@@ -72,6 +72,20 @@ pub struct OutputPlan {
     pub support: Vec<(usize, usize)>,
 }
 
+impl OutputPlan {
+    /// The centre-of-sets points of the terms for which `concluded` holds,
+    /// as `(term, centroid end)` in each end's order: `c_l` ascending for
+    /// the left end, `c_r` ascending for the right. Where only those terms
+    /// can fire, they are the only points type reduction can weight
+    /// ([`crate::core::tr::drops_weightless_points`]).
+    pub fn points_where(&self, concluded: impl Fn(usize) -> bool) -> [Vec<(usize, f64)>; 2] {
+        let end = |order: &[usize], xs: &[f64]| -> Vec<(usize, f64)> {
+            order.iter().zip(xs).filter(|&(&t, _)| concluded(t)).map(|(&t, &x)| (t, x)).collect()
+        };
+        [end(&self.order_l, &self.cl_sorted), end(&self.order_r, &self.cr_sorted)]
+    }
+}
+
 /// The precomputed data of a whole controller.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {

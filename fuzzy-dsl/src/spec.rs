@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::core::tr::drops_weightless_points;
 use crate::core::{
     Defuzzifier, Interval, TrAlgorithm, accumulate_max, accumulate_sum, activate, aggregate,
     defuzzify, disjunction, finish, firing, reduce_interval, segment,
@@ -323,7 +324,7 @@ impl Spec {
             let alg = plan.algorithm;
             let r = match plan.type_reduction {
                 TypeReduction::CentreOfSets => {
-                    let points = table.filter(|_| alg == TrAlgorithm::Km && op.n_terms <= 8);
+                    let points = table.filter(|_| drops_weightless_points(alg, op.n_terms));
                     match points.and_then(|t| t.points(combination, plan.outputs.len(), o)) {
                         Some((left, right)) => reduce_points(left, right, all),
                         None => reduce_centre_of_sets(alg, op, acc, [lo_l, up_l, lo_r, up_r]),

@@ -31,8 +31,9 @@ pub(super) fn infer_body(
 ) -> Result<TokenStream, CodegenError> {
     let ftp = &names.ftp;
     let sparse = sparse_arms(model, plan).is_some();
+    let in_arms = reduced_in_arms(plan, sparse);
     let (memberships, rules) = if sparse {
-        (sparse_firing(model, plan, names), TokenStream::new())
+        (sparse_firing(model, plan, names, &in_arms), TokenStream::new())
     } else {
         (memberships(model, names), rule_firings(model, names))
     };
@@ -40,7 +41,12 @@ pub(super) fn infer_body(
     for (o, op) in plan.outputs.iter().enumerate() {
         let name = &names.outputs[o];
         let mode = if sparse { Mode::Sparse } else { Mode::Dense };
-        let value = output(model, plan, o, op, mode);
+        let value = if in_arms[o] {
+            let (tr, default) = (tr_ident(o), float_in(op.default, names.precision));
+            quote!(fz::finish(#tr, #default))
+        } else {
+            output(model, plan, o, op, mode)
+        };
         let doc = format!(
             " Output `{}`: {} rule(s), {} term(s).",
             model.outputs[o].name,
@@ -71,6 +77,28 @@ pub(super) fn infer_body(
 /// `match` arm per group of combinations with the same live rules); beyond
 /// it, dense code evaluates every term and rule.
 const MAX_SPARSE_COMBINATIONS: usize = 256;
+
+/// Per output, whether each arm of sparse firing type-reduces it itself,
+/// over the points of the terms its live rules conclude: centre of sets
+/// with an algorithm that gives the same bits over those points as over
+/// all terms ([`crate::core::tr::drops_weightless_points`]), as the
+/// interpreter does per segment combination.
+fn reduced_in_arms(plan: &Plan, sparse: bool) -> Vec<bool> {
+    plan.outputs
+        .iter()
+        .map(|op| {
+            sparse
+                && plan.type_reduction == TypeReduction::CentreOfSets
+                && crate::core::tr::drops_weightless_points(plan.algorithm, op.n_terms)
+        })
+        .collect()
+}
+
+/// `__tr_{o}`: output `o`'s type-reduced interval, from the arm of sparse
+/// firing that ran (NaN when nothing fired).
+fn tr_ident(output: usize) -> Ident {
+    format_ident!("__tr_{}", output)
+}
 
 /// The inputs that some rule uses.
 fn used_inputs(model: &Model) -> Vec<usize> {
@@ -145,7 +173,7 @@ fn sparse_arms(model: &Model, plan: &Plan) -> Option<Vec<Arm>> {
 /// segment ([`crate::plan::sparse`]), then one `match` over the segments
 /// whose arms evaluate only the live terms and rules and merge the firings
 /// into `__acc_{output}` (per term in rule order, as the dense code does).
-fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+fn sparse_firing(model: &Model, plan: &Plan, names: &Names, in_arms: &[bool]) -> TokenStream {
     let mut out = TokenStream::new();
     let used = used_inputs(model);
     for (i, var) in model.inputs.iter().enumerate() {
@@ -203,7 +231,23 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
     for (o, op) in plan.outputs.iter().enumerate() {
         let acc = acc_ident(o);
         let n = index(op.n_terms);
-        let doc = format!(" The merged firing of each term of `{}`.", model.outputs[o].name);
+        let var = &model.outputs[o];
+        let doc = match plan.type_reduction {
+            TypeReduction::CentreOfSets => format!(
+                " The merged firing of each term of `{}` ({}), whose centroids `[c_l, c_r]` \
+                 are {}.",
+                var.name,
+                var.terms.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", "),
+                op.centroids
+                    .iter()
+                    .map(|c| format!("[{:?}, {:?}]", c.lo, c.hi))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            TypeReduction::Centroid => {
+                format!(" The merged firing of each term of `{}`.", var.name)
+            }
+        };
         let ftp = &names.ftp;
         out.extend(quote! {
             #[doc = #doc]
@@ -261,6 +305,16 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
                 #(#merges)*
             });
         }
+        let reduced: Vec<Ident> = (0..plan.outputs.len())
+            .filter(|&o| in_arms[o])
+            .map(|o| {
+                body.extend(arm_reduction(model, plan, names, arm, o));
+                tr_ident(o)
+            })
+            .collect();
+        if !reduced.is_empty() {
+            body.extend(quote!([#(#reduced),*]));
+        }
         let live_doc = live_comment(model, arm);
         quote! {
             #[doc = #live_doc]
@@ -269,13 +323,74 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
     });
     let doc = " Only the terms and rules that can be non-zero in the inputs' segments are \
                evaluated; the others are exactly `[0, 0]` and merging them would change no bit.";
-    out.extend(quote! {
-        #[doc = #doc]
-        match #scrutinee {
-            #(#arms)*
-        }
-    });
+    let reduced: Vec<Ident> =
+        (0..plan.outputs.len()).filter(|&o| in_arms[o]).map(tr_ident).collect();
+    if reduced.is_empty() {
+        out.extend(quote! {
+            #[doc = #doc]
+            match #scrutinee {
+                #(#arms)*
+            }
+        });
+    } else {
+        let (ftp, n) = (&names.ftp, index(reduced.len()));
+        let doc = format!(
+            "{doc} Each arm then type-reduces {} over the terms its rules conclude.",
+            (0..plan.outputs.len())
+                .filter(|&o| in_arms[o])
+                .map(|o| format!("`{}`", model.outputs[o].name))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        out.extend(quote! {
+            #[doc = #doc]
+            let [#(#reduced),*]: [fz::Interval #ftp; #n] = match #scrutinee {
+                #(#arms)*
+            };
+        });
+    }
     out
+}
+
+/// Centre-of-sets type reduction of output `o` in a sparse-firing arm: KM
+/// over the points of the terms that the arm's rules conclude, in each
+/// end's centroid order (every other term fires exactly `[0, 0]`, and KM
+/// drops such points first: the same bits as over all terms). With no
+/// such term, nothing can fire: NaN, which becomes the default.
+fn arm_reduction(model: &Model, plan: &Plan, names: &Names, arm: &Arm, o: usize) -> TokenStream {
+    let concluded =
+        |t: usize| arm.rules.iter().any(|&r| model.rules[r].consequents.contains(&(o, t)));
+    let (op, var) = (&plan.outputs[o], &model.outputs[o]);
+    let [left, right] = op.points_where(concluded);
+    let (tr, ft, ftp) = (tr_ident(o), &names.ft, &names.ftp);
+    if left.is_empty() {
+        let doc = format!(" No rule here concludes `{}`: nothing fired.", var.name);
+        return quote! {
+            #[doc = #doc]
+            let #tr: fz::Interval #ftp = fz::Interval::new(#ft::NAN, #ft::NAN);
+        };
+    }
+    let acc = acc_ident(o);
+    let end = |points: &[(usize, f64)]| {
+        let x: Vec<f64> = points.iter().map(|p| p.1).collect();
+        let x = float_array_in(&x, names.precision);
+        let t = points.iter().map(|p| index(p.0));
+        let (t2, t3) = (t.clone(), t);
+        (x, quote!([#(#acc[#t2].lo),*]), quote!([#(#acc[#t3].hi),*]))
+    };
+    let ((xl, lo_l, up_l), (xr, lo_r, up_r)) = (end(&left), end(&right));
+    let alg = algorithm(plan.algorithm);
+    let doc = format!(
+        " `{}` over the terms concluded here ({}; the others fire `[0, 0]`), \
+         `c_l` and `c_r` ascending.",
+        var.name,
+        term_list(var, &left.iter().map(|p| p.0).collect::<Vec<_>>())
+    );
+    quote! {
+        #[doc = #doc]
+        let #tr: fz::Interval #ftp =
+            fz::reduce_interval(#alg, &#xl, &#lo_l, &#up_l, &#xr, &#lo_r, &#up_r);
+    }
 }
 
 /// ` Live: rules 2, 7 (d_rt is S, M; theta_rt is N, Z).` for an arm.

@@ -367,13 +367,9 @@ fn add_points<'a>(
         let concluded: Vec<usize> =
             rules.iter().flat_map(|&r| consequents(r).unwrap_or(&[]).iter().copied()).collect();
         for (op, &off) in plan.outputs.iter().zip(output_offset) {
-            for (order, xs) in [(&op.order_l, &op.cl_sorted), (&op.order_r, &op.cr_sorted)] {
+            for end in op.points_where(|t| concluded.contains(&(off + t))) {
                 table.points_start.push(table.points.len());
-                for (&t, &x) in order.iter().zip(xs) {
-                    if concluded.contains(&(off + t)) {
-                        table.points.push(Point { term: off + t, x });
-                    }
-                }
+                table.points.extend(end.into_iter().map(|(t, x)| Point { term: off + t, x }));
             }
         }
     }

@@ -24,7 +24,7 @@ use super::{Side, km::km};
 
 /// The most points compacted on the stack; longer problems go to KM as they
 /// are (centroid type reduction over the sampled universe).
-const MAX_POINTS: usize = 8;
+pub(super) const MAX_POINTS: usize = 8;
 
 /// One end by KM with the weightless points dropped and the one- and
 /// two-point closed forms. Same contract as [`km`]: `x` ascending, NaN when
@@ -56,10 +56,24 @@ pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
                 Side::Left => (cx[0] * cu[0] + cx[1] * cl[1], cu[0] + cl[1]),
                 Side::Right => (cx[0] * cl[0] + cx[1] * cu[1], cl[0] + cu[1]),
             };
-            if den > F::ZERO { num / den } else { km(side, &cx[..2], &cl[..2], &cu[..2]) }
+            if den > F::ZERO {
+                num / den
+            } else {
+                km_out_of_line(side, &cx[..2], &cl[..2], &cu[..2])
+            }
         }
-        _ => km(side, &cx[..m], &cl[..m], &cu[..m]),
+        _ => km_out_of_line(side, &cx[..m], &cl[..m], &cu[..m]),
     }
+}
+
+/// [`km`] as a call: the few-point reduction is inlined wherever it is
+/// used (generated code reduces in every arm of sparse firing), and its
+/// iterative remainder, over three or more weighted points, would otherwise
+/// be copied into each of those places (and its locals into each one's
+/// stack frame in an unoptimised build).
+#[inline]
+fn km_out_of_line<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
+    km(side, x, lo, up)
 }
 
 /// Both ends by KM over the samples from the first to the last that carries

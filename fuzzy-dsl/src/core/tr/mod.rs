@@ -161,6 +161,28 @@ pub fn reduce<F: Float>(alg: TrAlgorithm, side: Side, x: &[F], lo: &[F], up: &[F
     }
 }
 
+/// Whether `alg` over `n` points gives the same bits over any subset that
+/// keeps every point with weight: KM over at most 8 points drops the
+/// weightless ones (`lo = up = 0`) before it reduces (the few-point KM of
+/// [`reduce`]), so the points that cannot carry weight may be left out
+/// ahead of time. Centre of sets uses it to reduce only over the terms
+/// that the rules live in a segment combination conclude (the interpreter's
+/// plan and generated code alike).
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{drops_weightless_points, reduce, Side, TrAlgorithm};
+/// assert!(drops_weightless_points(TrAlgorithm::Km, 4));
+/// assert!(!drops_weightless_points(TrAlgorithm::Km, 9));
+/// assert!(!drops_weightless_points(TrAlgorithm::Eiasc, 4));
+/// let (x, lo, up) = ([0.0f64, 0.25, 0.5, 1.0], [0.0, 0.25, 0.0, 0.5], [0.0, 0.5, 0.0, 0.75]);
+/// let all = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
+/// let some = reduce(TrAlgorithm::Km, Side::Left, &[0.25, 1.0], &[0.25, 0.5], &[0.5, 0.75]);
+/// assert_eq!(all.to_bits(), some.to_bits());
+/// ```
+pub const fn drops_weightless_points(alg: TrAlgorithm, n: usize) -> bool {
+    matches!(alg, TrAlgorithm::Km) && n <= few_points::MAX_POINTS
+}
+
 /// The all-lower and all-upper sums `Σ x lo`, `Σ lo`, `Σ x up`, `Σ up` of
 /// one problem (left to right). Centroid type reduction reduces both ends
 /// over the same points and weights, so [`reduce_both`] computes them once.
