@@ -176,8 +176,10 @@ pub fn reduce<F: Float>(alg: TrAlgorithm, side: Side, x: &[F], lo: &[F], up: &[F
 /// assert!(!drops_weightless_points(TrAlgorithm::Eiasc, 4));
 /// let (x, lo, up) = ([0.0f64, 0.25, 0.5, 1.0], [0.0, 0.25, 0.0, 0.5], [0.0, 0.5, 0.0, 0.75]);
 /// let all = reduce(TrAlgorithm::Km, Side::Left, &x, &lo, &up);
-/// let some = reduce(TrAlgorithm::Km, Side::Left, &[0.25, 1.0], &[0.25, 0.5], &[0.5, 0.75]);
+/// let some = reduce(TrAlgorithm::Km, Side::Left, &[0.25f64, 1.0], &[0.25, 0.5], &[0.5, 0.75]);
 /// assert_eq!(all.to_bits(), some.to_bits());
+/// // By hand: the upper weight on 0.25, the lower one on 1.0.
+/// assert_eq!(some, (0.25 * 0.5 + 1.0 * 0.5) / (0.5 + 0.5));
 /// ```
 pub const fn drops_weightless_points(alg: TrAlgorithm, n: usize) -> bool {
     matches!(alg, TrAlgorithm::Km) && n <= few_points::MAX_POINTS
