@@ -39,7 +39,12 @@
 //! segment combinations are few: each input is placed in its segment, and
 //! one `match` arm per group of combinations evaluates only the terms and
 //! rules that can be non-zero there (the others are exactly `[0, 0]`, and
-//! skipping them changes no bit). `infer_lanes` / `infer_batch_simd` run the
+//! skipping them changes no bit). With centre of sets and an algorithm for
+//! which points without weight change no bit
+//! ([`crate::core::tr::drops_weightless_points`]: `km` over ≤ 8 terms),
+//! each arm also does step 4 itself, over the centroids of just the terms
+//! its rules conclude ([`crate::plan::OutputPlan::points_where`], the
+//! interpreter's choice of points too). `infer_lanes` / `infer_batch_simd` run the
 //! dense pipeline on 8 inputs side by side ([`crate::core::lanes`]), with
 //! the same bits per lane. `infer_interval` itself runs through
 //! [`crate::core::lanes::dispatch`] too, so that a build for the baseline

@@ -165,7 +165,7 @@ pub struct FlatPlan {
     /// as this input is concerned.
     pub rule_masks: Vec<u64>,
     /// The rules that can fire per combination of segments, if the table
-    /// has at most [`MAX_COMBINATION_ENTRIES`] entries.
+    /// has at most `MAX_COMBINATION_ENTRIES` entries.
     pub combinations: Option<Combinations>,
     /// Per rule, in order.
     pub rules: Vec<FlatRule>,
