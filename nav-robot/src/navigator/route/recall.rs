@@ -36,6 +36,9 @@ struct Seen {
 #[derive(Debug, Clone, Default)]
 pub struct Recall {
     points: VecDeque<Seen>,
+    /// This scan's readings: sonar origin, axis and range, world frame
+    /// (kept to reuse the allocation).
+    readings: Vec<(Vec2, f64, f64)>,
 }
 
 impl Recall {
@@ -62,15 +65,13 @@ impl Recall {
             self.points.pop_front();
         }
         let (s, c) = pose.theta.sin_cos();
-        let readings: Vec<(Vec2, f64, f64)> = ring
-            .mounts()
-            .iter()
-            .zip(ring.axes())
-            .zip(&scan.ranges)
-            .map(|((m, a), &r)| {
+        let mut readings = std::mem::take(&mut self.readings);
+        readings.clear();
+        readings.extend(ring.mounts().iter().zip(ring.axes()).zip(&scan.ranges).map(
+            |((m, a), &r)| {
                 ([pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y], pose.theta + a, r)
-            })
-            .collect();
+            },
+        ));
         self.points.retain(|p| {
             !readings.iter().any(|&(o, axis, r)| {
                 let (dx, dy) = (p.at[0] - o[0], p.at[1] - o[1]);
@@ -96,6 +97,7 @@ impl Recall {
             });
             self.points.push_back(Seen { t, at, from });
         }
+        self.readings = readings;
     }
 
     /// The remembered points, oldest first.
