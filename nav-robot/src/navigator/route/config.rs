@@ -58,6 +58,10 @@ pub struct RouteConfig {
     pub give_up_time: f64,
     /// Cell size of the progress monitor's grid, metres.
     pub progress_cell: f64,
+    /// Times the navigator, stalled or without a route, forgets its echo
+    /// map and explores afresh before it gives up: a gap closed by echoes
+    /// smeared across it by the 30° cone is open again to the new map.
+    pub fresh_starts: usize,
     /// The guard remembers echo points for this long, seconds (0: this
     /// scan's only), unless a reading sees past one first
     /// ([`recall`](super::recall)): a face met at an angle stops echoing
@@ -99,6 +103,7 @@ impl Default for RouteConfig {
             give_up_after: 30,
             give_up_time: 60.0,
             progress_cell: 1.0,
+            fresh_starts: 1,
             guard_memory: 3.0,
             guard_view_tol: 0.35,
             guard_range: 1.5,
@@ -151,6 +156,7 @@ impl RouteConfig {
             ("fade_every", self.fade_every, 1, 100_000),
             ("give_up_after", self.give_up_after, 1, 100_000),
             ("trail_len", self.trail_len, 0, 10_000),
+            ("fresh_starts", self.fresh_starts, 0, 1000),
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {

@@ -162,11 +162,13 @@ pub struct Trail {
 
 impl Trail {
     /// Remembers `pose`, keeping the last `len` poses; a pose within 2 cm
-    /// and 0.05 rad of the last one remembered is not added (standing or
-    /// dithering in place must not push the way back out of the trail).
+    /// and 0.05 rad of one already remembered is not added (standing, or
+    /// dithering between two headings in place, must not push the way back
+    /// out of the trail).
     pub fn push(&mut self, pose: Pose, len: usize) {
-        if self.poses.back().is_some_and(|q| {
-            (q.x - pose.x).hypot(q.y - pose.y) < 0.02 && (q.theta - pose.theta).abs() < 0.05
+        if self.poses.iter().any(|q| {
+            (q.x - pose.x).hypot(q.y - pose.y) < 0.02
+                && crate::geometry::wrap_angle(q.theta - pose.theta).abs() < 0.05
         }) {
             return;
         }
@@ -238,6 +240,11 @@ mod trail_tests {
         // Standing still for 100 steps does not flush the trail.
         for _ in 0..100 {
             t.push(at, 40);
+        }
+        assert!(t.covers(&P, [0.2, 0.0]));
+        // Nor does turning back and forth where it stands.
+        for k in 0..100 {
+            t.push(Pose { theta: if k % 2 == 0 { 0.4 } else { -0.4 }, ..at }, 40);
         }
         assert!(t.covers(&P, [0.2, 0.0]));
         // Forty new poses do.

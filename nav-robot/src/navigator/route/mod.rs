@@ -136,6 +136,8 @@ pub struct RouteNavigator {
     trail: guard::Trail,
     /// Ground covered and nearest approach, for giving up.
     progress: progress::Progress,
+    /// Fresh starts made so far (see [`RouteConfig::fresh_starts`]).
+    fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
 }
@@ -179,6 +181,7 @@ impl RouteNavigator {
             guard_points: Vec::new(),
             trail: guard::Trail::default(),
             progress: progress::Progress::default(),
+            fresh_starts: 0,
             gave_up: false,
         }
     }
@@ -383,7 +386,17 @@ impl Navigator for RouteNavigator {
         let label = |source, mode, colour| Label { source, mode, colour };
         let (d_target, _) = target_errors(obs.pose, obs.target);
         let stalled = self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
-        if stalled || self.failures >= c.give_up_after {
+        if (stalled || self.failures >= c.give_up_after) && self.fresh_starts < c.fresh_starts {
+            // Stalled on what is remembered: forget it all and explore
+            // afresh. The guard's recent echoes and the trail stay: they
+            // keep the body safe, and are not what closed the way.
+            self.fresh_starts += 1;
+            self.map = None;
+            self.route = None;
+            self.failures = 0;
+            self.progress.clear();
+            self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
+        } else if stalled || self.failures >= c.give_up_after {
             // Circling over old ground, or no route through what is
             // remembered however much is forgotten: give up, standing.
             self.gave_up = true;
@@ -474,6 +487,7 @@ impl Navigator for RouteNavigator {
         self.recent.clear();
         self.trail.clear();
         self.progress.clear();
+        self.fresh_starts = 0;
         self.gave_up = false;
     }
 
