@@ -62,6 +62,12 @@ pub struct RouteConfig {
     /// map and explores afresh before it gives up: a gap closed by echoes
     /// smeared across it by the 30° cone is open again to the new map.
     pub fresh_starts: usize,
+    /// The navigator counts as wedged when its centre has stayed within
+    /// `wedge_radius` of one spot for this long, and forgets its echo map
+    /// (0: never), seconds.
+    pub wedge_time: f64,
+    /// See `wedge_time`, metres.
+    pub wedge_radius: f64,
     /// The guard remembers echo points for this long, seconds (0: this
     /// scan's only), unless a reading sees past one first
     /// ([`recall`](super::recall)): a face met at an angle stops echoing
@@ -104,6 +110,8 @@ impl Default for RouteConfig {
             give_up_time: 60.0,
             progress_cell: 1.0,
             fresh_starts: 1,
+            wedge_time: 8.0,
+            wedge_radius: 0.1,
             guard_memory: 3.0,
             guard_view_tol: 0.35,
             guard_range: 1.5,
@@ -141,6 +149,8 @@ impl RouteConfig {
             ("yield_range", self.yield_range, 0.0, 10.0),
             ("give_up_time", self.give_up_time, 0.0, 1e6),
             ("progress_cell", self.progress_cell, 0.01, 10.0),
+            ("wedge_time", self.wedge_time, 0.0, 1e6),
+            ("wedge_radius", self.wedge_radius, 0.0, 10.0),
             ("guard_memory", self.guard_memory, 0.0, 60.0),
             ("guard_view_tol", self.guard_view_tol, 0.0, 3.15),
             ("guard_range", self.guard_range, 0.0, 10.0),

@@ -39,6 +39,7 @@ pub mod guard;
 pub mod plan;
 pub mod progress;
 pub mod recall;
+pub mod wedge;
 
 pub use config::RouteConfig;
 
@@ -136,6 +137,8 @@ pub struct RouteNavigator {
     trail: guard::Trail,
     /// Ground covered and nearest approach, for giving up.
     progress: progress::Progress,
+    /// Staying on one spot, for forgetting the map.
+    wedge: wedge::Wedge,
     /// Fresh starts made so far (see [`RouteConfig::fresh_starts`]).
     fresh_starts: usize,
     /// Declared the target unreachable.
@@ -181,6 +184,7 @@ impl RouteNavigator {
             guard_points: Vec::new(),
             trail: guard::Trail::default(),
             progress: progress::Progress::default(),
+            wedge: wedge::Wedge::default(),
             fresh_starts: 0,
             gave_up: false,
         }
@@ -386,6 +390,12 @@ impl Navigator for RouteNavigator {
         let label = |source, mode, colour| Label { source, mode, colour };
         let (d_target, _) = target_errors(obs.pose, obs.target);
         let stalled = self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
+        if c.wedge_time > 0.0 && self.wedge.wedged(p, obs.t, c.wedge_radius, c.wedge_time) {
+            // Turning back and forth on one spot: plan afresh from what
+            // the sonars see now.
+            self.map = None;
+            self.route = None;
+        }
         if (stalled || self.failures >= c.give_up_after) && self.fresh_starts < c.fresh_starts {
             // Stalled on what is remembered: forget it all and explore
             // afresh. The guard's recent echoes and the trail stay: they
@@ -488,6 +498,7 @@ impl Navigator for RouteNavigator {
         self.trail.clear();
         self.progress.clear();
         self.fresh_starts = 0;
+        self.wedge.clear();
         self.gave_up = false;
     }
 
