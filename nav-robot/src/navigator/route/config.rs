@@ -33,6 +33,12 @@ pub struct RouteConfig {
     pub map_range: f64,
     /// Steps between replannings (also replanned when the route is blocked).
     pub replan_every: usize,
+    /// A replanning keeps the route being followed while no cell on it is
+    /// blocked and its remaining cost is within this fraction above the new
+    /// route's, so that evidence coming and fading on two ways of similar
+    /// cost does not send the robot back and forth between them (0: the
+    /// new route always).
+    pub route_hysteresis: f64,
     /// The waypoint is the farthest route point within this distance in
     /// line of sight, metres.
     pub lookahead: f64,
@@ -100,6 +106,7 @@ impl Default for RouteConfig {
             tight_cost: 3.0,
             map_range: 2.0,
             replan_every: 3,
+            route_hysteresis: 0.2,
             lookahead: 0.5,
             free_radius: 0.4,
             turn_speed: 0.2,
@@ -143,6 +150,7 @@ impl RouteConfig {
             ("tight_cost", self.tight_cost, 0.0, 1000.0),
             ("map_range", self.map_range, 0.0, 10.0),
             ("lookahead", self.lookahead, 0.0, 10.0),
+            ("route_hysteresis", self.route_hysteresis, 0.0, 100.0),
             ("free_radius", self.free_radius, 0.0, 2.0),
             ("turn_speed", self.turn_speed, 0.0, 2.0),
             ("yield_rate", self.yield_rate, 0.0, 10.0),

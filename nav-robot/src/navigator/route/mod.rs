@@ -315,7 +315,19 @@ impl RouteNavigator {
         let c = self.config;
         let Some(map) = &self.map else { return };
         let (w, h) = map.size();
-        self.route = self.search.route(map, from, to, c.free_radius, w * h);
+        let new = self.search.route(map, from, to, c.free_radius, w * h);
+        // The route being followed stays while it is open and not much
+        // dearer than the new one.
+        let keep = self.route.as_ref().and_then(|r| plan::remaining_cost(map, r, from, c.free_radius));
+        let keep = match (&new, keep) {
+            (Some(n), Some(old)) if c.route_hysteresis > 0.0 => {
+                old <= n.cost * (1.0 + c.route_hysteresis)
+            }
+            _ => false,
+        };
+        if !keep {
+            self.route = new;
+        }
         if self.route.is_some() {
             self.failures = 0;
         } else {

@@ -46,6 +46,43 @@ pub struct Route {
     pub points: Vec<Vec2>,
     /// Length, metres.
     pub length: f64,
+    /// A*'s cost of the route (its length with the caution and tight
+    /// costs of the cells it crosses), metres.
+    pub cost: f64,
+}
+
+/// The cost of stepping into cell `c` of `map`, `diagonal` or not: the
+/// step's length, times the caution and tight costs of cells near an echo
+/// (so routes keep their distance where there is room, and squeeze the
+/// body through a gap only where the way round is much longer).
+fn step_cost(map: &EchoMap, c: (usize, usize), diagonal: bool) -> f64 {
+    let step = if diagonal { std::f64::consts::SQRT_2 * map.cell() } else { map.cell() };
+    let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
+    step * (1.0 + map.tight_cost(c))
+}
+
+/// The cost on today's `map` of following `route` from its point nearest
+/// `from` to its end, cells within `free_radius` of `from` counting as
+/// unblocked as in [`Search::route`]; `None` when a cell on it is now
+/// blocked.
+pub fn remaining_cost(map: &EchoMap, route: &Route, from: Vec2, free_radius: f64) -> Option<f64> {
+    let pts = &route.points;
+    let near = (0..pts.len()).min_by(|&a, &b| dist(pts[a], from).total_cmp(&dist(pts[b], from)))?;
+    let mut cost = 0.0;
+    let mut last = map.cell_of(pts[near])?;
+    for &q in &pts[near + 1..] {
+        let c = map.cell_of(q)?;
+        if c == last {
+            continue;
+        }
+        if map.blocked(c) && dist(map.centre(c), from) > free_radius {
+            return None;
+        }
+        let diagonal = c.0 != last.0 && c.1 != last.1;
+        cost += step_cost(map, c, diagonal);
+        last = c;
+    }
+    Some(cost)
 }
 
 /// The shortest route from `from` to `to` through unblocked cells, cells
@@ -139,12 +176,7 @@ impl Search {
                 {
                     continue;
                 }
-                let step = if dx != 0 && dy != 0 { std::f64::consts::SQRT_2 * cell } else { cell };
-                // Cells near an echo cost more, so routes keep their distance
-                // where there is room, and squeeze the body through a gap
-                // only where the way round is much longer.
-                let step = if map.cautious(c) { step * (1.0 + CAUTION_COST) } else { step };
-                let step = step * (1.0 + map.tight_cost(c));
+                let step = step_cost(map, c, dx != 0 && dy != 0);
                 let j = map.index(c);
                 let ng = gc + step;
                 if ng < best[j] {
@@ -171,7 +203,7 @@ impl Search {
         points.push(from);
         points.reverse();
         let length = points.windows(2).map(|p| dist(p[0], p[1])).sum();
-        Some(Route { points, length })
+        Some(Route { points, length, cost: best[gi] })
     }
 }
 
