@@ -154,6 +154,17 @@ pub const MERGE_RADIUS: f64 = 0.08;
 /// assert_eq!(m.points().count(), 1);
 /// m.update(2.0, 1.0, p, &front, &derive(&front, vec![5.0; 8], 5.0), 5.0, &[0.0]);
 /// assert_eq!(m.points().count(), 0); // older than 1 s: forgotten
+/// // A reading 0.2 m away spread over the beam (±15°): its three points
+/// // are 5 cm apart, and all three are kept (they are one scan's, not a
+/// // repeat of an older sighting).
+/// let mut r = vec![5.0; 8];
+/// r[3] = 0.2;
+/// let near = derive(&front, r, 5.0);
+/// let spread = [-0.26, 0.0, 0.26];
+/// m.update(3.0, 1.0, p, &front, &near, 5.0, &spread);
+/// assert_eq!(m.points().count(), 3);
+/// m.update(3.3, 1.0, p, &front, &near, 5.0, &spread); // seen again: still 3
+/// assert_eq!(m.points().count(), 3);
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct EchoMemory {
@@ -181,7 +192,12 @@ impl EchoMemory {
         }
         let r2 = MERGE_RADIUS * MERGE_RADIUS;
         for p in echo_points(pose, ring, scan, max_range, offsets) {
-            self.points.retain(|(_, q)| (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) >= r2);
+            // Only older sightings are merged away: the points of this
+            // scan are all kept, however close (a near reading's points
+            // spread over the beam are centimetres apart).
+            self.points.retain(|(seen, q)| {
+                *seen >= t || (q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) >= r2
+            });
             self.points.push_back((t, p));
         }
     }

@@ -318,7 +318,8 @@ impl RouteNavigator {
         let new = self.search.route(map, from, to, c.free_radius, w * h);
         // The route being followed stays while it is open and not much
         // dearer than the new one.
-        let keep = self.route.as_ref().and_then(|r| plan::remaining_cost(map, r, from, c.free_radius));
+        let keep =
+            self.route.as_ref().and_then(|r| plan::remaining_cost(map, r, from, c.free_radius));
         let keep = match (&new, keep) {
             (Some(n), Some(old)) if c.route_hysteresis > 0.0 => {
                 old <= n.cost * (1.0 + c.route_hysteresis)
