@@ -41,14 +41,15 @@ fn each_baseline_reaches_the_target_in_an_open_field() {
 }
 
 /// paper-1 at the scenario's own sonar seed (1) for `apf`, `bug2` and `vfh`. `dwa`
-/// reaches the target in only 43 of the 100 dev seeds (README, "Baselines":
-/// 12 collisions, 45 timeouts) and not with seed 1, so its run is pinned to
-/// seed 7, one of its successes: the test guards that it still can, not that
-/// it usually does.
+/// reaches the target in only 44 of the dev seeds 2, 4, …, 200 (14
+/// collisions, 42 timeouts: `nav-robot sweep --navigator dwa --seeds
+/// 2,4,…,200 specs/scenarios/paper-1.toml`) and not with seed 1, so its run
+/// is pinned to seed 16, one of its successes: the test guards that it
+/// still can, not that it usually does.
 #[test]
 fn each_baseline_reaches_the_target_in_paper_1() {
     let sc = Scenario::from_file(&paper_scenarios()[0]).unwrap();
-    for (name, seed) in [("apf", sc.seed), ("bug2", sc.seed), ("vfh", sc.seed), ("dwa", 7)] {
+    for (name, seed) in [("apf", sc.seed), ("bug2", sc.seed), ("vfh", sc.seed), ("dwa", 16)] {
         let mut sc = sc.clone();
         sc.seed = seed;
         let m = run(name, &sc).metrics;

@@ -417,8 +417,9 @@ impl Navigator for RouteNavigator {
             self.map = None;
             self.route = None;
             self.failures = 0;
-            self.progress.clear();
-            self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
+            // The ground covered stays covered: exploring afresh has
+            // `give_up_time` to reach ground the robot has not been on.
+            self.progress.restart(obs.t);
         } else if stalled || self.failures >= c.give_up_after {
             // Circling over old ground, or no route through what is
             // remembered however much is forgotten: give up, standing.

@@ -52,6 +52,12 @@ impl Progress {
         t - self.since > patience
     }
 
+    /// Counts `t` as the time of the last progress (the ground covered and
+    /// the nearest approach are kept).
+    pub fn restart(&mut self, t: f64) {
+        self.since = t;
+    }
+
     /// Forgets everything.
     pub fn clear(&mut self) {
         *self = Progress::default();
