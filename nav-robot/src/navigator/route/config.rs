@@ -106,7 +106,7 @@ impl Default for RouteConfig {
             tight_cost: 3.0,
             map_range: 2.0,
             replan_every: 3,
-            route_hysteresis: 0.2,
+            route_hysteresis: 0.0,
             lookahead: 0.5,
             free_radius: 0.4,
             turn_speed: 0.2,
