@@ -33,6 +33,12 @@ pub struct RouteConfig {
     pub map_range: f64,
     /// Steps between replannings (also replanned when the route is blocked).
     pub replan_every: usize,
+    /// A replanning keeps the route being followed while no cell on it is
+    /// blocked and its remaining cost is within this fraction above the new
+    /// route's, so that evidence coming and fading on two ways of similar
+    /// cost does not send the robot back and forth between them (0: the
+    /// new route always).
+    pub route_hysteresis: f64,
     /// The waypoint is the farthest route point within this distance in
     /// line of sight, metres.
     pub lookahead: f64,
@@ -58,6 +64,16 @@ pub struct RouteConfig {
     pub give_up_time: f64,
     /// Cell size of the progress monitor's grid, metres.
     pub progress_cell: f64,
+    /// Times the navigator, stalled or without a route, forgets its echo
+    /// map and explores afresh before it gives up: a gap closed by echoes
+    /// smeared across it by the 30° cone is open again to the new map.
+    pub fresh_starts: usize,
+    /// The navigator counts as wedged when its centre has stayed within
+    /// `wedge_radius` of one spot for this long, and forgets its echo map
+    /// (0: never), seconds.
+    pub wedge_time: f64,
+    /// See `wedge_time`, metres.
+    pub wedge_radius: f64,
     /// The guard remembers echo points for this long, seconds (0: this
     /// scan's only), unless a reading sees past one first
     /// ([`recall`](super::recall)): a face met at an angle stops echoing
@@ -90,6 +106,7 @@ impl Default for RouteConfig {
             tight_cost: 3.0,
             map_range: 2.0,
             replan_every: 3,
+            route_hysteresis: 0.0,
             lookahead: 0.5,
             free_radius: 0.4,
             turn_speed: 0.2,
@@ -99,6 +116,9 @@ impl Default for RouteConfig {
             give_up_after: 30,
             give_up_time: 60.0,
             progress_cell: 1.0,
+            fresh_starts: 1,
+            wedge_time: 8.0,
+            wedge_radius: 0.1,
             guard_memory: 3.0,
             guard_view_tol: 0.35,
             guard_range: 1.5,
@@ -130,12 +150,15 @@ impl RouteConfig {
             ("tight_cost", self.tight_cost, 0.0, 1000.0),
             ("map_range", self.map_range, 0.0, 10.0),
             ("lookahead", self.lookahead, 0.0, 10.0),
+            ("route_hysteresis", self.route_hysteresis, 0.0, 100.0),
             ("free_radius", self.free_radius, 0.0, 2.0),
             ("turn_speed", self.turn_speed, 0.0, 2.0),
             ("yield_rate", self.yield_rate, 0.0, 10.0),
             ("yield_range", self.yield_range, 0.0, 10.0),
             ("give_up_time", self.give_up_time, 0.0, 1e6),
             ("progress_cell", self.progress_cell, 0.01, 10.0),
+            ("wedge_time", self.wedge_time, 0.0, 1e6),
+            ("wedge_radius", self.wedge_radius, 0.0, 10.0),
             ("guard_memory", self.guard_memory, 0.0, 60.0),
             ("guard_view_tol", self.guard_view_tol, 0.0, 3.15),
             ("guard_range", self.guard_range, 0.0, 10.0),
@@ -151,6 +174,7 @@ impl RouteConfig {
             ("fade_every", self.fade_every, 1, 100_000),
             ("give_up_after", self.give_up_after, 1, 100_000),
             ("trail_len", self.trail_len, 0, 10_000),
+            ("fresh_starts", self.fresh_starts, 0, 1000),
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {

@@ -39,6 +39,7 @@ pub mod guard;
 pub mod plan;
 pub mod progress;
 pub mod recall;
+pub mod wedge;
 
 pub use config::RouteConfig;
 
@@ -136,6 +137,10 @@ pub struct RouteNavigator {
     trail: guard::Trail,
     /// Ground covered and nearest approach, for giving up.
     progress: progress::Progress,
+    /// Staying on one spot, for forgetting the map.
+    wedge: wedge::Wedge,
+    /// Fresh starts made so far (see [`RouteConfig::fresh_starts`]).
+    fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
 }
@@ -179,6 +184,8 @@ impl RouteNavigator {
             guard_points: Vec::new(),
             trail: guard::Trail::default(),
             progress: progress::Progress::default(),
+            wedge: wedge::Wedge::default(),
+            fresh_starts: 0,
             gave_up: false,
         }
     }
@@ -308,7 +315,20 @@ impl RouteNavigator {
         let c = self.config;
         let Some(map) = &self.map else { return };
         let (w, h) = map.size();
-        self.route = self.search.route(map, from, to, c.free_radius, w * h);
+        let new = self.search.route(map, from, to, c.free_radius, w * h);
+        // The route being followed stays while it is open and not much
+        // dearer than the new one.
+        let keep =
+            self.route.as_ref().and_then(|r| plan::remaining_cost(map, r, from, c.free_radius));
+        let keep = match (&new, keep) {
+            (Some(n), Some(old)) if c.route_hysteresis > 0.0 => {
+                old <= n.cost * (1.0 + c.route_hysteresis)
+            }
+            _ => false,
+        };
+        if !keep {
+            self.route = new;
+        }
         if self.route.is_some() {
             self.failures = 0;
         } else {
@@ -383,7 +403,24 @@ impl Navigator for RouteNavigator {
         let label = |source, mode, colour| Label { source, mode, colour };
         let (d_target, _) = target_errors(obs.pose, obs.target);
         let stalled = self.progress.stalled(p, d_target, obs.t, c.progress_cell, c.give_up_time);
-        if stalled || self.failures >= c.give_up_after {
+        if c.wedge_time > 0.0 && self.wedge.wedged(p, obs.t, c.wedge_radius, c.wedge_time) {
+            // Turning back and forth on one spot: plan afresh from what
+            // the sonars see now.
+            self.map = None;
+            self.route = None;
+        }
+        if (stalled || self.failures >= c.give_up_after) && self.fresh_starts < c.fresh_starts {
+            // Stalled on what is remembered: forget it all and explore
+            // afresh. The guard's recent echoes and the trail stay: they
+            // keep the body safe, and are not what closed the way.
+            self.fresh_starts += 1;
+            self.map = None;
+            self.route = None;
+            self.failures = 0;
+            // The ground covered stays covered: exploring afresh has
+            // `give_up_time` to reach ground the robot has not been on.
+            self.progress.restart(obs.t);
+        } else if stalled || self.failures >= c.give_up_after {
             // Circling over old ground, or no route through what is
             // remembered however much is forgotten: give up, standing.
             self.gave_up = true;
@@ -474,6 +511,8 @@ impl Navigator for RouteNavigator {
         self.recent.clear();
         self.trail.clear();
         self.progress.clear();
+        self.fresh_starts = 0;
+        self.wedge.clear();
         self.gave_up = false;
     }
 
