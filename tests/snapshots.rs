@@ -52,3 +52,19 @@ fn tipper_bisector_generated_code() {
     let options = Options::new("Tipper").spec_path("specs/examples/tipper_t1.fzl");
     insta::assert_snapshot!("tipper_bisector20", generate_pretty(spec.model(), &options).unwrap());
 }
+
+#[test]
+fn flc_rt_exhaustive_lanes_are_the_dense_body() {
+    // A branch-free type reduction: `infer_lanes` loops over the lanes around
+    // the dense body (every term and rule, which LLVM vectorises), not around
+    // `infer_scalar` (sparse firing, branches). The snapshot is that function.
+    let spec =
+        integration_tests::interpreter_with("specs/flc_rt.fzl", &[("algorithm", "exhaustive")]);
+    let options = Options::new("FlcRtExhaustive").spec_path("specs/flc_rt.fzl");
+    let code = generate_pretty(spec.model(), &options).unwrap();
+    let start = code.find("    pub fn infer_lanes(").unwrap();
+    let end = start + code[start..].find("\n    }\n").unwrap() + "\n    }\n".len();
+    let lanes = &code[start..end];
+    assert!(!lanes.contains("infer_scalar") && !lanes.contains("__seg_"), "{lanes}");
+    insta::assert_snapshot!("flc_rt_exhaustive_lanes", lanes);
+}

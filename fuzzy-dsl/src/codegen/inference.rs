@@ -7,8 +7,8 @@ use quote::{format_ident, quote};
 use super::CodegenError;
 use super::items::Names;
 use super::literals::{
-    algorithm, defuzzifier, float, float_array, float_array_in, float_in, hedge, index, it2_set,
-    s_norm, t_norm, universe,
+    algorithm, defuzzifier, float_array_in, float_in, hedge, index, it2_set, s_norm, t_norm,
+    universe,
 };
 use crate::core::Defuzzifier;
 use crate::model::{Antecedent, Model, TypeReduction};
@@ -29,8 +29,13 @@ pub(super) fn infer_body(
     plan: &Plan,
     names: &Names,
 ) -> Result<TokenStream, CodegenError> {
+    Ok(scalar_body(model, plan, names, sparse_arms(model, plan).is_some()))
+}
+
+/// [`infer_body`] with sparse firing (`sparse`: the spec has segments worth
+/// it, [`sparse_arms`]) or dense (every term and rule evaluated).
+fn scalar_body(model: &Model, plan: &Plan, names: &Names, sparse: bool) -> TokenStream {
     let ftp = &names.ftp;
-    let sparse = sparse_arms(model, plan).is_some();
     let in_arms = reduced_in_arms(plan, sparse);
     let (memberships, rules) = if sparse {
         (sparse_firing(model, plan, names, &in_arms), TokenStream::new())
@@ -62,7 +67,7 @@ pub(super) fn infer_body(
     let fields = &names.outputs;
     let krate = &names.krate;
     let (t, s) = norm_consts(model, plan);
-    Ok(quote! {
+    quote! {
         use #krate::core as fz;
         #t
         #s
@@ -70,7 +75,7 @@ pub(super) fn infer_body(
         #rules
         #(#outputs)*
         #interval { #(#fields),* }
-    })
+    }
 }
 
 /// The most segment combinations for which sparse firing is generated (a
@@ -563,16 +568,12 @@ enum Mode {
     Dense,
     /// Sparse firing already merged them into `__acc_{o}`.
     Sparse,
-    /// `__f_{r}` are [`crate::core::lanes::IntervalLanes`]; merge them here.
-    Lanes,
 }
 
 /// Steps 3–5 for output `o`.
 fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> TokenStream {
     let n_terms = index(op.n_terms);
     let acc_fn = match (plan.type_reduction, mode) {
-        (TypeReduction::CentreOfSets, Mode::Lanes) => quote!(fz::lanes::accumulate_sum),
-        (TypeReduction::Centroid, Mode::Lanes) => quote!(fz::lanes::accumulate_max),
         (TypeReduction::CentreOfSets, _) => quote!(fz::accumulate_sum),
         (TypeReduction::Centroid, _) => quote!(fz::accumulate_max),
     };
@@ -676,14 +677,9 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
         }
     };
     let accumulate: Vec<TokenStream> = accumulate.collect();
-    let (zero, ty) = match (mode, p) {
-        (Mode::Lanes, _) => {
-            (quote!(fz::lanes::IntervalLanes::ZERO), quote!(fz::lanes::IntervalLanes))
-        }
-        (_, crate::model::Precision::F64) => (quote!(fz::Interval::ZERO), quote!(fz::Interval)),
-        (_, crate::model::Precision::F32) => {
-            (quote!(fz::Interval::ZERO), quote!(fz::Interval<f32>))
-        }
+    let (zero, ty) = match p {
+        crate::model::Precision::F64 => (quote!(fz::Interval::ZERO), quote!(fz::Interval)),
+        crate::model::Precision::F32 => (quote!(fz::Interval::ZERO), quote!(fz::Interval<f32>)),
     };
     let acc = if mode == Mode::Sparse {
         let a = acc_ident(o);
@@ -694,22 +690,6 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
         quote!(let mut acc: [#ty; #n_terms] = [#zero; #n_terms];)
     };
     let accumulate = if mode == Mode::Sparse { Vec::new() } else { accumulate };
-    let reduce = match mode {
-        Mode::Dense | Mode::Sparse => reduce,
-        Mode::Lanes
-            if plan.type_reduction == TypeReduction::CentreOfSets
-                && crate::core::lanes::reduces_in_lanes(plan.algorithm) =>
-        {
-            lanes_reduce(model, o, op, &alg, &default)
-        }
-        Mode::Lanes => quote! {
-            // Type reduction per lane, by the scalar code of `infer_interval`.
-            fz::lanes::per_lane(|__l| {
-                let acc: [fz::Interval; #n_terms] = acc.map(|a| a.lane(__l));
-                #reduce
-            })
-        },
-    };
     quote! {{
         #acc
         #(#accumulate)*
@@ -717,137 +697,78 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
     }}
 }
 
-/// Centre-of-sets type reduction of output `o` in lanes (a branch-free
-/// algorithm), from `acc: [IntervalLanes; n]`.
-fn lanes_reduce(
-    model: &Model,
-    o: usize,
-    op: &OutputPlan,
-    alg: &TokenStream,
-    default: &TokenStream,
-) -> TokenStream {
-    let n_terms = index(op.n_terms);
-    let cl = float_array(&op.cl_sorted);
-    let cr = float_array(&op.cr_sorted);
-    let (lo_l, up_l) = (gather(&op.order_l, false), gather(&op.order_l, true));
-    let (lo_r, up_r) = (gather(&op.order_r, false), gather(&op.order_r, true));
-    let doc_c = format!(
-        " The left centroids `c_l`, ascending (terms {}).",
-        term_list(&model.outputs[o], &op.order_l)
-    );
-    let doc_r = format!(
-        " The right centroids `c_r`, ascending (terms {}).",
-        term_list(&model.outputs[o], &op.order_r)
-    );
-    quote! {
-        #[doc = #doc_c]
-        const __CL: [f64; #n_terms] = #cl;
-        #[doc = #doc_r]
-        const __CR: [f64; #n_terms] = #cr;
-        let (lo_l, up_l) = (#lo_l, #up_l);
-        let (lo_r, up_r) = (#lo_r, #up_r);
-        fz::lanes::finish(
-            fz::lanes::IntervalLanes {
-                lo: fz::lanes::reduce(#alg, fz::tr::Side::Left, &__CL, &lo_l, &up_l),
-                hi: fz::lanes::reduce(#alg, fz::tr::Side::Right, &__CR, &lo_r, &up_r),
-            },
-            #default,
-        )
-    }
-}
-
-/// The body of the generated `infer_lanes`: every term and rule evaluated
-/// (dense) on [`crate::core::lanes::LANES`] inputs per variable, ending in
-/// the array of each output's `IntervalLanes`.
+/// The body of the generated `infer_lanes`: a loop over the
+/// [`crate::core::lanes::LANES`] lanes around the scalar inference of one
+/// lane, so that every lane runs the scalar code itself, bit for bit
+/// `infer_interval` by construction.
+///
+/// Where every step is branch-free ([`vectorises`]) the loop holds the
+/// dense body (every term and rule, no `match` on segments), and LLVM's
+/// loop vectoriser compiles the whole body once for all lanes: its
+/// comparisons become selects and each operation one packed instruction
+/// for 8 lanes (AVX-512) or 4 (AVX2). Elsewhere (KM's data-dependent
+/// iterations, centroid type reduction, shapes or hedges that call libm)
+/// nothing would vectorise, and the loop calls `infer_scalar`, the body of
+/// `infer_interval` (sparse firing where it pays): the fastest scalar code.
 pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
     let krate = &names.krate;
-    let (t, s) = norm_consts(model, plan);
-    let used = used_inputs(model);
-    let mut body = TokenStream::new();
-    for (i, var) in model.inputs.iter().enumerate() {
-        let x = &names.inputs[i];
-        if !used.contains(&i) {
-            body.extend(quote! { let _ = #x; });
-            continue;
+    let (ty, inputs, interval) = (&names.ty, &names.inputs, &names.interval);
+    let lane = if vectorises(model, plan) {
+        let body = scalar_body(model, plan, names, false);
+        quote! {
+            /// The dense scalar inference of lane `__l` (branch-free: the
+            /// loop vectorises).
+            let __y: #interval = { #body };
         }
-        let (mu, xi, nan) = (mu_ident(i), format_ident!("__x_{}", i), format_ident!("__nan_{}", i));
-        let n = index(var.terms.len());
-        let u = universe(var.universe);
-        let consts = var.terms.iter().enumerate().map(|(k, t)| {
-            let c = format_ident!("__S_{}_{}", i, k);
-            let set = it2_set(&t.set);
-            let doc = format!(" `{}` is `{}` = {}", var.name, t.name, t.source);
-            quote! {
-                #[doc = #doc]
-                const #c: fz::It2Set = #set;
-            }
-        });
-        let sets = (0..var.terms.len()).map(|k| {
-            let c = format_ident!("__S_{}_{}", i, k);
-            quote!(fz::lanes::eval(&#c, &#xi, &#nan))
-        });
-        let doc = format!(" Memberships of `{}` per lane (NaN lanes: `[0, 0]`).", var.name);
-        body.extend(quote! {
-            #(#consts)*
-            let (#xi, #nan) = fz::lanes::clamp(#u, &#x);
-            #[doc = #doc]
-            let #mu: [fz::lanes::IntervalLanes; #n] = [#(#sets),*];
-        });
-    }
-    for (r, rule) in model.rules.iter().enumerate() {
-        let f = firing_ident(r);
-        let mut expr = condition_lanes(&rule.antecedent);
-        if rule.weight != 1.0 {
-            let w = float(rule.weight);
-            expr = quote!(#expr.map(|f| f.scale(#w)));
+    } else {
+        quote! {
+            /// Lane `__l` by the code of `infer_interval` (not branch-free:
+            /// the lanes run one after the other).
+            let __y: #interval = #ty::infer_scalar(#(#inputs),*);
         }
-        let th = model.settings.activation_threshold;
-        if th > 0.0 {
-            let th = float(th);
-            expr = quote!(#expr.map(|f| fz::activate(f, #th)));
+    };
+    let n_out = index(model.outputs.len());
+    let store = names.outputs.iter().enumerate().map(|(o, f)| {
+        let o = index(o);
+        quote! {
+            __out[#o].lo[__l] = __y.#f.lo;
+            __out[#o].hi[__l] = __y.#f.hi;
         }
-        let doc = rule_doc(names, r, rule);
-        body.extend(quote! {
-            #[doc = #doc]
-            let #f: fz::lanes::IntervalLanes = #expr;
-        });
-    }
-    let outputs = plan.outputs.iter().enumerate().map(|(o, op)| {
-        let value = output(model, plan, o, op, Mode::Lanes);
-        let doc = format!(" Output `{}`.", model.outputs[o].name);
-        quote! { #[doc = #doc] #value }
     });
     quote! {
-        use #krate::core as fz;
-        #t
-        #s
-        #body
-        [#(#outputs),*]
+        let mut __out = [#krate::core::lanes::IntervalLanes::ZERO; #n_out];
+        for __l in 0..#krate::core::lanes::LANES {
+            #(let #inputs: f64 = #inputs[__l];)*
+            #lane
+            #(#store)*
+        }
+        __out
     }
 }
 
-/// A rule condition in lanes: the scalar connectives and hedges lane by
-/// lane, in the order of [`condition_with`].
-fn condition_lanes(a: &Antecedent) -> TokenStream {
-    match a {
-        Antecedent::Is { input, term, hedges } => {
-            let (mu, t) = (mu_ident(*input), index(*term));
-            let mut e = quote!(#mu[#t]);
-            for &h in hedges.iter().rev() {
-                let h = hedge(h);
-                e = quote!(#e.map(|m| #h.apply_interval(m)));
+/// Whether the dense scalar body is branch-free, so that a loop of it over
+/// lanes vectorises: centre-of-sets type reduction by a branch-free
+/// algorithm (`exhaustive`, `nie_tan`), every term of a used input a
+/// triangle or a trapezoid (the other shapes call libm or search tables),
+/// and no hedge but `not` and `very` (the others take square roots).
+fn vectorises(model: &Model, plan: &Plan) -> bool {
+    use crate::core::{Hedge, Mf, TrAlgorithm};
+    let linear = |m: &Mf| matches!(m, Mf::Tri { .. } | Mf::Trap { .. });
+    let arithmetic_hedges = |a: &Antecedent| {
+        let mut plain = true;
+        a.visit(&mut |c| {
+            if let Antecedent::Is { hedges, .. } = c {
+                plain &= hedges.iter().all(|h| matches!(h, Hedge::Not | Hedge::Very));
             }
-            e
-        }
-        Antecedent::And(x, y) => {
-            let (x, y) = (condition_lanes(x), condition_lanes(y));
-            quote!(#x.zip(#y, |a, b| fz::firing(__T, a, b)))
-        }
-        Antecedent::Or(x, y) => {
-            let (x, y) = (condition_lanes(x), condition_lanes(y));
-            quote!(#x.zip(#y, |a, b| fz::disjunction(__S, a, b)))
-        }
-    }
+        });
+        plain
+    };
+    plan.type_reduction == TypeReduction::CentreOfSets
+        && matches!(plan.algorithm, TrAlgorithm::Exhaustive | TrAlgorithm::NieTan)
+        && used_inputs(model).iter().all(|&i| {
+            model.inputs[i].terms.iter().all(|t| linear(&t.set.upper) && linear(&t.set.lower))
+        })
+        && model.rules.iter().all(|r| arithmetic_hedges(&r.antecedent))
 }
 
 /// Term names in the given order: `Z, UM, M, F`.

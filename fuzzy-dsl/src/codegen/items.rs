@@ -225,12 +225,21 @@ pub(super) fn items(
                     #[inline(always)]
                     fn run(&mut self) {
                         let __One { #(#inputs,)* .. } = *self;
-                        self.__out = { #body };
+                        self.__out = #ty::infer_scalar(#(#inputs),*);
                     }
                 }
                 let mut __one = __One { #(#inputs,)* __out: #interval::default() };
                 #krate::core::lanes::dispatch(&mut __one);
                 __one.__out
+            }
+
+            /// The inference of [`Self::infer_interval`], inlined into its
+            /// callers: `infer_interval` runs it under `dispatch`, and
+            /// `infer_lanes` lane by lane where its loop does not vectorise.
+            #[inline(always)]
+            #[allow(unused_doc_comments)]
+            fn infer_scalar(#args) -> #interval {
+                #body
             }
 
             /// [`Self::infer_interval`] with the inputs as an array in declaration order
@@ -314,9 +323,11 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
     });
     quote! {
         /// [`Self::infer_interval`] on `LANES` inputs per variable side by side
-        /// (`fuzzy_dsl::core::lanes`): every term and rule evaluated, lane by
-        /// lane, by the same core functions in the same order, so each lane is
-        /// bit for bit [`Self::infer_interval`] of its inputs. The intervals in
+        /// (`fuzzy_dsl::core::lanes`): a loop over the lanes around the scalar
+        /// inference, so each lane is bit for bit [`Self::infer_interval`] of
+        /// its inputs. Where the scalar code is branch-free (centre of sets by
+        /// `exhaustive` or `nie_tan`, triangles and trapezoids) it is the dense
+        /// body, which LLVM vectorises across the lanes. The intervals in
         /// declaration order.
         #[inline(always)]
         #[must_use]
@@ -331,9 +342,9 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
         /// (`fuzzy_dsl::core::lanes::dispatch`). The same results, bit for bit,
         /// as [`Self::infer`] per element; the same contract as
         /// [`Self::infer_batch`] (common length, never panics, never
-        /// allocates). Faster than [`Self::infer_batch`] when type reduction
-        /// runs in lanes (`algorithm = exhaustive` or `nie_tan`, centre of
-        /// sets); otherwise it reduces lane by lane.
+        /// allocates). Faster than [`Self::infer_batch`] when
+        /// [`Self::infer_lanes`] vectorises (centre of sets by
+        /// `algorithm = exhaustive` or `nie_tan`); otherwise about as fast.
         #[inline]
         pub fn infer_batch_simd(#slices, out: &mut [#output]) -> usize {
             let n = out.len() #(#lens)*;

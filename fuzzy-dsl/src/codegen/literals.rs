@@ -87,12 +87,6 @@ pub fn float_array_in(vs: &[f64], p: Precision) -> TokenStream {
     quote!([#(#items),*])
 }
 
-/// `[a, b, …]` of `f64` expressions.
-pub fn float_array(vs: &[f64]) -> TokenStream {
-    let items = vs.iter().map(|&v| float(v));
-    quote!([#(#items),*])
-}
-
 /// A `usize` literal without suffix.
 pub fn index(i: usize) -> Literal {
     Literal::usize_unsuffixed(i)

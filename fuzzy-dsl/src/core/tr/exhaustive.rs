@@ -35,15 +35,14 @@ pub fn exhaustive_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Su
     let n = x.len().min(lo.len()).min(up.len());
     // Switch point 0 (left) / n (right): every point at its lower weight.
     let (mut num, mut den) = (s.x_lo, s.lo);
-    let (mut best_n, mut best_d) = (num, den);
+    let (mut best_n, mut best_d) = start(side, num, den);
     let mut consider = |i: usize, better: fn(F, F) -> bool| {
         let d = up[i] - lo[i];
         num += x[i] * d;
         den += d;
-        // A candidate with no weight is no candidate; the first one with
-        // weight always is. `&` and `|`, not `&&` and `||`: no branches, so
-        // the selects below compile to conditional moves.
-        let take = (den > F::ZERO) & (!(best_d > F::ZERO) | better(num * best_d, best_n * den));
+        // A candidate with no weight is no candidate. `&`, not `&&`: no
+        // branches, so the selects below compile to conditional moves.
+        let take = (den > F::ZERO) & better(num * best_d, best_n * den);
         best_n = if take { num } else { best_n };
         best_d = if take { den } else { best_d };
     };
@@ -53,5 +52,30 @@ pub fn exhaustive_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Su
         // Right: the points right of the switch take their upper weight.
         Side::Right => (0..n).rev().for_each(|i| consider(i, |a, b| a > b)),
     }
-    best_n / best_d
+    finish(best_n, best_d)
+}
+
+/// The first best candidate of [`exhaustive_with`]: switch point 0 (left)
+/// / `n` (right) as the fraction `num / den` if it has weight (`den > 0`),
+/// else the placeholder `1 / 0` (left) / `−1 / 0` (right). Every candidate
+/// with weight beats the placeholder in the cross-multiplied comparison
+/// (`num · 0 < 1 · den` is `den > 0`; `num · 0 > −1 · den` too), so no
+/// separate "no candidate yet" test is needed; [`finish`] turns a
+/// placeholder that is never replaced into NaN. (The test costs two
+/// vector instructions per switch point in a vectorised batch.)
+#[inline(always)]
+fn start<F: Float>(side: Side, num: F, den: F) -> (F, F) {
+    let one = match side {
+        Side::Left => F::ONE,
+        Side::Right => -F::ONE,
+    };
+    let weighted = den > F::ZERO;
+    (if weighted { num } else { one }, if weighted { den } else { F::ZERO })
+}
+
+/// The best candidate's value `num / den`; NaN when no candidate had
+/// weight (`Σ up = 0`: the placeholder of [`start`] is still there).
+#[inline(always)]
+fn finish<F: Float>(best_n: F, best_d: F) -> F {
+    if best_d > F::ZERO { best_n / best_d } else { F::NAN }
 }
