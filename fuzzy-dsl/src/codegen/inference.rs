@@ -498,8 +498,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         });
         let sets = (0..var.terms.len()).map(|k| {
             let c = format_ident!("__S_{}_{}", i, k);
-            let eval = eval_fn(names);
-            quote!(#c.#eval(x))
+            quote!(#c.eval_valid(x))
         });
         let doc = format!(
             " Memberships of `{}` in its terms {} (NaN: all `[0, 0]`).",
@@ -509,9 +508,9 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         out.extend(quote! {
             #(#consts)*
             #[doc = #doc]
-            let #mu: [fz::Interval #ftp; #n] = match #u.clamp(#x) {
-                ::core::option::Option::Some(x) => [#(#sets),*],
-                ::core::option::Option::None => [fz::Interval::ZERO; #n],
+            let #mu: [fz::Interval #ftp; #n] = {
+                let x = #u.clamp_nan(#x);
+                [#(#sets),*]
             };
         });
     }

@@ -44,6 +44,17 @@ impl Universe {
         }
     }
 
+    /// [`Universe::clamp`] with NaN passed through instead of `None`: the
+    /// membership functions give 0 at NaN ([`crate::core::Mf::eval`]), so
+    /// the dense generated code evaluates them on this value with no test
+    /// of its own (branch-free: a min and a max where a batch vectorises).
+    #[inline]
+    pub fn clamp_nan<F: Float>(self, x: F) -> F {
+        let (lo, hi) = (F::lit(self.lo), F::lit(self.hi));
+        let below_hi = if x > hi { hi } else { x };
+        if below_hi < lo { lo } else { below_hi }
+    }
+
     /// The midpoint of the universe (the default output when no rule fires,
     /// unless the spec gives one; MATLAB's convention).
     pub fn midpoint(self) -> f64 {

@@ -112,8 +112,8 @@ pub(super) fn scale_trapezoids(upper: Mf, lower: &Mf, scale: f64) -> Option<It2S
     Some(It2Set { upper, lower: lower(s) })
 }
 
-/// The unit trapezoid: the smaller of the rising and the falling edge,
-/// clamped to [0, 1], without branches on `x`. Each slope is a
+/// The unit trapezoid before its clamp to 1: the smaller of the rising and
+/// the falling edge, at least 0, without branches on `x`. Each slope is a
 /// multiplication by its reciprocal `inv_rise = 1 / (b − a)`,
 /// `inv_fall = 1 / (d − c)` (see [`Mf::slopes`]): generated code folds
 /// them at compile time and the interpreter computes them once at load time,
@@ -122,7 +122,7 @@ pub(super) fn scale_trapezoids(upper: Mf, lower: &Mf, scale: f64) -> Option<It2S
 /// including the edge point (its infinite reciprocal is never used).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn unit<F: Float>(x: F, a: F, b: F, c: F, d: F, inv_rise: F, inv_fall: F) -> F {
+fn unit_unclamped<F: Float>(x: F, a: F, b: F, c: F, d: F, inv_rise: F, inv_fall: F) -> F {
     let rise = if b > a {
         (x - a) * inv_rise
     } else if x >= a {
@@ -138,22 +138,22 @@ pub(super) fn unit<F: Float>(x: F, a: F, b: F, c: F, d: F, inv_rise: F, inv_fall
         F::ZERO
     };
     let m = if rise < fall { rise } else { fall };
-    if m >= F::ONE {
-        F::ONE
-    } else if m > F::ZERO {
-        m
-    } else {
-        F::ZERO
-    }
+    if m > F::ZERO { m } else { F::ZERO }
 }
 
-/// `h` times the unit trapezoid on `(a, b, c, d)`: how the triangle and
-/// the trapezoid evaluate (and [`crate::core::Trapezoid::eval`], the
-/// interpreter's form of either).
+/// `h` times the unit trapezoid on `(a, b, c, d)` (the edges' minimum
+/// clamped to `[0, 1]`): how the triangle and the trapezoid evaluate (and
+/// [`crate::core::Trapezoid::eval`], the interpreter's form of either).
+///
+/// Computed as `min(h · max(m, 0), h)`, which is `h · min(max(m, 0), 1)`
+/// exactly (a product with `h ≥ 0` is monotone, rounding included) and, in
+/// a vectorised batch, a multiplication and a minimum where the other
+/// order compiles to a comparison and a masked multiplication.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn eval<F: Float>(x: F, a: F, b: F, c: F, d: F, h: F, [r, f]: [F; 2]) -> F {
-    h * unit(x, a, b, c, d, r, f)
+    let y = h * unit_unclamped(x, a, b, c, d, r, f);
+    if y < h { y } else { h }
 }
 
 /// `[1/(b − a), 1/(d − c)]`.

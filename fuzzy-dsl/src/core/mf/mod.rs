@@ -61,6 +61,27 @@ impl Mf {
         self.visit(EvalWith(x, slopes))
     }
 
+    /// [`Mf::eval_as`] of a valid MF (a validated spec's: height in
+    /// `(0, 1]`), the form the dense generated code calls: the same value,
+    /// but a triangle or a trapezoid skips the NaN test, because its
+    /// arithmetic is 0 at NaN already (the edges' minimum is NaN or 0, NaN
+    /// fails `m > 0`, and `h · 0 < h`). One instruction fewer per term where
+    /// a batch vectorises. Invalid parameters may give another value at NaN.
+    ///
+    /// ```
+    /// use fuzzy_dsl::core::Mf;
+    /// let m = Mf::Tri { a: 0.1, b: 0.6, c: 1.5, h: 0.8 };
+    /// assert_eq!(m.eval_valid(f64::NAN).to_bits(), 0.0f64.to_bits());
+    /// assert_eq!(m.eval_valid(0.3f64).to_bits(), m.eval(0.3).to_bits());
+    /// ```
+    #[inline(always)]
+    pub fn eval_valid<F: Float>(&self, x: F) -> F {
+        match self {
+            Mf::Tri { .. } | Mf::Trap { .. } => self.visit(EvalWith(x, self.slopes().map(F::lit))),
+            _ => self.eval_as(x),
+        }
+    }
+
     /// The closed interval outside which the MF is 0, possibly unbounded
     /// on one side (`None`: positive everywhere, like a Gaussian).
     pub fn support(&self) -> Option<(f64, f64)> {
@@ -191,6 +212,14 @@ impl It2Set {
     #[inline(always)]
     pub fn eval_as<F: Float>(&self, x: F) -> Interval<F> {
         Interval { lo: self.lower.eval_as(x), hi: self.upper.eval_as(x) }
+    }
+
+    /// [`It2Set::eval_as`] of a valid set by [`Mf::eval_valid`]: the dense
+    /// generated code's form, on an input clamped by
+    /// [`crate::core::Universe::clamp_nan`] (NaN gives `[0, 0]`).
+    #[inline(always)]
+    pub fn eval_valid<F: Float>(&self, x: F) -> Interval<F> {
+        Interval { lo: self.lower.eval_valid(x), hi: self.upper.eval_valid(x) }
     }
 
     /// [`It2Set::eval`] with the slopes of the upper and lower MF

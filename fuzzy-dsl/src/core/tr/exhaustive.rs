@@ -4,8 +4,8 @@ use crate::core::Float;
 
 use super::{Side, Sums};
 
-/// One end of the type-reduced interval by evaluating all `n + 1` switch
-/// points (`algorithm = exhaustive`).
+/// One end of the type-reduced interval by evaluating every switch point
+/// that can be the best (`algorithm = exhaustive`).
 ///
 /// The sums for switch point `k + 1` follow from those for `k` by one
 /// update (`+ x_k (up_k − lo_k)`), and candidates are compared by cross
@@ -16,6 +16,12 @@ use super::{Side, Sums};
 /// Meant for the few points of centre-of-sets type reduction. Exact: it
 /// returns the minimum (left) or maximum (right) over all switch points, the
 /// value KM converges to, up to rounding. Returns NaN when `Σ up = 0`.
+///
+/// Switch point 0 (left; `n` right), every point at its lower weight, is
+/// not evaluated: it never beats switch point 1 (`n − 1`), which only adds
+/// weight `up − lo ≥ 0` to the leftmost (rightmost) point and so moves the
+/// mean towards it, down (up) or nowhere. That saves one comparison per
+/// end, a sixth of the vectorised batch's type reduction.
 ///
 /// ```
 /// use fuzzy_dsl::core::tr::{reduce, Side, TrAlgorithm};
@@ -30,39 +36,54 @@ pub fn exhaustive<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
 }
 
 /// [`exhaustive`] with the sums of the problem given ([`super::reduce_both`]).
+///
+/// `0 ≤ lo_i ≤ up_i` (the contract of [`super::reduce`]): the running
+/// denominator never decreases, so a candidate without weight (`den = 0`,
+/// hence `num = 0`) comes before any with weight and compares false
+/// against the placeholder of [`start`] (`0 · 0 < 1 · 0`): no test of its
+/// own is needed.
 #[inline(always)]
 pub fn exhaustive_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -> F {
     let n = x.len().min(lo.len()).min(up.len());
-    // Switch point 0 (left) / n (right): every point at its lower weight.
+    if n == 0 {
+        return F::NAN;
+    }
+    // From every point at its lower weight, move point `i` to its upper one.
     let (mut num, mut den) = (s.x_lo, s.lo);
-    let (mut best_n, mut best_d) = start(side, num, den);
-    let mut consider = |i: usize, better: fn(F, F) -> bool| {
+    let mut switch = |i: usize| {
         let d = up[i] - lo[i];
         num += x[i] * d;
         den += d;
-        // A candidate with no weight is no candidate. `&`, not `&&`: no
-        // branches, so the selects below compile to conditional moves.
-        let take = (den > F::ZERO) & better(num * best_d, best_n * den);
+        (num, den)
+    };
+    let (better, first): (fn(F, F) -> bool, usize) = match side {
+        // Left: the points left of the switch take their upper weight.
+        Side::Left => (|a, b| a < b, 0),
+        // Right: the points right of the switch take their upper weight.
+        Side::Right => (|a, b| a > b, n - 1),
+    };
+    let (n1, d1) = switch(first);
+    let (mut best_n, mut best_d) = start(side, n1, d1);
+    let mut consider = |(num, den): (F, F)| {
+        // No branches: the selects compile to conditional moves.
+        let take = better(num * best_d, best_n * den);
         best_n = if take { num } else { best_n };
         best_d = if take { den } else { best_d };
     };
     match side {
-        // Left: the points left of the switch take their upper weight.
-        Side::Left => (0..n).for_each(|i| consider(i, |a, b| a < b)),
-        // Right: the points right of the switch take their upper weight.
-        Side::Right => (0..n).rev().for_each(|i| consider(i, |a, b| a > b)),
+        Side::Left => (1..n).for_each(|i| consider(switch(i))),
+        Side::Right => (0..n - 1).rev().for_each(|i| consider(switch(i))),
     }
     finish(best_n, best_d)
 }
 
-/// The first best candidate of [`exhaustive_with`]: switch point 0 (left)
-/// / `n` (right) as the fraction `num / den` if it has weight (`den > 0`),
-/// else the placeholder `1 / 0` (left) / `−1 / 0` (right). Every candidate
-/// with weight beats the placeholder in the cross-multiplied comparison
-/// (`num · 0 < 1 · den` is `den > 0`; `num · 0 > −1 · den` too), so no
-/// separate "no candidate yet" test is needed; [`finish`] turns a
-/// placeholder that is never replaced into NaN. (The test costs two
-/// vector instructions per switch point in a vectorised batch.)
+/// The first best candidate of [`exhaustive_with`]: switch point 1 (left)
+/// / `n − 1` (right) as the fraction `num / den` if it has weight
+/// (`den > 0`), else the placeholder `1 / 0` (left) / `−1 / 0` (right).
+/// Every candidate with weight beats the placeholder in the
+/// cross-multiplied comparison (`num · 0 < 1 · den` is `den > 0`;
+/// `num · 0 > −1 · den` too), so no "no candidate yet" test is needed;
+/// [`finish`] turns a placeholder that is never replaced into NaN.
 #[inline(always)]
 fn start<F: Float>(side: Side, num: F, den: F) -> (F, F) {
     let one = match side {
