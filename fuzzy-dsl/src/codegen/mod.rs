@@ -44,9 +44,12 @@
 //! ([`crate::core::tr::drops_weightless_points`]: `km` over ≤ 8 terms),
 //! each arm also does step 4 itself, over the centroids of just the terms
 //! its rules conclude ([`crate::plan::OutputPlan::points_where`], the
-//! interpreter's choice of points too). `infer_lanes` / `infer_batch_simd` run the
-//! dense pipeline on 8 inputs side by side ([`crate::core::lanes`]), with
-//! the same bits per lane. `infer_interval` itself runs through
+//! interpreter's choice of points too). `infer_lanes` / `infer_batch_simd` run 8
+//! inputs side by side ([`crate::core::lanes`]) as a loop over the lanes
+//! around the scalar code, the same bits per lane by construction: the dense
+//! body where it is branch-free (centre of sets by `exhaustive` or
+//! `nie_tan`), which LLVM vectorises across the lanes, else the body of
+//! `infer_interval`. `infer_interval` itself runs through
 //! [`crate::core::lanes::dispatch`] too, so that a build for the baseline
 //! CPU still evaluates one inference with AVX2 or AVX-512 where the CPU has
 //! them (the same bits). `precision = f32` emits the same code over
