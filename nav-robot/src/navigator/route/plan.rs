@@ -239,6 +239,32 @@ mod tests {
     }
 
     #[test]
+    fn the_remaining_cost_of_a_route_is_its_cost_until_a_cell_on_it_is_blocked() {
+        let mut m = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.25, 0.6);
+        let r = shortest_route(&m, [0.55, 2.05], [3.55, 2.05], 0.3, 100_000).unwrap();
+        // 30 straight steps of 0.1 m through open cells: 3 m.
+        assert!((r.cost - 3.0).abs() < 1e-9, "{}", r.cost);
+        assert_eq!(remaining_cost(&m, &r, [0.55, 2.05], 0.3), Some(r.cost));
+        // From halfway along: the 15 steps left.
+        let half = remaining_cost(&m, &r, [2.05, 2.1], 0.3).unwrap();
+        assert!((half - 1.5).abs() < 1e-9, "{half}");
+        // An echo 4 cells (0.4 m) beside the route, outside the 0.25 m
+        // inflation: the route cells within the 0.6 m caution radius of it
+        // (|dx|² + 4² ≤ 6² cells: the 9 cells |dx| ≤ 4) cost 2.5 times as
+        // much, 3 + 9 · 0.1 · 1.5 = 4.35 m.
+        for _ in 0..2 {
+            m.echo([2.05, 2.45]);
+        }
+        let near = remaining_cost(&m, &r, [0.55, 2.05], 0.3).unwrap();
+        assert!((near - 4.35).abs() < 1e-9, "{near}");
+        // An echo on the route blocks it.
+        for _ in 0..2 {
+            m.echo([2.55, 2.05]);
+        }
+        assert_eq!(remaining_cost(&m, &r, [0.55, 2.05], 0.3), None);
+    }
+
+    #[test]
     fn a_wall_is_gone_round_and_a_closed_box_has_no_route() {
         let mut m = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.25, 0.25);
         // A wall x = 2, y from 0 to 3 (one echo per cell).
