@@ -311,21 +311,28 @@ impl RouteNavigator {
         best
     }
 
+    /// Forgets the echo map and the route planned on it (the next step
+    /// maps and plans afresh).
+    fn forget_map(&mut self) {
+        self.map = None;
+        self.route = None;
+    }
+
     fn replan(&mut self, from: Vec2, to: Vec2) {
         let c = self.config;
         let Some(map) = &self.map else { return };
         let (w, h) = map.size();
         let new = self.search.route(map, from, to, c.free_radius, w * h);
-        // The route being followed stays while it is open and not much
-        // dearer than the new one.
-        let keep =
-            self.route.as_ref().and_then(|r| plan::remaining_cost(map, r, from, c.free_radius));
-        let keep = match (&new, keep) {
-            (Some(n), Some(old)) if c.route_hysteresis > 0.0 => {
-                old <= n.cost * (1.0 + c.route_hysteresis)
-            }
-            _ => false,
-        };
+        // With hysteresis, the route being followed stays while it is open
+        // and not much dearer than the new one (costed only then: this is
+        // every third step).
+        let keep = c.route_hysteresis > 0.0
+            && new.as_ref().is_some_and(|n| {
+                self.route
+                    .as_ref()
+                    .and_then(|r| plan::remaining_cost(map, r, from, c.free_radius))
+                    .is_some_and(|old| old <= n.cost * (1.0 + c.route_hysteresis))
+            });
         if !keep {
             self.route = new;
         }
@@ -343,7 +350,7 @@ impl RouteNavigator {
         let pts = &route.points;
         // The route point nearest the robot, then the farthest one ahead of
         // it within the lookahead and in line of sight.
-        let near = (0..pts.len()).min_by(|&a, &b| dist(pts[a], p).total_cmp(&dist(pts[b], p)))?;
+        let near = route.nearest(p)?;
         let mut best = near;
         for (k, q) in pts.iter().enumerate().skip(near) {
             if dist(*q, p) > self.config.lookahead {
@@ -406,16 +413,14 @@ impl Navigator for RouteNavigator {
         if c.wedge_time > 0.0 && self.wedge.wedged(p, obs.t, c.wedge_radius, c.wedge_time) {
             // Turning back and forth on one spot: plan afresh from what
             // the sonars see now.
-            self.map = None;
-            self.route = None;
+            self.forget_map();
         }
         if (stalled || self.failures >= c.give_up_after) && self.fresh_starts < c.fresh_starts {
             // Stalled on what is remembered: forget it all and explore
             // afresh. The guard's recent echoes and the trail stay: they
             // keep the body safe, and are not what closed the way.
             self.fresh_starts += 1;
-            self.map = None;
-            self.route = None;
+            self.forget_map();
             self.failures = 0;
             // The ground covered stays covered: exploring afresh has
             // `give_up_time` to reach ground the robot has not been on.

@@ -51,6 +51,15 @@ pub struct Route {
     pub cost: f64,
 }
 
+impl Route {
+    /// The index of the route point nearest `p` (the first of equals);
+    /// `None` for a route without points.
+    pub fn nearest(&self, p: Vec2) -> Option<usize> {
+        let pts = &self.points;
+        (0..pts.len()).min_by(|&a, &b| dist(pts[a], p).total_cmp(&dist(pts[b], p)))
+    }
+}
+
 /// The cost of stepping into cell `c` of `map`, `diagonal` or not: the
 /// step's length, times the caution and tight costs of cells near an echo
 /// (so routes keep their distance where there is room, and squeeze the
@@ -67,7 +76,7 @@ fn step_cost(map: &EchoMap, c: (usize, usize), diagonal: bool) -> f64 {
 /// blocked.
 pub fn remaining_cost(map: &EchoMap, route: &Route, from: Vec2, free_radius: f64) -> Option<f64> {
     let pts = &route.points;
-    let near = (0..pts.len()).min_by(|&a, &b| dist(pts[a], from).total_cmp(&dist(pts[b], from)))?;
+    let near = route.nearest(from)?;
     let mut cost = 0.0;
     let mut last = map.cell_of(pts[near])?;
     for &q in &pts[near + 1..] {
