@@ -182,3 +182,17 @@ fn deep_nesting_is_an_error_not_a_stack_overflow() {
         assert!(matches!(e, ScenarioError::Parse { line: 1, .. }), "{e}");
     }
 }
+
+#[test]
+fn absurd_numbers_are_shown_in_exponent_form() {
+    let src = paper1().replace("target = [3.0, 2.0]", "target = [1e300, 2.0]");
+    let msg = Scenario::from_str_at(&src, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(msg.ends_with("`target[0]` must be in [-10000, 10000], got 1e300"), "{msg}");
+    let src = paper1().replace("tolerance = 0.25", "tolerance = -1e-300");
+    let msg = Scenario::from_str_at(&src, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(msg.ends_with("got -1e-300"), "{msg}");
+    // Ordinary numbers stay as they are written.
+    let src = paper1().replace("tolerance = 0.25", "tolerance = 250.5");
+    let msg = Scenario::from_str_at(&src, Path::new("s.toml")).unwrap_err().to_string();
+    assert!(msg.ends_with("got 250.5"), "{msg}");
+}

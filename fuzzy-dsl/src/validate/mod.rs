@@ -107,10 +107,15 @@ impl Ctx<'_> {
     }
 }
 
-/// Formats a number for messages: at most 6 decimals, no trailing zeros.
+/// Formats a number for messages: at most 6 decimals, no trailing zeros;
+/// in exponent form (the shortest that reads back) where decimals would
+/// spell out hundreds of digits or round a non-zero value to 0.
 pub(crate) fn num(x: f64) -> String {
     if !x.is_finite() {
         return format!("{x}");
+    }
+    if x != 0.0 && !(1e-6..1e15).contains(&x.abs()) {
+        return format!("{x:e}");
     }
     let s = format!("{x:.6}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
@@ -301,7 +306,13 @@ mod tests {
     fn number_formatting() {
         assert_eq!(num(2.5), "2.5");
         assert_eq!(num(3.0), "3");
-        assert_eq!(num(-0.0000001), "0");
+        assert_eq!(num(-0.0), "0");
+        assert_eq!(num(0.000001), "0.000001");
+        // Decimals would round these to 0 or print 301 digits.
+        assert_eq!(num(-0.0000001), "-1e-7");
+        assert_eq!(num(1e300), "1e300");
+        assert_eq!(num(123456789012345.0), "123456789012345");
+        assert_eq!(num(1.5e15), "1.5e15");
         assert_eq!(num(1.0 / 3.0), "0.333333");
         assert_eq!(num(f64::INFINITY), "inf");
     }

@@ -54,6 +54,22 @@ impl fmt::Display for KeyPath {
     }
 }
 
+/// A number as an error message shows it: in exponent form when plain
+/// decimals would spell out hundreds of digits (`1e300`, not a 301-digit
+/// integer) or only zeros (`1e-12`).
+struct Shown(f64);
+
+impl fmt::Display for Shown {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let a = self.0.abs();
+        if a.is_finite() && a != 0.0 && !(1e-6..1e15).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
+}
+
 /// What is wrong with a value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Violation {
@@ -64,7 +80,7 @@ pub enum Violation {
         value: f64,
     },
     /// Outside its documented range.
-    #[error("must be in {range}, got {value}")]
+    #[error("must be in {range}, got {}", Shown(*value))]
     OutOfRange {
         /// The value.
         value: f64,
@@ -72,7 +88,7 @@ pub enum Violation {
         range: Range,
     },
     /// Must not be below another setting.
-    #[error("is {value}, below `{other}` = {bound}")]
+    #[error("is {}, below `{other}` = {bound}", Shown(*value))]
     BelowOther {
         /// The value.
         value: f64,
@@ -82,7 +98,7 @@ pub enum Violation {
         bound: f64,
     },
     /// Must be strictly below another setting.
-    #[error("is {value}, not below `{other}` = {bound}")]
+    #[error("is {}, not below `{other}` = {bound}", Shown(*value))]
     NotBelowOther {
         /// The value.
         value: f64,
