@@ -95,34 +95,38 @@ pub struct RouteConfig {
     pub guard_all: bool,
 }
 
+/// The defaults were chosen by a random search over ten of these settings
+/// (40 draws, 500 + 500 `clutter` and `corridor` dev episodes each, seed
+/// 21) and confirmed on fresh dev seeds 33, 45 and 57 (nav-robot README,
+/// *Results*); the others keep their hand-set values.
 impl Default for RouteConfig {
     fn default() -> Self {
         RouteConfig {
             cell: 0.1,
             margin: 6.0,
             inflate: 0.26,
-            caution: 0.6,
-            tight: 0.34,
-            tight_cost: 3.0,
-            map_range: 2.0,
+            caution: 0.525,
+            tight: 0.31,
+            tight_cost: 3.5,
+            map_range: 1.76,
             replan_every: 3,
             route_hysteresis: 0.0,
-            lookahead: 0.5,
+            lookahead: 0.62,
             free_radius: 0.4,
-            turn_speed: 0.2,
+            turn_speed: 0.27,
             yield_rate: 0.15,
             yield_range: 1.5,
-            fade_every: 20,
+            fade_every: 22,
             give_up_after: 30,
             give_up_time: 60.0,
             progress_cell: 1.0,
             fresh_starts: 1,
             wedge_time: 8.0,
             wedge_radius: 0.1,
-            guard_memory: 3.0,
+            guard_memory: 3.4,
             guard_view_tol: 0.35,
             guard_range: 1.5,
-            guard_margin: 0.03,
+            guard_margin: 0.022,
             trail_len: 40,
             guard_all: true,
         }
