@@ -226,3 +226,60 @@ fn ekm_survives_cancellation_in_its_incremental_sums() {
         assert!(close(got.lo, want.lo, 1e-12) && close(got.hi, want.hi, 1e-12), "{alg}: {got:?}");
     }
 }
+
+/// One or two points, each weightless, lower-weightless or weighted on
+/// both, with weights `0` or `1` exactly or a random fraction, and ties.
+fn few_points() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let weight = || prop_oneof![3 => Just(0.0), 1 => Just(1.0), 4 => 0.0..1.0f64];
+    (1usize..=2)
+        .prop_flat_map(move |n| {
+            (
+                prop::collection::vec(prop_oneof![Just(0.25), -1.0..1.0f64], n),
+                prop::collection::vec((weight(), weight()), n),
+            )
+        })
+        .prop_map(|(mut x, w)| {
+            x.sort_by(f64::total_cmp);
+            let lo = w.iter().map(|&(a, b)| a.min(b)).collect();
+            let up = w.iter().map(|&(a, b)| a.max(b)).collect();
+            (x, lo, up)
+        })
+}
+
+/// KM's end over the points with `up > 0` by the closed forms (Mendel,
+/// *Uncertain Rule-Based Fuzzy Systems*, 2nd ed., §7.3), written out here:
+/// one point `x u / u`, two `(x₁ u₁ + x₂ l₂) / (u₁ + l₂)` on the left and
+/// `(x₁ l₁ + x₂ u₂) / (l₁ + u₂)` on the right, NaN for none.
+fn closed_form(side: Side, x: &[f64], lo: &[f64], up: &[f64]) -> f64 {
+    let kept: Vec<usize> = (0..x.len()).filter(|&i| up[i] > 0.0).collect();
+    match (kept.as_slice(), side) {
+        (&[i], _) => x[i] * up[i] / up[i],
+        (&[i, j], Side::Left) => (x[i] * up[i] + x[j] * lo[j]) / (up[i] + lo[j]),
+        (&[i, j], Side::Right) => (x[i] * lo[i] + x[j] * up[j]) / (lo[i] + up[j]),
+        _ => f64::NAN,
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20000))]
+
+    /// KM over one or two points (a constant length in generated code) and
+    /// over the same points between two weightless ones (reduced through
+    /// the compaction into stack arrays) both give the closed forms' bits.
+    #[test]
+    fn km_over_one_or_two_weighted_points_is_the_closed_form((x, lo, up) in few_points()) {
+        let n = x.len();
+        let mut xp = vec![x[0] - 1.0];
+        xp.extend(&x);
+        xp.push(x[n - 1] + 1.0);
+        let pad = |w: &[f64]| [&[0.0][..], w, &[0.0]].concat();
+        let (lop, upp) = (pad(&lo), pad(&up));
+        for side in [Side::Left, Side::Right] {
+            let want = closed_form(side, &x, &lo, &up);
+            let few = reduce(TrAlgorithm::Km, side, &x, &lo, &up);
+            let padded = reduce(TrAlgorithm::Km, side, &xp, &lop, &upp);
+            prop_assert_eq!(few.to_bits(), want.to_bits(), "{:?}: {} vs {}", side, few, want);
+            prop_assert_eq!(padded.to_bits(), want.to_bits(), "{:?}: {} vs {}", side, padded, want);
+        }
+    }
+}

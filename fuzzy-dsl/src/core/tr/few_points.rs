@@ -29,8 +29,73 @@ pub(super) const MAX_POINTS: usize = 8;
 /// One end by KM with the weightless points dropped and the one- and
 /// two-point closed forms. Same contract as [`km`]: `x` ascending, NaN when
 /// `Σ up = 0`.
+///
+/// One and two points (where sparse firing leaves most reductions; in
+/// generated code the length is a constant, so the `match` folds) take the
+/// same steps as the compaction below, with the weighted points picked by
+/// branches instead of stores into stack arrays at a data-dependent index
+/// and loads back, which sit on the inference's dependency chain.
 #[inline(always)]
 pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
+    match (x, lo, up) {
+        (&[x0], &[l0], &[u0]) => one(side, x0, l0, u0),
+        (&[x0, x1], &[l0, l1], &[u0, u1]) => two(side, [x0, x1], [l0, l1], [u0, u1]),
+        _ => compacted(side, x, lo, up),
+    }
+}
+
+/// Whether a point carries weight (is kept by the compaction).
+#[inline(always)]
+fn weighted<F: Float>(lo: F, up: F) -> bool {
+    (up > F::ZERO) | (lo != F::ZERO)
+}
+
+/// One point: `x u / u` when `u > 0` (not `x`: a type-1 problem, `lo = up`,
+/// keeps its classic `Σ x w / Σ w` bit for bit), KM when only `lo` is
+/// non-zero, NaN when it carries no weight.
+#[inline(always)]
+fn one<F: Float>(side: Side, x: F, lo: F, up: F) -> F {
+    if up > F::ZERO {
+        x * up / up
+    } else if weighted(lo, up) {
+        km_out_of_line(side, &[x], &[lo], &[up])
+    } else {
+        F::NAN
+    }
+}
+
+/// Two points: the closed form of the module documentation when both carry
+/// weight (KM if its denominator is not positive), else the one that does
+/// ([`one`]), else NaN.
+#[inline(always)]
+fn two<F: Float>(side: Side, x: [F; 2], lo: [F; 2], up: [F; 2]) -> F {
+    match (weighted(lo[0], up[0]), weighted(lo[1], up[1])) {
+        (true, true) => {
+            let (num, den) = match side {
+                Side::Left => (x[0] * up[0] + x[1] * lo[1], up[0] + lo[1]),
+                Side::Right => (x[0] * lo[0] + x[1] * up[1], lo[0] + up[1]),
+            };
+            if den > F::ZERO { num / den } else { km_out_of_line(side, &x, &lo, &up) }
+        }
+        (true, false) => one(side, x[0], lo[0], up[0]),
+        (false, true) => one(side, x[1], lo[1], up[1]),
+        (false, false) => F::NAN,
+    }
+}
+
+/// Any number of points: the weighted ones compacted into stack arrays (at
+/// most [`MAX_POINTS`]; longer problems go to KM as they are), then
+/// [`one`] or [`two`] over one or two of them, KM over more.
+///
+/// Inlined in optimised builds (the compaction then unrolls over a known
+/// length), only hinted in debug builds: there the `match` of [`km_few`]
+/// does not fold, and every generated reduction would carry this function
+/// with its arrays and its copies of [`one`] and [`two`] in its stack
+/// frame (FLC-RT's `infer_interval`: 650 KB against 565 KB, which
+/// overflowed a 2 MB test thread through the nested dispatch).
+#[cfg_attr(debug_assertions, inline)]
+#[cfg_attr(not(debug_assertions), inline(always))]
+fn compacted<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
     let n = x.len();
     if n > MAX_POINTS {
         return km(side, x, lo, up);
@@ -44,24 +109,12 @@ pub fn km_few<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
         cx[m] = x[i];
         cl[m] = lo[i];
         cu[m] = up[i];
-        m += ((up[i] > F::ZERO) | (lo[i] != F::ZERO)) as usize;
+        m += weighted(lo[i], up[i]) as usize;
     }
     match m {
         0 => F::NAN,
-        // `x u / u`, not `x`: a type-1 problem (lo = up) keeps its classic
-        // `Σ x w / Σ w` bit for bit.
-        1 if cu[0] > F::ZERO => cx[0] * cu[0] / cu[0],
-        2 => {
-            let (num, den) = match side {
-                Side::Left => (cx[0] * cu[0] + cx[1] * cl[1], cu[0] + cl[1]),
-                Side::Right => (cx[0] * cl[0] + cx[1] * cu[1], cl[0] + cu[1]),
-            };
-            if den > F::ZERO {
-                num / den
-            } else {
-                km_out_of_line(side, &cx[..2], &cl[..2], &cu[..2])
-            }
-        }
+        1 => one(side, cx[0], cl[0], cu[0]),
+        2 => two(side, [cx[0], cx[1]], [cl[0], cl[1]], [cu[0], cu[1]]),
         _ => km_out_of_line(side, &cx[..m], &cl[..m], &cu[..m]),
     }
 }
