@@ -282,4 +282,27 @@ proptest! {
             prop_assert_eq!(padded.to_bits(), want.to_bits(), "{:?}: {} vs {}", side, padded, want);
         }
     }
+
+    /// Both ends over one point each (`c_l ≤ c_r`, the same weights), which
+    /// `reduce_interval` returns without its ordering test: the bits of the
+    /// two ends reduced one by one and then put in order.
+    #[test]
+    fn one_point_ends_need_no_ordering(
+        (c, dc, lo, up) in (-1.0..1.0f64, prop_oneof![Just(0.0), 0.0..1e-9f64, 0.0..1.0f64],
+            prop_oneof![Just(0.0), 0.0..1.0f64], prop_oneof![Just(0.0), Just(1.0), 0.0..1.0f64])
+    ) {
+        let (xl, xr, lo) = ([c], [c + dc], [lo.min(up)]);
+        let up = [up];
+        let y = fuzzy_dsl::core::reduce_interval(TrAlgorithm::Km, &xl, &lo, &up, &xr, &lo, &up);
+        let want = fuzzy_dsl::core::Interval::new(
+            reduce(TrAlgorithm::Km, Side::Left, &xl, &lo, &up),
+            reduce(TrAlgorithm::Km, Side::Right, &xr, &lo, &up),
+        )
+        .ordered();
+        prop_assert_eq!((y.lo.to_bits(), y.hi.to_bits()), (want.lo.to_bits(), want.hi.to_bits()));
+        if up[0] > 0.0 {
+            prop_assert_eq!(y.lo, c * up[0] / up[0]);
+            prop_assert_eq!(y.hi, (c + dc) * up[0] / up[0]);
+        }
+    }
 }

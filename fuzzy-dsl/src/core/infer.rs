@@ -180,6 +180,14 @@ pub fn reduce_interval<F: Float>(
     lo_r: &[F],
     up_r: &[F],
 ) -> Interval<F> {
+    // KM over one point per end (sparse firing's most common reduction):
+    // in order by construction, no test needed.
+    if let (super::TrAlgorithm::Km, &[xl], &[ll], &[ul], &[xr], &[lr], &[ur]) =
+        (alg, xl, lo_l, up_l, xr, lo_r, up_r)
+        && let Some(y) = super::tr::km_one_point_ends([xl, ll, ul], [xr, lr, ur])
+    {
+        return y;
+    }
     Interval {
         lo: super::tr::reduce(alg, super::Side::Left, xl, lo_l, up_l),
         hi: super::tr::reduce(alg, super::Side::Right, xr, lo_r, up_r),

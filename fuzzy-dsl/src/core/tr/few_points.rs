@@ -64,6 +64,28 @@ fn one<F: Float>(side: Side, x: F, lo: F, up: F) -> F {
     }
 }
 
+/// Both ends of a centre-of-sets reduction over one point, when its upper
+/// weight is the same positive number for both (one term's merged firing,
+/// at its `c_l ≤ c_r`): [`one`]'s `x u / u` on each end, which is already
+/// in order (a product and a quotient by the same `u > 0` round
+/// monotonically, so `c_l ≤ c_r` gives `y_l ≤ y_r`), so the caller may skip
+/// [`Interval::ordered`](crate::core::Interval::ordered): the same bits
+/// with fewer instructions. `None` in every other case.
+#[inline(always)]
+pub(crate) fn km_one_point_ends<F: Float>(
+    [xl, lo_l, up_l]: [F; 3],
+    [xr, lo_r, up_r]: [F; 3],
+) -> Option<crate::core::Interval<F>> {
+    if up_l > F::ZERO && up_r == up_l && xl <= xr {
+        Some(crate::core::Interval::new(
+            one(Side::Left, xl, lo_l, up_l),
+            one(Side::Right, xr, lo_r, up_r),
+        ))
+    } else {
+        None
+    }
+}
+
 /// Two points: the closed form of the module documentation when both carry
 /// weight (KM if its denominator is not positive), else the one that does
 /// ([`one`]), else NaN.

@@ -47,6 +47,8 @@ mod nie_tan;
 #[allow(clippy::indexing_slicing)]
 mod wu_mendel;
 
+pub(crate) use few_points::km_one_point_ends;
+
 /// The Wu–Mendel inner and outer bounds of one end: `[y̲_l, ȳ_l]` for
 /// [`Side::Left`], `[y̲_r, ȳ_r]` for [`Side::Right`] (Wu & Mendel 2002,
 /// Theorem 1: the exact end lies inside). `None` when `Σ lo = 0` or `Σ up = 0`,
