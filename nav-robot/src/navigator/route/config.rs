@@ -95,9 +95,10 @@ pub struct RouteConfig {
     pub guard_all: bool,
 }
 
-/// The defaults were chosen by a random search over ten of these settings
-/// (40 draws, 500 + 500 `clutter` and `corridor` dev episodes each, seed
-/// 21) and confirmed on fresh dev seeds 33, 45 and 57 (nav-robot README,
+/// Nine of the defaults were chosen by a random search over ten of these
+/// settings (40 draws, 500 + 500 `clutter` and `corridor` dev episodes
+/// each, seed 21; the best of five picked on 1,000 dev episodes of seed
+/// 33) and confirmed on fresh dev seeds 45 and 57 (nav-robot README,
 /// *Results*); the others keep their hand-set values.
 impl Default for RouteConfig {
     fn default() -> Self {
