@@ -25,6 +25,8 @@ const HIT: u8 = 2;
 const OCCUPIED: u8 = 4;
 /// Cap on a cell's evidence.
 const MAX_SCORE: u8 = 12;
+/// Cells per side at most (16.8 M cells, about 200 MB of grids).
+pub const MAX_CELLS: usize = 4096;
 
 /// A fixed grid over the region the episode can use.
 #[derive(Debug, Clone)]
@@ -76,10 +78,14 @@ fn disk(radius_m: f64, cell: f64) -> Vec<(i32, i32)> {
 impl EchoMap {
     /// A grid of `cell`-metre cells covering the box `lo..hi`, with an
     /// inflation radius of `inflate_m` metres (blocked) and a caution radius
-    /// of `caution_m` (passable at a cost).
+    /// of `caution_m` (passable at a cost). A box wider than
+    /// [`MAX_CELLS`] cells gets coarser cells, so that the grid still covers
+    /// it (a target 1 km away is inside the map, at 0.25 m cells).
     pub fn new(lo: Vec2, hi: Vec2, cell: f64, inflate_m: f64, caution_m: f64) -> EchoMap {
-        let w = (((hi[0] - lo[0]) / cell).ceil().max(1.0) as usize).min(4096);
-        let h = (((hi[1] - lo[1]) / cell).ceil().max(1.0) as usize).min(4096);
+        let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+        let cell = cell.max(extent / MAX_CELLS as f64);
+        let w = (((hi[0] - lo[0]) / cell).ceil().max(1.0) as usize).min(MAX_CELLS);
+        let h = (((hi[1] - lo[1]) / cell).ceil().max(1.0) as usize).min(MAX_CELLS);
         EchoMap {
             origin: lo,
             cell,
@@ -265,6 +271,19 @@ impl EchoMap {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_box_wider_than_the_grid_gets_coarser_cells_not_a_smaller_map() {
+        // 1000 m at 0.1 m would be 10,000 cells: the cell grows to
+        // 1000 / 4096 m and both far corners stay inside.
+        let m = EchoMap::new([0.0, 0.0], [1000.0, 10.0], 0.1, 0.25, 0.5);
+        assert_eq!(m.cell(), 1000.0 / 4096.0);
+        assert_eq!(m.size().0, MAX_CELLS);
+        assert_eq!(m.size().1, (10.0 / m.cell()).ceil() as usize);
+        assert!(m.cell_of([999.99, 9.99]).is_some());
+        // A box that fits keeps the configured cell.
+        assert_eq!(EchoMap::new([0.0, 0.0], [400.0, 1.0], 0.1, 0.25, 0.5).cell(), 0.1);
+    }
 
     #[test]
     fn echoes_block_their_neighbourhood_and_fade() {

@@ -257,7 +257,7 @@ impl RouteNavigator {
         };
         map.begin_scan();
         for (o, dir, r) in readings() {
-            let clear_to = r.min(c.map_range) - 1.5 * c.cell;
+            let clear_to = r.min(c.map_range) - 1.5 * map.cell();
             if clear_to > 0.0 {
                 for k in ARC {
                     map.pass_through(o, ray(o, dir + k * half, clear_to));

@@ -111,11 +111,16 @@ pub fn shortest_route(
 }
 
 /// A*'s buffers (cost so far, parents, open list), kept between searches so
-/// that replanning every few steps does not allocate them again.
+/// that replanning every few steps does not allocate them again. A cell's
+/// cost and parent are valid only when its stamp is the current search's,
+/// so a search costs what it expands, not the grid's size (a 4096 × 4096
+/// map is 16.8 M cells).
 #[derive(Debug, Clone, Default)]
 pub struct Search {
     best: Vec<f64>,
     parent: Vec<usize>,
+    stamp: Vec<u32>,
+    search: u32,
     heap: BinaryHeap<Open>,
 }
 
@@ -146,19 +151,32 @@ impl Search {
             cell * (dx.max(dy) + (std::f64::consts::SQRT_2 - 1.0) * dx.min(dy))
         };
         let n = w * h;
-        let Search { best, parent, heap } = self;
-        best.clear();
-        best.resize(n, f64::INFINITY);
-        parent.clear();
-        parent.resize(n, usize::MAX);
+        let Search { best, parent, stamp, search, heap } = self;
+        if stamp.len() != n || *search == u32::MAX {
+            best.clear();
+            best.resize(n, f64::INFINITY);
+            parent.clear();
+            parent.resize(n, usize::MAX);
+            stamp.clear();
+            stamp.resize(n, 0);
+            *search = 0;
+        }
+        *search += 1;
+        let now = *search;
+        // Cost so far of cell `i` in this search.
+        let cost = |stamp: &[u32], best: &[f64], i: usize| {
+            if stamp[i] == now { best[i] } else { f64::INFINITY }
+        };
         heap.clear();
         let si = map.index(s);
         best[si] = 0.0;
+        parent[si] = usize::MAX;
+        stamp[si] = now;
         heap.push(Open { f: heur(s), g: 0.0, i: si });
         let mut expanded = 0;
         let gi = map.index(g);
         while let Some(Open { g: gc, i, .. }) = heap.pop() {
-            if gc > best[i] {
+            if gc > cost(stamp, best, i) {
                 continue;
             }
             if i == gi {
@@ -188,14 +206,15 @@ impl Search {
                 let step = step_cost(map, c, dx != 0 && dy != 0);
                 let j = map.index(c);
                 let ng = gc + step;
-                if ng < best[j] {
+                if ng < cost(stamp, best, j) {
                     best[j] = ng;
+                    stamp[j] = now;
                     parent[j] = i;
                     heap.push(Open { f: ng + heur(c), g: ng, i: j });
                 }
             }
         }
-        if !best[gi].is_finite() {
+        if !cost(stamp, best, gi).is_finite() {
             return None;
         }
         let mut points = vec![to];
@@ -271,6 +290,28 @@ mod tests {
             m.echo([2.55, 2.05]);
         }
         assert_eq!(remaining_cost(&m, &r, [0.55, 2.05], 0.3), None);
+    }
+
+    #[test]
+    fn a_reused_search_forgets_the_previous_search() {
+        // One `Search` for a wall's route, the open grid's, and a grid of
+        // another size: each equals a fresh search's, and the open grid's
+        // is the straight line (no cost or parent left over from the wall).
+        let mut walled = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.25, 0.25);
+        for k in 0..30 {
+            walled.echo([2.05, 0.05 + 0.1 * k as f64]);
+            walled.echo([2.05, 0.05 + 0.1 * k as f64]);
+        }
+        let open = EchoMap::new([0.0, 0.0], [4.0, 4.0], 0.1, 0.25, 0.25);
+        let wide = EchoMap::new([0.0, 0.0], [6.0, 2.0], 0.1, 0.25, 0.25);
+        let (a, b) = ([1.05, 1.05], [3.05, 1.05]);
+        let mut reused = Search::default();
+        for (m, to) in [(&walled, b), (&open, b), (&wide, [5.05, 1.05]), (&walled, b)] {
+            let r = reused.route(m, a, to, 0.2, 100_000);
+            assert_eq!(r, Search::default().route(m, a, to, 0.2, 100_000));
+        }
+        let straight = reused.route(&open, a, b, 0.2, 100_000).unwrap();
+        assert!((straight.length - 2.0).abs() < 1e-9, "{}", straight.length);
     }
 
     #[test]
