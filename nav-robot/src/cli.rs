@@ -57,7 +57,8 @@ pub struct GenArgs {
     /// Base seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Seed half: `dev` for tuning, `test` for reported numbers.
+    /// Seed half: `dev` for tuning, `test` for reported numbers (the
+    /// held-out families have only `test`).
     #[arg(long, value_enum, default_value_t = crate::families::split::Split::Dev)]
     pub split: crate::families::split::Split,
     /// Output directory (created).

@@ -6,8 +6,8 @@
 use nav_robot::bench::progress::Progress;
 use nav_robot::bench::shard::Shard;
 use nav_robot::bench::{BenchConfig, BenchResult, json, merge, runner};
-use nav_robot::families::Family;
 use nav_robot::families::split::Split;
+use nav_robot::families::{Family, clutter, dynamic, paper, trap};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -59,7 +59,7 @@ fn nav_robot(args: &[&str], dir: &Path) -> std::process::Output {
 /// accepting a change: the numbers are the navigators' behaviour.
 #[test]
 fn json_schema_snapshot() {
-    let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[Family::Paper, Family::Clutter], 2);
+    let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[paper::FAMILY, clutter::FAMILY], 2);
     let text = json::to_string(&run(&cfg, Shard::WHOLE)).unwrap();
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
     // Hand checks of the layout, independent of the snapshot.
@@ -82,7 +82,7 @@ fn json_schema_snapshot() {
 /// merged file of one whole run is that run.
 #[test]
 fn json_round_trips() {
-    let cfg = config(&["fuzzy-it2"], &[Family::Paper, Family::Trap], 3);
+    let cfg = config(&["fuzzy-it2"], &[paper::FAMILY, trap::FAMILY], 3);
     let r = run(&cfg, Shard::WHOLE);
     let text = json::to_string(&r).unwrap();
     let back = json::from_str(&text).unwrap();
@@ -100,7 +100,7 @@ fn json_round_trips() {
 /// One and two rayon threads give the identical JSON (timing aside).
 #[test]
 fn deterministic_across_thread_counts() {
-    let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[Family::Dynamic, Family::Paper], 3);
+    let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[dynamic::FAMILY, paper::FAMILY], 3);
     let with = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| json::to_string(&run(&cfg, Shard::WHOLE)).unwrap())
@@ -160,13 +160,13 @@ fn sharded_and_merged_equals_unsharded() {
 
 #[test]
 fn merge_rejects_incomplete_or_mixed_shards() {
-    let cfg = config(&["fuzzy-it2"], &[Family::Paper], 4);
+    let cfg = config(&["fuzzy-it2"], &[paper::FAMILY], 4);
     let part = |k| (PathBuf::from(format!("p{k}")), run(&cfg, Shard { index: k, count: 2 }));
     let e = merge::merge(vec![part(1)]).unwrap_err();
     assert_eq!(e, merge::MergeError::MissingShard(Shard { index: 2, count: 2 }));
     let e = merge::merge(vec![part(1), part(1)]).unwrap_err();
     assert!(matches!(e, merge::MergeError::DuplicateShard { .. }), "{e}");
-    let other = config(&["fuzzy-it2"], &[Family::Paper], 5);
+    let other = config(&["fuzzy-it2"], &[paper::FAMILY], 5);
     let mixed = (PathBuf::from("q"), run(&other, Shard { index: 2, count: 2 }));
     let e = merge::merge(vec![part(1), mixed]).unwrap_err();
     assert!(matches!(e, merge::MergeError::Config { .. }), "{e}");
@@ -177,20 +177,20 @@ fn merge_rejects_incomplete_or_mixed_shards() {
     let (p, mut r) = part(2);
     r.rows.pop();
     let e = merge::merge(vec![part(1), (p, r)]).unwrap_err();
-    assert_eq!(e, merge::MergeError::Missing { family: Family::Paper, index: 3 });
+    assert_eq!(e, merge::MergeError::Missing { family: paper::FAMILY, index: 3 });
     // The same episode in two shards (an odd one copied into shard 1).
     let (p1, mut r1) = part(1);
     let dup = part(2).1.rows[0].clone();
     r1.rows.push(dup);
     let e = merge::merge(vec![(p1, r1), part(2)]).unwrap_err();
-    assert_eq!(e, merge::MergeError::Duplicate { family: Family::Paper, index: 1 });
+    assert_eq!(e, merge::MergeError::Duplicate { family: paper::FAMILY, index: 1 });
     // An episode beyond the config, and a shard count no file could fill.
     let (p1, mut r1) = part(1);
     let mut extra = r1.rows[0].clone();
     extra.index = 9;
     r1.rows.push(extra);
     let e = merge::merge(vec![(p1, r1), part(2)]).unwrap_err();
-    assert_eq!(e, merge::MergeError::Unexpected { family: Family::Paper, index: 9 });
+    assert_eq!(e, merge::MergeError::Unexpected { family: paper::FAMILY, index: 9 });
     let (p, mut r) = part(1);
     r.shard = Shard { index: 1, count: u64::MAX };
     let e = merge::merge(vec![(p, r)]).unwrap_err();
@@ -202,7 +202,7 @@ fn merge_rejects_incomplete_or_mixed_shards() {
 /// episode I: the same record as in the full run, and its files.
 #[test]
 fn only_reproduces_one_episode() {
-    let cfg = config(&["fuzzy-it2"], &[Family::Clutter], 3);
+    let cfg = config(&["fuzzy-it2"], &[clutter::FAMILY], 3);
     let full = run(&cfg, Shard::WHOLE);
     let dir = tmp("only");
     nav_robot(
@@ -267,7 +267,8 @@ fn bad_options_are_reported() {
     for (args, needle) in [
         (vec!["bench", "--shard", "4/3"], "1 ≤ K ≤ N"),
         (vec!["bench", "--navigators", "nope"], "unknown navigator"),
-        (vec!["bench", "--families", "maze"], "maze"),
+        (vec!["bench", "--families", "mazes"], "office"),
+        (vec!["bench", "--families", "maze", "--split", "dev"], "held out"),
         (vec!["bench-merge", "missing.json"], "missing.json"),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_nav-robot"))
@@ -286,7 +287,7 @@ fn bad_options_are_reported() {
 fn valid_file() -> &'static str {
     static FILE: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     FILE.get_or_init(|| {
-        let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[Family::Paper], 2);
+        let cfg = config(&["fuzzy-it2", "fuzzy-t1"], &[paper::FAMILY], 2);
         json::to_string(&run(&cfg, Shard { index: 1, count: 2 })).unwrap()
     })
 }

@@ -6,7 +6,10 @@
 use nav_robot::families::draft::time_limit;
 use nav_robot::families::files::write_scenes;
 use nav_robot::families::split::{Source, Split, episode_seed, stream_seed};
-use nav_robot::families::{Family, GeneratedScene, generate};
+use nav_robot::families::{
+    FAMILIES, Family, GeneratedScene, clutter, corridor, dynamic, generate, maze, office, paper,
+    trap,
+};
 use nav_robot::geometry::{Polygon, Vec2};
 use nav_robot::planner::{FreeSpace, robot_radius, shortest_path};
 use nav_robot::scenario::Scenario;
@@ -17,10 +20,17 @@ fn scenes(f: Family, split: Split, n: u64) -> Vec<GeneratedScene> {
     (0..n).map(|i| generate(f, episode_seed(1, f, split, i)).unwrap()).collect()
 }
 
+/// The split a family's scene tests draw from: dev, except for the
+/// held-out families, which have no dev half (README, *Held-out
+/// families*).
+fn looked_at(f: Family) -> Split {
+    if f.held_out() { Split::Test } else { Split::Dev }
+}
+
 #[test]
 fn same_seed_same_scene_whatever_the_thread_count() {
-    for f in Family::ALL {
-        let seeds: Vec<u64> = (0..12).map(|i| episode_seed(7, f, Split::Dev, i)).collect();
+    for &f in FAMILIES {
+        let seeds: Vec<u64> = (0..12).map(|i| episode_seed(7, f, looked_at(f), i)).collect();
         let run =
             |threads: usize| {
                 rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap().install(
@@ -61,8 +71,8 @@ fn clearance(polys: &[Polygon], bounds: Option<[f64; 4]>, p: Vec2) -> f64 {
 #[test]
 fn every_generated_scene_is_solvable() {
     let n = if cfg!(debug_assertions) { 40 } else { 200 };
-    for f in Family::ALL {
-        let all = scenes(f, Split::Dev, n);
+    for &f in FAMILIES {
+        let all = scenes(f, looked_at(f), n);
         for g in &all {
             let sc = &g.scenario;
             let r = robot_radius(&sc.robot);
@@ -89,7 +99,7 @@ fn every_generated_scene_is_solvable() {
             let world = sc.world();
             assert!(!world.footprint_collides(&sc.robot, sc.start_pose()), "{}", sc.name);
             assert!(clearance(&polys, sc.bounds, sc.target) >= r, "{}", sc.name);
-            if f != Family::Paper {
+            if f != paper::FAMILY {
                 assert_eq!(sc.time_limit, time_limit(g.shortest_path_m), "{}", sc.name);
                 assert_eq!(sc.seed, stream_seed(episode_seed_of(sc), Source::Sonar));
             }
@@ -111,7 +121,7 @@ fn every_generated_scene_is_solvable() {
                 }
             }
         }
-        if f == Family::Dynamic {
+        if f == dynamic::FAMILY {
             let movers: usize = all.iter().map(|g| g.scenario.moving.len()).sum();
             assert!(all.iter().all(|g| (1..=4).contains(&g.scenario.moving.len())));
             assert!(movers > all.len(), "some scenes have several movers");
@@ -128,14 +138,14 @@ fn episode_seed_of(sc: &Scenario) -> u64 {
 #[test]
 fn family_parameters_hold() {
     let n = if cfg!(debug_assertions) { 40 } else { 200 };
-    for g in scenes(Family::Clutter, Split::Dev, n) {
+    for g in scenes(clutter::FAMILY, Split::Dev, n) {
         let k = g.scenario.obstacles.len();
         assert!(k <= 40, "{k} obstacles");
         let s = g.scenario.start;
         assert!((g.scenario.target[0] - s.x).hypot(g.scenario.target[1] - s.y) >= 5.6 - 1e-3);
     }
     let mut jambs = 0;
-    for g in scenes(Family::Corridor, Split::Dev, n) {
+    for g in scenes(corridor::FAMILY, Split::Dev, n) {
         assert!(g.scenario.bounds.is_none());
         jambs += g
             .scenario
@@ -158,13 +168,13 @@ fn family_parameters_hold() {
     assert!(jambs > 0, "doorways occur");
     // Traps: U (8 vertices) and V (6) both occur, and scenes with one trap
     // and with two (nested or in a row).
-    let traps = scenes(Family::Trap, Split::Dev, n);
+    let traps = scenes(trap::FAMILY, Split::Dev, n);
     let sizes: HashSet<usize> =
         traps.iter().flat_map(|g| g.scenario.obstacles.iter().map(|o| o.vertices.len())).collect();
     assert_eq!(sizes, HashSet::from([6, 8]));
     let counts: HashSet<usize> = traps.iter().map(|g| g.scenario.obstacles.len()).collect();
     assert!(counts.contains(&1) && counts.iter().any(|&c| c >= 2), "{counts:?}");
-    let names: HashSet<String> = scenes(Family::Paper, Split::Dev, 30)
+    let names: HashSet<String> = scenes(paper::FAMILY, Split::Dev, 30)
         .into_iter()
         .map(|g| g.scenario.name.split('-').take(2).collect::<Vec<_>>().join("-"))
         .collect();
@@ -175,7 +185,7 @@ fn family_parameters_hold() {
 fn dev_and_test_seeds_are_disjoint() {
     let mut dev = HashSet::new();
     let mut test = HashSet::new();
-    for f in Family::ALL {
+    for &f in FAMILIES {
         for base in [0, 1, u64::MAX] {
             for i in 0..2000 {
                 let d = episode_seed(base, f, Split::Dev, i);
@@ -189,9 +199,9 @@ fn dev_and_test_seeds_are_disjoint() {
         }
     }
     assert!(dev.is_disjoint(&test));
-    // No collisions within a split at this size (64-bit hash, 30 000 seeds).
-    assert_eq!(dev.len(), 5 * 3 * 2000);
-    assert_eq!(test.len(), 5 * 3 * 2000);
+    // No collisions within a split at this size (64-bit hash, 42 000 seeds).
+    assert_eq!(dev.len(), FAMILIES.len() * 3 * 2000);
+    assert_eq!(test.len(), FAMILIES.len() * 3 * 2000);
     // Streams of one episode differ by source.
     assert_ne!(stream_seed(42, Source::Scene), stream_seed(42, Source::Sonar));
 }
@@ -200,7 +210,7 @@ fn dev_and_test_seeds_are_disjoint() {
 fn written_files_load_back_to_the_identical_scenario() {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("families-roundtrip");
     let _ = std::fs::remove_dir_all(&dir);
-    for f in Family::ALL {
+    for &f in FAMILIES {
         let written = write_scenes(f, 4, 3, Split::Test, &dir).unwrap();
         for (i, w) in written.iter().enumerate() {
             let mut expect = generate(f, episode_seed(3, f, Split::Test, i as u64)).unwrap();
@@ -236,10 +246,112 @@ fn gen_command_writes_files_that_run_loads() {
         .output()
         .unwrap();
     assert!(matches!(run.status.code(), Some(0 | 1)), "{}", String::from_utf8_lossy(&run.stderr));
-    // An unknown family is a usage error naming the choices.
-    let bad = std::process::Command::new(exe).args(["gen", "--family", "maze"]).output().unwrap();
+    // An unknown family is a usage error naming the choices, the held-out
+    // ones included.
+    let bad = std::process::Command::new(exe).args(["gen", "--family", "mazes"]).output().unwrap();
     assert_eq!(bad.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("clutter"));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("clutter") && err.contains("maze") && err.contains("office"), "{err}");
+    let help = std::process::Command::new(exe).args(["gen", "--help"]).output().unwrap();
+    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(help.contains("maze:") && help.contains("office:"), "{help}");
+}
+
+/// The held-out families have no dev half: `gen` (whose default split is
+/// dev) and `bench --split dev` refuse them with a message saying why;
+/// on the test split they work.
+#[test]
+fn held_out_families_refuse_the_dev_split() {
+    let exe = env!("CARGO_BIN_EXE_nav-robot");
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("families-held-out");
+    let _ = std::fs::remove_dir_all(&dir);
+    let run = |args: &[&str]| std::process::Command::new(exe).args(args).output().unwrap();
+    let d = dir.to_str().unwrap();
+    for out in [
+        run(&["gen", "--family", "maze", "--count", "1", "--out", d]),
+        run(&["bench", "--navigators", "bug2", "--families", "office", "--split", "dev"]),
+        run(&["bench", "--navigators", "bug2", "--families", "trap,maze", "--split", "dev"]),
+    ] {
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("held out") && err.contains("--split test"), "{err}");
+    }
+    assert!(!dir.join("maze-dev-0000.toml").exists());
+    let ok = run(&["gen", "--family", "office", "--count", "1", "--split", "test", "--out", d]);
+    assert_eq!(ok.status.code(), Some(0), "{}", String::from_utf8_lossy(&ok.stderr));
+    // Nothing held out is a default: `bench` with no `--families` runs the
+    // five tuned ones.
+    let tuned: Vec<&str> = Family::tuned().iter().map(|f| f.name()).collect();
+    assert_eq!(tuned, ["clutter", "trap", "corridor", "dynamic", "paper"]);
+}
+
+/// Axis-aligned rectangles: (short side, long side) of each obstacle.
+fn rect_sides(g: &GeneratedScene) -> Vec<(f64, f64)> {
+    g.scenario
+        .obstacles
+        .iter()
+        .map(|o| {
+            let v = &o.vertices;
+            assert_eq!(v.len(), 4, "{}", g.scenario.name);
+            let xs: Vec<f64> = v.iter().map(|p| p[0]).collect();
+            let ys: Vec<f64> = v.iter().map(|p| p[1]).collect();
+            let span = |a: &[f64]| {
+                a.iter().cloned().fold(f64::MIN, f64::max)
+                    - a.iter().cloned().fold(f64::MAX, f64::min)
+            };
+            // Axis-aligned: every vertex shares x or y with its neighbour.
+            for k in 0..4 {
+                let (p, q) = (v[k], v[(k + 1) % 4]);
+                assert!(p[0] == q[0] || p[1] == q[1], "{}: not axis-aligned", g.scenario.name);
+            }
+            let (w, h) = (span(&xs), span(&ys));
+            (w.min(h), w.max(h))
+        })
+        .collect()
+}
+
+/// `maze` and `office` (test seeds: they have no dev half): walls of one
+/// thickness in [0.1, 0.2] m per scene, the start and the target in
+/// different places of a closed building (no `bounds`), and the office's
+/// furniture boxes of the drawn sizes.
+#[test]
+fn held_out_family_parameters_hold() {
+    let n = if cfg!(debug_assertions) { 40 } else { 200 };
+    let mut mazes_with_long_paths = 0;
+    for g in scenes(maze::FAMILY, Split::Test, n) {
+        assert!(g.scenario.bounds.is_none());
+        let sides = rect_sides(&g);
+        let t = sides[0].0;
+        assert!((0.1 - 1e-3..=0.2 + 1e-3).contains(&t), "wall {t}");
+        // Every slab has the scene's thickness (to the millimetre rounding).
+        assert!(sides.iter().all(|&(a, _)| (a - t).abs() <= 2e-3), "{}", g.scenario.name);
+        // 4 × 3 cells at least, so at least 4 + 3 + 2 outer and inner slabs.
+        assert!(sides.len() >= 7);
+        let sc = &g.scenario;
+        let straight = (sc.target[0] - sc.start.x).hypot(sc.target[1] - sc.start.y);
+        if g.shortest_path_m > 1.5 * straight {
+            mazes_with_long_paths += 1;
+        }
+    }
+    // The diameter's ends are usually much farther apart along the maze
+    // than in a straight line.
+    assert!(mazes_with_long_paths * 2 > n as usize, "{mazes_with_long_paths} of {n}");
+    let mut boxes = 0;
+    for g in scenes(office::FAMILY, Split::Test, n) {
+        assert!(g.scenario.bounds.is_none());
+        let sides = rect_sides(&g);
+        for &(a, b) in &sides {
+            let wall = (0.1 - 2e-3..=0.2 + 2e-3).contains(&a);
+            let furniture = (0.4 - 2e-3..=0.8 + 2e-3).contains(&a) && b <= 1.6 + 2e-3;
+            assert!(wall || furniture, "{}: {a} × {b}", g.scenario.name);
+            boxes += usize::from(!wall);
+        }
+        let sc = &g.scenario;
+        // Two rooms: at least the two clearances and a wall apart.
+        let straight = (sc.target[0] - sc.start.x).hypot(sc.target[1] - sc.start.y);
+        assert!(straight >= 2.0 * (0.334 + 0.3) + 0.1 - 2e-3, "{}: {straight}", sc.name);
+    }
+    assert!(boxes as u64 > n, "furniture occurs: {boxes} boxes in {n} offices");
 }
 
 /// The tangency pruning loses nothing on generated scenes either: without
@@ -247,7 +359,7 @@ fn gen_command_writes_files_that_run_loads() {
 /// by cutting between chain nodes, well within the planner's error bound.
 #[test]
 fn pruned_and_unpruned_planner_agree_on_generated_scenes() {
-    for f in [Family::Clutter, Family::Trap, Family::Corridor] {
+    for f in [clutter::FAMILY, trap::FAMILY, corridor::FAMILY] {
         for g in scenes(f, Split::Test, 4) {
             let sc = &g.scenario;
             let polys =

@@ -4,8 +4,9 @@
 
 use nav_robot::controllers::{ControllerChoice, RouteBlend, RouteTurn, workspace_specs_dir};
 use nav_robot::families::{
-    Family, generate,
+    clutter, corridor, dynamic, generate,
     split::{Split, episode_seed},
+    trap,
 };
 use nav_robot::navigator::{NavigatorFactory, NavigatorOptions, find};
 use nav_robot::scenario::{Scenario, paper_scenarios};
@@ -73,7 +74,7 @@ fn interpreted_specs_drive_identical_trajectories() {
     assert!(interpreted.describe().contains("specs"), "{}", interpreted.describe());
     let mut scenes: Vec<Scenario> =
         paper_scenarios().iter().map(|p| Scenario::from_file(p).unwrap()).collect();
-    for fam in [Family::Clutter, Family::Trap, Family::Corridor, Family::Dynamic] {
+    for fam in [clutter::FAMILY, trap::FAMILY, corridor::FAMILY, dynamic::FAMILY] {
         for i in 0..3 {
             scenes.push(generate(fam, episode_seed(1, fam, Split::Dev, i)).unwrap().scenario);
         }

@@ -5,7 +5,7 @@
 
 use nav_robot::controllers::workspace_specs_dir;
 use nav_robot::families::split::{Split, episode_seed};
-use nav_robot::families::{Family, generate};
+use nav_robot::families::{clutter, dynamic, generate, paper};
 use nav_robot::stats::mcnemar_exact;
 use nav_robot::study::arms::{SpecPair, arms};
 use nav_robot::study::cells::cells;
@@ -15,7 +15,7 @@ use nav_robot::sweep::Outcome;
 
 fn grid(shard: (u64, u64)) -> Grid {
     Grid {
-        families: vec![Family::Clutter, Family::Dynamic],
+        families: vec![clutter::FAMILY, dynamic::FAMILY],
         levels: vec![0.0, 4.0],
         episodes: 6,
         seed: 3,
@@ -48,8 +48,8 @@ fn arms_of_a_cell_see_the_same_episodes_and_disturbances() {
 
 #[test]
 fn the_level_scene_is_the_generated_scene_plus_documented_disturbances() {
-    let seed = episode_seed(3, Family::Clutter, Split::Test, 2);
-    let g = generate(Family::Clutter, seed).unwrap();
+    let seed = episode_seed(3, clutter::FAMILY, Split::Test, 2);
+    let g = generate(clutter::FAMILY, seed).unwrap();
     let at4 = episode_scene(&g.scenario, 4.0);
     // Level 4: combined(4) and sonar noise ×5; scene geometry and seed kept.
     assert_eq!(at4.uncertainty.level, 4.0);
@@ -90,7 +90,7 @@ fn cells_count_discordant_pairs_against_the_type1_arm() {
     // b = IT2 only = 5 (5..9), c = type-1 only = 2 (0, 1).
     let records: Vec<Record> = (0..10)
         .map(|i| Record {
-            family: Family::Paper,
+            family: paper::FAMILY,
             level: 1.0,
             index: i,
             seed: i,
@@ -133,7 +133,7 @@ fn a_fuzzy_route_arm_at_scale_1_is_the_fuzzy_route_navigator() {
     let mut differs = false;
     for i in 0..4 {
         let g =
-            generate(Family::Clutter, episode_seed(3, Family::Clutter, Split::Test, i)).unwrap();
+            generate(clutter::FAMILY, episode_seed(3, clutter::FAMILY, Split::Test, i)).unwrap();
         let (direct, _) = nav_robot::bench::runner::run_one(&g, route.as_ref());
         let arm = run_arm(&by_route, &g, 0.0);
         assert_eq!(arm.outcome, direct.outcome, "episode {i}");

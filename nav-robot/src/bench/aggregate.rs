@@ -226,7 +226,7 @@ mod tests {
 
     fn row(index: u64, shortest_m: f64, runs: Vec<Run>) -> EpisodeRow {
         EpisodeRow {
-            family: Family::Paper,
+            family: crate::families::paper::FAMILY,
             index,
             seed: index,
             scene: String::new(),
@@ -245,7 +245,7 @@ mod tests {
             row(3, 5.0, vec![run(Timeout, 120.0, 30.0, 0.5, 2.0)]),
         ];
         let refs: Vec<&EpisodeRow> = rows.iter().collect();
-        let c = cell("x", Family::Paper, 0, &refs);
+        let c = cell("x", crate::families::paper::FAMILY, 0, &refs);
         assert_eq!(c.n, 4);
         assert_eq!((c.success.k, c.collision.k, c.timeout.k), (2, 1, 1));
         // SPL: (4/5 + 6/6 + 0 + 0) / 4 = 0.45.
@@ -260,7 +260,7 @@ mod tests {
         // Turn over the successes: (2 + 4) / 2.
         assert!((c.mean_turn_rad.unwrap() - 3.0).abs() < 1e-12);
         // Nothing at all: no numbers, the uninformative interval.
-        let e = cell("x", Family::Paper, 0, &[]);
+        let e = cell("x", crate::families::paper::FAMILY, 0, &[]);
         assert_eq!((e.n, e.spl, e.success.lo, e.success.hi), (0, None, 0.0, 1.0));
     }
 

@@ -25,7 +25,8 @@ pub struct BenchArgs {
     /// `nav-robot navigators`).
     #[arg(long, value_delimiter = ',', value_name = "NAMES", value_parser = parse_navigator)]
     pub navigators: Vec<&'static NavigatorEntry>,
-    /// Families, comma-separated (default: all of them).
+    /// Families, comma-separated (default: the five tuned ones; the
+    /// held-out `maze` and `office` run only when named, on `--split test`).
     #[arg(long, value_delimiter = ',', value_name = "NAMES", value_enum)]
     pub families: Vec<Family>,
     /// Episodes per family.
@@ -104,11 +105,7 @@ pub fn config(args: &BenchArgs) -> BenchConfig {
     };
     BenchConfig {
         navigators: navigators.iter().map(|e| e.name.to_string()).collect(),
-        families: if args.families.is_empty() {
-            Family::ALL.to_vec()
-        } else {
-            args.families.clone()
-        },
+        families: if args.families.is_empty() { Family::tuned() } else { args.families.clone() },
         episodes: args.episodes,
         seed: args.seed,
         split: args.split,

@@ -70,8 +70,8 @@ impl BenchConfig {
     ///
     /// ```
     /// use nav_robot::bench::{BenchConfig, shard::Shard};
-    /// use nav_robot::families::{Family, split::Split};
-    /// let c = BenchConfig { navigators: vec![], families: vec![Family::Paper], episodes: 5,
+    /// use nav_robot::families::{paper, split::Split};
+    /// let c = BenchConfig { navigators: vec![], families: vec![paper::FAMILY], episodes: 5,
     ///     seed: 1, split: Split::Test, only: None };
     /// let n = |k| c.count_in(Shard { index: k, count: 3 });
     /// assert_eq!((n(1), n(2), n(3)), (2, 2, 1)); // {0, 3}, {1, 4}, {2}
@@ -188,6 +188,9 @@ pub enum BenchError {
     /// A navigator could not be set up.
     #[error("cannot set up the navigators")]
     Navigator(#[source] NavigatorError),
+    /// A family cannot run as asked (a held-out family on the dev split).
+    #[error(transparent)]
+    Family(#[from] crate::families::FamilyError),
     /// A scene could not be generated.
     #[error("cannot generate episode {index} of {family}")]
     Generate {

@@ -46,11 +46,15 @@ pub fn scene(
 }
 
 /// Sets up each navigator of `config` once with `options` (its specs loaded
-/// and checked).
+/// and checked), after checking that no held-out family is asked for on
+/// the dev split ([`Family::check_split`]).
 pub fn prepare(
     config: &BenchConfig,
     options: &NavigatorOptions,
 ) -> Result<Vec<Box<dyn NavigatorFactory>>, BenchError> {
+    for f in &config.families {
+        f.check_split(config.split)?;
+    }
     config
         .navigators
         .iter()

@@ -21,11 +21,21 @@
 
 use super::draft::{Draft, START_MARGIN};
 use super::shapes::{place, random_convex, random_star};
+use super::{Family, FamilyEntry, Generator};
 use crate::planner::{Plan, robot_radius};
 use crate::robot::RobotParams;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
+
+/// The `clutter` family's registry entry.
+pub const FAMILY: Family = Family::new(&FamilyEntry {
+    name: "clutter",
+    tag: 1,
+    summary: "5–40 random convex and star-shaped polygons in a bounded field",
+    held_out: false,
+    generator: Generator::Draw(draw),
+});
 
 /// Smallest gap between two obstacles' bounding circles, metres.
 pub const MIN_GAP: f64 = 0.15;

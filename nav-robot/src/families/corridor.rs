@@ -24,11 +24,21 @@
 
 use super::draft::Draft;
 use super::shapes::rect;
+use super::{Family, FamilyEntry, Generator};
 use crate::geometry::Vec2;
 use crate::planner::Plan;
 use crate::robot::RobotParams;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
+
+/// The `corridor` family's registry entry.
+pub const FAMILY: Family = Family::new(&FamilyEntry {
+    name: "corridor",
+    tag: 3,
+    summary: "Corridors with bends, doorways and dead-end branches",
+    held_out: false,
+    generator: Generator::Draw(draw),
+});
 
 /// Wall thickness, metres.
 pub const WALL: f64 = 0.1;

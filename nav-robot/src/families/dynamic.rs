@@ -26,6 +26,7 @@
 
 use super::draft::{Draft, mm};
 use super::shapes::{circumradius, random_convex};
+use super::{Family, FamilyEntry, Generator};
 use super::{clutter, corridor, trap};
 use crate::geometry::{Vec2, point_segment_distance};
 use crate::planner::{Plan, robot_radius};
@@ -34,6 +35,15 @@ use crate::scenario::MovingSpec;
 use crate::world::PathMode;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
+
+/// The `dynamic` family's registry entry.
+pub const FAMILY: Family = Family::new(&FamilyEntry {
+    name: "dynamic",
+    tag: 4,
+    summary: "Clutter, trap or corridor plus 1–4 moving obstacles",
+    held_out: false,
+    generator: Generator::Draw(draw),
+});
 
 /// Distance kept between a mover's swept disc and the robot's disc at the
 /// start, metres.

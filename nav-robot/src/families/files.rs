@@ -3,7 +3,7 @@
 //! scenario (tested).
 
 use super::split::{Split, episode_seed};
-use super::{Family, GenError, generate};
+use super::{Family, FamilyError, GenError, generate};
 use crate::scenario::Scenario;
 use std::path::{Path, PathBuf};
 
@@ -13,6 +13,9 @@ pub enum GenFileError {
     /// A scene could not be generated.
     #[error(transparent)]
     Generate(#[from] GenError),
+    /// A held-out family asked for on the dev split.
+    #[error(transparent)]
+    Family(#[from] FamilyError),
     /// A scenario could not be serialised.
     #[error("cannot serialise scenario `{name}`")]
     Toml {
@@ -59,7 +62,8 @@ pub struct Written {
 
 /// Generates episodes `0..count` of `family` in `split` from base seed
 /// `seed` and writes each to `dir/<family>-<split>-<index>.toml` (the
-/// directory is created). The scenario's name is the file stem.
+/// directory is created). The scenario's name is the file stem. A
+/// held-out family on the dev split is an error ([`Family::check_split`]).
 pub fn write_scenes(
     family: Family,
     count: u64,
@@ -67,6 +71,7 @@ pub fn write_scenes(
     split: Split,
     dir: &Path,
 ) -> Result<Vec<Written>, GenFileError> {
+    family.check_split(split)?;
     std::fs::create_dir_all(dir)
         .map_err(|source| GenFileError::Io { path: dir.to_path_buf(), source })?;
     (0..count)

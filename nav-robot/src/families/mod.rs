@@ -18,7 +18,10 @@
 //! [`clutter`] (BARN-like random polygons), [`trap`] (U and V cul-de-sacs),
 //! [`corridor`] (grid corridors with bends, doorways and dead ends),
 //! [`dynamic`] (one of those plus 1–4 movers), [`paper`] (the paper's three
-//! scenes). Every procedural scene is finally turned by one of the eight
+//! scenes); and, held out from all tuning ([`registry`]), [`maze`] (grid
+//! mazes from random spanning trees) and [`office`] (rooms off a hallway).
+//! Each is one module with its `FAMILY` entry, listed once in
+//! [`registry::FAMILIES`]. Every procedural scene is finally turned by one of the eight
 //! symmetries of the square (no favoured direction or handedness); time
 //! limits are [`draft::time_limit`] of the shortest path.
 
@@ -27,66 +30,20 @@ pub mod corridor;
 pub mod draft;
 pub mod dynamic;
 pub mod files;
+pub mod maze;
+pub mod office;
 pub mod paper;
+pub mod registry;
 pub mod shapes;
 pub mod split;
 pub mod trap;
+
+pub use registry::{FAMILIES, Family, FamilyEntry, FamilyError, Generator};
 
 use crate::scenario::{Scenario, ScenarioError};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use split::{Source, stream_seed};
-
-/// A scenario family.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, clap::ValueEnum, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Family {
-    /// 5–40 random convex and star-shaped polygons in a bounded field.
-    Clutter,
-    /// U- and V-shaped cul-de-sacs between the start and the target.
-    Trap,
-    /// Corridors with bends, doorways and dead-end branches.
-    Corridor,
-    /// Clutter, trap or corridor plus 1–4 moving obstacles.
-    Dynamic,
-    /// The paper's three scenes with a random sonar seed.
-    Paper,
-}
-
-impl Family {
-    /// Every family, in a fixed order.
-    pub const ALL: [Family; 5] =
-        [Family::Clutter, Family::Trap, Family::Corridor, Family::Dynamic, Family::Paper];
-
-    /// The lower-case name (as on the command line).
-    pub fn name(self) -> &'static str {
-        match self {
-            Family::Clutter => "clutter",
-            Family::Trap => "trap",
-            Family::Corridor => "corridor",
-            Family::Dynamic => "dynamic",
-            Family::Paper => "paper",
-        }
-    }
-
-    /// A fixed tag per family for seed derivation ([`split::episode_seed`]).
-    /// Never renumber: it would change every episode of that family.
-    pub fn tag(self) -> u64 {
-        match self {
-            Family::Clutter => 1,
-            Family::Trap => 2,
-            Family::Corridor => 3,
-            Family::Dynamic => 4,
-            Family::Paper => 5,
-        }
-    }
-}
-
-impl std::fmt::Display for Family {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
 
 /// A generated scene and its true shortest path.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,12 +87,9 @@ pub const MAX_ATTEMPTS: usize = 100;
 pub fn generate(family: Family, seed: u64) -> Result<GeneratedScene, GenError> {
     let mut rng = ChaCha8Rng::seed_from_u64(stream_seed(seed, Source::Scene));
     let name = format!("{family}-{seed:016x}");
-    let (scenario, plan) = match family {
-        Family::Paper => return paper::generate(seed, &mut rng),
-        Family::Clutter => attempts(family, seed, || clutter::draw(&mut rng))?,
-        Family::Trap => attempts(family, seed, || trap::draw(&mut rng))?,
-        Family::Corridor => attempts(family, seed, || corridor::draw(&mut rng))?,
-        Family::Dynamic => attempts(family, seed, || dynamic::draw(&mut rng))?,
+    let (scenario, plan) = match family.entry().generator {
+        Generator::Scene(scene) => return scene(seed, &mut rng),
+        Generator::Draw(draw) => attempts(family, seed, || draw(&mut rng))?,
     };
     let description = format!(
         "{family} scene, episode seed {seed}; planner shortest path {:.3} m",
@@ -165,15 +119,15 @@ mod tests {
     #[test]
     fn draws_that_all_fail_give_a_located_error() {
         let mut calls = 0;
-        let r = attempts(Family::Trap, 9, || {
+        let r = attempts(trap::FAMILY, 9, || {
             calls += 1;
             None
         });
         assert_eq!(calls, MAX_ATTEMPTS);
         match r {
-            Err(
-                e @ GenError::Unsolvable { family: Family::Trap, seed: 9, attempts: MAX_ATTEMPTS },
-            ) => {
+            Err(e @ GenError::Unsolvable { family, seed: 9, attempts: MAX_ATTEMPTS })
+                if family == trap::FAMILY =>
+            {
                 assert_eq!(e.to_string(), "trap (episode seed 9): no solvable scene in 100 draws");
             }
             other => panic!("{other:?}"),

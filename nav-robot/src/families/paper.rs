@@ -5,12 +5,21 @@
 //! that the family's numbers compare with `sweep`'s on the same scenes.
 
 use super::split::{Source, stream_seed};
-use super::{Family, GenError, GeneratedScene};
+use super::{Family, FamilyEntry, GenError, GeneratedScene, Generator};
 use crate::planner::shortest_path;
 use crate::scenario::Scenario;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
+
+/// The `paper` family's registry entry.
+pub const FAMILY: Family = Family::new(&FamilyEntry {
+    name: "paper",
+    tag: 5,
+    summary: "The paper's three scenes with a random sonar seed",
+    held_out: false,
+    generator: Generator::Scene(generate),
+});
 
 /// The three scenes: file name and text.
 pub const SCENES: [(&str, &str); 3] = [
@@ -26,7 +35,7 @@ pub fn generate(seed: u64, rng: &mut ChaCha8Rng) -> Result<GeneratedScene, GenEr
         .map_err(|source| GenError::Paper { name: file, source })?;
     scenario.seed = stream_seed(seed, Source::Sonar);
     let plan = shortest_path(&scenario).ok_or(GenError::Unsolvable {
-        family: Family::Paper,
+        family: FAMILY,
         seed,
         attempts: 1,
     })?;

@@ -100,11 +100,11 @@ const GOLDEN: u64 = 0x9E37_79B9_7F4A_7C15;
 /// seeds are even, test seeds odd: the sets are disjoint.
 ///
 /// ```
-/// use nav_robot::families::{Family, split::{Split, episode_seed}};
-/// let d = episode_seed(1, Family::Clutter, Split::Dev, 0);
-/// let t = episode_seed(1, Family::Clutter, Split::Test, 0);
+/// use nav_robot::families::{clutter, split::{Split, episode_seed}};
+/// let d = episode_seed(1, clutter::FAMILY, Split::Dev, 0);
+/// let t = episode_seed(1, clutter::FAMILY, Split::Test, 0);
 /// assert_eq!((d % 2, t % 2), (0, 1));
-/// assert_eq!(d, episode_seed(1, Family::Clutter, Split::Dev, 0));
+/// assert_eq!(d, episode_seed(1, clutter::FAMILY, Split::Dev, 0));
 /// ```
 pub fn episode_seed(base: u64, family: Family, split: Split, index: u64) -> u64 {
     let h = mix64(mix64(mix64(base.wrapping_add(GOLDEN)) ^ family.tag()).wrapping_add(index));

@@ -18,11 +18,21 @@
 
 use super::draft::{Draft, START_MARGIN};
 use super::shapes::{bbox_centre, centred, place, rect, u_trap, v_trap};
+use super::{Family, FamilyEntry, Generator};
 use crate::geometry::Vec2;
 use crate::planner::Plan;
 use crate::robot::RobotParams;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
+
+/// The `trap` family's registry entry.
+pub const FAMILY: Family = Family::new(&FamilyEntry {
+    name: "trap",
+    tag: 2,
+    summary: "U- and V-shaped cul-de-sacs between the start and the target",
+    held_out: false,
+    generator: Generator::Draw(draw),
+});
 
 /// One trap (and its nested inner trap, if any) in its local frame,
 /// mouth toward −x, centred on its bounding box.

@@ -28,7 +28,8 @@ pub struct StudyArgs {
     /// Paired episodes per (family, level) cell.
     #[arg(long, default_value_t = 1000)]
     pub episodes: u64,
-    /// Families (default: all).
+    /// Families (default: the five tuned ones; held-out families only when
+    /// named, on `--split test`).
     #[arg(long, value_enum, value_delimiter = ',')]
     pub families: Vec<Family>,
     /// Uncertainty levels (default 0,1,2,4,8).
@@ -109,8 +110,11 @@ pub struct StudyJson<'a> {
 pub fn study(args: StudyArgs) -> i32 {
     let levels = if args.levels.is_empty() { LEVELS.to_vec() } else { args.levels.clone() };
     let scales = if args.scales.is_empty() { SCALES.to_vec() } else { args.scales.clone() };
-    let families =
-        if args.families.is_empty() { Family::ALL.to_vec() } else { args.families.clone() };
+    let families = if args.families.is_empty() { Family::tuned() } else { args.families.clone() };
+    if let Some(e) = families.iter().find_map(|f| f.check_split(args.split).err()) {
+        eprintln!("error: {e}");
+        return 2;
+    }
     let mut episodes = args.episodes;
     if args.quick {
         episodes = 40;

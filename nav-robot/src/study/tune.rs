@@ -23,8 +23,8 @@
 //!
 //! **Score.** On the dev episodes: success rate + 0.25 · mean SPL (success
 //! first, path efficiency breaks ties). Dev episode `i` is episode `i` of
-//! family `Family::ALL[i mod 5]` at level `LEVELS[(i / 5) mod 5]`, so every
-//! family meets every level.
+//! family `Family::tuned()[i mod 5]` at level `LEVELS[(i / 5) mod 5]`, so every
+//! tuned family meets every level (the held-out families never enter).
 
 use super::LEVELS;
 use super::arms::{Arm, ArmsError, SpecPair};
@@ -77,10 +77,11 @@ pub struct Tuned {
 
 /// The dev episodes of `budget` (scene, level).
 pub fn dev_episodes(budget: &Budget) -> Result<Vec<(GeneratedScene, f64)>, GenError> {
+    let families = Family::tuned();
     (0..budget.episodes)
         .into_par_iter()
         .map(|i| {
-            let family = Family::ALL[(i % 5) as usize];
+            let family = families[(i % 5) as usize];
             let level = LEVELS[((i / 5) % 5) as usize];
             let seed = super::seed_of(budget.seed, family, Split::Dev, i);
             Ok((generate(family, seed)?, level))
