@@ -258,7 +258,7 @@ fn gen_command_writes_files_that_run_loads() {
 }
 
 /// The held-out families have no dev half: `gen` (whose default split is
-/// dev) and `bench --split dev` refuse them with a message saying why;
+/// dev), `bench --split dev` and `study --split dev` refuse them with a message saying why;
 /// on the test split they work.
 #[test]
 fn held_out_families_refuse_the_dev_split() {
@@ -271,6 +271,7 @@ fn held_out_families_refuse_the_dev_split() {
         run(&["gen", "--family", "maze", "--count", "1", "--out", d]),
         run(&["bench", "--navigators", "bug2", "--families", "office", "--split", "dev"]),
         run(&["bench", "--navigators", "bug2", "--families", "trap,maze", "--split", "dev"]),
+        run(&["study", "--quick", "--families", "office", "--split", "dev"]),
     ] {
         assert_eq!(out.status.code(), Some(2));
         let err = String::from_utf8_lossy(&out.stderr);
