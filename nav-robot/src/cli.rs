@@ -37,6 +37,10 @@ pub enum Command {
     BenchMerge(crate::bench::command::MergeArgs),
     /// Write generated scenario files of a procedural family.
     Gen(GenArgs),
+    /// The omniscient feasibility oracle on the bench's episodes: an upper
+    /// bound on any navigator's success (relaxed), and what a holonomic
+    /// agent surely achieves (conservative).
+    Feasibility(crate::oracle::command::FeasibilityArgs),
     /// Does type-2 help? FOU scale × uncertainty level × family, paired
     /// episodes on test seeds, IT2 at each scale against type-1.
     Study(crate::study::command::StudyArgs),
@@ -208,6 +212,7 @@ pub fn main_with(cli: Cli) -> i32 {
             0
         }
         Command::Gen(args) => gen_scenes(args),
+        Command::Feasibility(args) => crate::oracle::command::feasibility(args),
         Command::Study(args) => crate::study::command::study(args),
         Command::Tune(args) => crate::study::command::tune_command(args),
     }

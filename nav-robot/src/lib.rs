@@ -22,6 +22,7 @@ pub mod families;
 pub mod geometry;
 pub mod metrics;
 pub mod navigator;
+pub mod oracle;
 pub mod planner;
 pub mod plot;
 pub mod robot;
