@@ -1,6 +1,7 @@
 //! A counting global allocator proves that generated inference allocates
 //! nothing: per call of `infer`, `infer_interval`, `infer_array` and per
-//! `infer_batch` and `infer_batch_simd` over 1024 inputs, for every paper controller, including
+//! `infer_batch` and `infer_batch_simd` over 1024 inputs, for every paper controller, and
+//! `infer_batch_sparse` of the exhaustive one (its sort's scratch is on the stack), including
 //! NaN and infinite inputs; and that the interpreter's `eval_with` allocates
 //! only on its first call with a scratch. (Its own test binary: a `#[global_allocator]`
 //! is per binary.)
@@ -12,7 +13,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use integration_tests::{
-    FlcRo, FlcRoOutput, FlcRt, FlcRtCentroid, FlcRtCentroidOutput, FlcRtOutput,
+    FlcRo, FlcRoOutput, FlcRt, FlcRtCentroid, FlcRtCentroidOutput, FlcRtExhaustive,
+    FlcRtExhaustiveOutput, FlcRtOutput,
 };
 
 // The rule-condition constructs (`or`, `not`, hedges, activation threshold,
@@ -74,6 +76,7 @@ fn generated_inference_never_allocates() {
     let mut rt = vec![FlcRtOutput::default(); 1024];
     let mut ro = vec![FlcRoOutput::default(); 1024];
     let mut rc = vec![FlcRtCentroidOutput::default(); 1024];
+    let mut ex = vec![FlcRtExhaustiveOutput::default(); 1024];
     let mut sink = 0.0;
     let n = allocations(|| {
         for &a in &XS {
@@ -94,11 +97,13 @@ fn generated_inference_never_allocates() {
         assert_eq!(FlcRt::infer_batch_simd(&d, &th, &mut rt), 1024);
         assert_eq!(FlcRo::infer_batch_simd(&d, &th, &mut ro), 1024);
         assert_eq!(FlcRtCentroid::infer_batch_simd(&d, &th, &mut rc), 1024);
+        assert_eq!(FlcRtExhaustive::infer_batch_sparse(&d, &th, &mut ex), 1024);
     });
     assert_eq!(n, 0, "allocations per batch");
     assert!(sink.is_finite());
     assert!(rt.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
     assert!(ro.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
+    assert!(ex.iter().all(|o| o.v_r.is_finite() && o.v_l.is_finite()));
 }
 
 #[test]

@@ -427,3 +427,51 @@ fn constants_describe_the_spec() {
     assert_eq!(FlcRt::OUTPUT_DEFAULTS, [0.0, 0.0]);
     assert!(FlcRt::SPEC_PATH.ends_with("specs/flc_rt.fzl"), "{}", FlcRt::SPEC_PATH);
 }
+
+/// `infer_batch_sparse` (the batch sorted by sparse-firing arm, each arm in
+/// lanes) equals `infer` per element bit for bit: random inputs of the
+/// exhaustive spec (in and out of range, breakpoints and their neighbours,
+/// ±0, ±∞, NaN, subnormals) in batches whose lengths are not multiples of
+/// `LANES` and cross the sort's block of `fuzzy_dsl::core::arms::BLOCK`,
+/// and batches all in one arm; only the common length is written.
+#[test]
+fn batch_sparse_agrees_with_infer() {
+    use fuzzy_dsl::core::arms::BLOCK;
+    use integration_tests::{FlcRtExhaustive, FlcRtExhaustiveOutput};
+    let spec = interpreter_with("specs/flc_rt.fzl", &[("algorithm", "exhaustive")]);
+    let edges: Vec<Vec<f64>> = (0..2).map(|i| edges(&spec, i)).collect();
+    let mut rng = Rng(0x0BA7_C4E5_0A12);
+    let sentinel = FlcRtExhaustiveOutput { v_r: -1.0, v_l: -1.0 };
+    let check = |d: &[f64], th: &[f64]| {
+        let n = d.len().min(th.len());
+        let mut out = vec![sentinel; n + 3];
+        assert_eq!(FlcRtExhaustive::infer_batch_sparse(d, th, &mut out), n);
+        for k in 0..n {
+            let want = FlcRtExhaustive::infer(d[k], th[k]);
+            let (got, at) = (out[k], (d[k], th[k]));
+            assert_eq!(got.v_r.to_bits(), want.v_r.to_bits(), "{k} of {n} at {at:?}");
+            assert_eq!(got.v_l.to_bits(), want.v_l.to_bits(), "{k} of {n} at {at:?}");
+        }
+        assert!(out[n..].iter().all(|o| *o == sentinel));
+    };
+    let mut checked = 0;
+    for len in
+        [0, 1, 2, LANES - 1, LANES, LANES + 1, 100, BLOCK - 1, BLOCK, BLOCK + 1, 2 * BLOCK + 9]
+    {
+        for _ in 0..20 {
+            let d: Vec<f64> = (0..len).map(|_| sample(&mut rng, &spec, 0, &edges[0])).collect();
+            let th: Vec<f64> = (0..len).map(|_| sample(&mut rng, &spec, 1, &edges[1])).collect();
+            check(&d, &th);
+            checked += len;
+        }
+    }
+    assert!(checked > 100_000, "{checked}");
+    // All in one arm (d_rt is B, theta_rt is Z or P), and all NaN.
+    let d: Vec<f64> = (0..BLOCK + 5).map(|k| 3.0 + (k % 17) as f64 * 0.1).collect();
+    let th: Vec<f64> = (0..BLOCK + 5).map(|k| 0.01 + (k % 13) as f64 * 0.03).collect();
+    check(&d, &th);
+    check(&[f64::NAN; 19], &th);
+    // The common length: a shorter input slice bounds it.
+    check(&d[..LANES + 3], &th);
+    check(&[], &th);
+}

@@ -68,3 +68,21 @@ fn flc_rt_exhaustive_lanes_are_the_dense_body() {
     assert!(!lanes.contains("infer_scalar") && !lanes.contains("__seg_"), "{lanes}");
     insta::assert_snapshot!("flc_rt_exhaustive_lanes", lanes);
 }
+
+#[test]
+fn flc_rt_exhaustive_sparse_batch_runs_each_arm_in_lanes() {
+    // The sparse batch: `arm_lanes` loops over the lanes around one arm
+    // (`infer_arm::<ARM>`), and `infer_batch_sparse` sorts the batch by arm
+    // (`fuzzy_dsl::core::arms::bucketed`) and runs each arm's `arm_lanes`.
+    let spec =
+        integration_tests::interpreter_with("specs/flc_rt.fzl", &[("algorithm", "exhaustive")]);
+    let options = Options::new("FlcRtExhaustive").spec_path("specs/flc_rt.fzl");
+    let code = generate_pretty(spec.model(), &options).unwrap();
+    let start = code.find("    /// [`Self::infer_arm`] on `LANES` inputs").unwrap();
+    let from_batch = code[start..].find("    pub fn infer_batch_sparse(").unwrap();
+    let end = start
+        + from_batch
+        + code[start + from_batch..].find("\n    }\n").unwrap()
+        + "\n    }\n".len();
+    insta::assert_snapshot!("flc_rt_exhaustive_sparse_batch", &code[start..end]);
+}

@@ -306,3 +306,75 @@ proptest! {
         }
     }
 }
+
+/// Up to six points, sorted, with ties; each weightless (`lo = up = 0`,
+/// as a term no live rule concludes) or weighted (`lo` possibly 0), with
+/// weights `0`, `1` or a random fraction.
+fn sparse_points() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>)> {
+    let weight = || prop_oneof![1 => Just(0.0), 1 => Just(1.0), 4 => 0.0..1.0f64];
+    (1usize..=6)
+        .prop_flat_map(move |n| {
+            (
+                prop::collection::vec(prop_oneof![Just(0.25), Just(-0.5), -1.0..1.0f64], n),
+                prop::collection::vec((any::<bool>(), weight(), weight()), n),
+            )
+        })
+        .prop_map(|(mut x, w)| {
+            x.sort_by(f64::total_cmp);
+            let lo = w.iter().map(|&(live, a, b)| if live { a.min(b) } else { 0.0 }).collect();
+            let up = w.iter().map(|&(live, a, b)| if live { a.max(b) } else { 0.0 }).collect();
+            (x, lo, up)
+        })
+}
+
+/// The points with weight plus `first` (each end's first point), as
+/// a sparse-firing arm passes them.
+fn kept(x: &[f64], lo: &[f64], up: &[f64], first: usize) -> [Vec<f64>; 3] {
+    let keep: Vec<usize> = (0..x.len()).filter(|&i| up[i] > 0.0 || i == first).collect();
+    [x, lo, up].map(|v| keep.iter().map(|&i| v[i]).collect())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(20000))]
+
+    /// `drops_weightless_points_but_first`: `exhaustive` over the weighted
+    /// points and each end's first point gives the bits of `exhaustive`
+    /// over all points.
+    #[test]
+    fn exhaustive_over_the_weighted_points_and_the_first_is_exhaustive_over_all(
+        (x, lo, up) in sparse_points()
+    ) {
+        let ex = TrAlgorithm::Exhaustive;
+        for (side, first) in [(Side::Left, 0), (Side::Right, x.len() - 1)] {
+            let all = reduce(ex, side, &x, &lo, &up);
+            let [xs, ls, us] = kept(&x, &lo, &up, first);
+            let some = reduce(ex, side, &xs, &ls, &us);
+            prop_assert_eq!(all.to_bits(), some.to_bits(), "{:?}: {} vs {}", side, all, some);
+        }
+    }
+}
+
+/// The first point is needed: over some problems, `exhaustive` over the
+/// weighted points alone differs from it over all of them (the all-lower
+/// configuration, evaluated by the full problem when its first point is
+/// weightless, wins by rounding). Found by a deterministic scan.
+#[test]
+fn exhaustive_over_the_weighted_points_alone_can_differ() {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let differs = (0..200_000).any(|_| {
+        // A weightless first point, then one weighted point.
+        let x = [0.0, next()];
+        let (a, b) = (next(), next());
+        let (lo, up) = ([0.0, a.min(b)], [0.0, a.max(b)]);
+        let all = reduce(TrAlgorithm::Exhaustive, Side::Left, &x, &lo, &up);
+        let alone = reduce(TrAlgorithm::Exhaustive, Side::Left, &x[1..], &lo[1..], &up[1..]);
+        all.to_bits() != alone.to_bits()
+    });
+    assert!(differs);
+}

@@ -12,6 +12,9 @@
 //!   over 1024 inputs (throughput reported per inference);
 //! - `inference/flc_rt/batch1024_simd{,_km}`: `infer_batch_simd` (8 lanes,
 //!   run-time AVX-512/AVX2 dispatch) of the exhaustive and the KM controller;
+//! - `inference/flc_rt/batch1024_sparse`: `infer_batch_sparse` of the
+//!   exhaustive controller (the batch sorted by sparse-firing arm, each arm
+//!   in 8 lanes);
 //! - `inference/flc_rt/f32`: the same controller with `precision = f32`;
 //! - `inference/flc_rt/handwritten`: a plain hand-written Rust FLC-RT
 //!   (`handwritten.rs`), on the same 64 inputs as `inference/flc_rt/*`, so
@@ -127,6 +130,11 @@ fn inference(c: &mut Criterion) {
     g.bench_function("batch1024_simd", |b| {
         b.iter(|| {
             FlcRtExhaustive::infer_batch_simd(black_box(&d), black_box(&th), &mut out_exhaustive)
+        })
+    });
+    g.bench_function("batch1024_sparse", |b| {
+        b.iter(|| {
+            FlcRtExhaustive::infer_batch_sparse(black_box(&d), black_box(&th), &mut out_exhaustive)
         })
     });
     g.bench_function("batch1024_simd_km", |b| {

@@ -7,8 +7,9 @@
 //! Each line is the minimum over 300 runs of 2,560 calls (the 64 inputs of
 //! `inference.rs`, cycled) of the time per call: a run that no other process
 //! interrupted. `c` adds centroid 101 (generated and interpreted), `b` the
-//! batches of 1024 (`infer_batch_simd` of the exhaustive and the KM
-//! controller, `infer_batch` of the KM one). Copy the binary
+//! batches of 1024 (`infer_batch_simd` and `infer_batch_sparse` of the
+//! exhaustive controller, `infer_batch_simd` and `infer_batch` of the KM
+//! one). Copy the binary
 //! (`target/release/deps/inference_min-*`) per build and run the copies in
 //! turn, so that both see the same load. The published figures are
 //! criterion's (`inference.rs`).
@@ -112,6 +113,12 @@ fn main() {
                 "batch1024_simd",
                 min_ns(1, n, |_| {
                     FlcRtExhaustive::infer_batch_simd(black_box(&d), black_box(&th), &mut out_ex);
+                }),
+            ));
+            rows.push((
+                "batch1024_sparse",
+                min_ns(1, n, |_| {
+                    FlcRtExhaustive::infer_batch_sparse(black_box(&d), black_box(&th), &mut out_ex);
                 }),
             ));
             rows.push((

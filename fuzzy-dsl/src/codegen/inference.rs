@@ -37,6 +37,9 @@ pub(super) fn infer_body(
 fn scalar_body(model: &Model, plan: &Plan, names: &Names, sparse: bool) -> TokenStream {
     let ftp = &names.ftp;
     let in_arms = reduced_in_arms(plan, sparse);
+    if sparse && in_arms.iter().all(|&b| b) {
+        return arm_dispatch_body(model, plan, names);
+    }
     let (memberships, rules) = if sparse {
         (sparse_firing(model, plan, names, &in_arms), TokenStream::new())
     } else {
@@ -86,15 +89,17 @@ const MAX_SPARSE_COMBINATIONS: usize = 256;
 /// Per output, whether each arm of sparse firing type-reduces it itself,
 /// over the points of the terms its live rules conclude: centre of sets
 /// with an algorithm that gives the same bits over those points as over
-/// all terms ([`crate::core::tr::drops_weightless_points`]), as the
-/// interpreter does per segment combination.
+/// all terms ([`crate::core::tr::drops_weightless_points`], as the
+/// interpreter does per segment combination; `exhaustive` with each end's
+/// first point added, [`crate::core::tr::drops_weightless_points_but_first`]).
 fn reduced_in_arms(plan: &Plan, sparse: bool) -> Vec<bool> {
     plan.outputs
         .iter()
         .map(|op| {
             sparse
                 && plan.type_reduction == TypeReduction::CentreOfSets
-                && crate::core::tr::drops_weightless_points(plan.algorithm, op.n_terms)
+                && (crate::core::tr::drops_weightless_points(plan.algorithm, op.n_terms)
+                    || crate::core::tr::drops_weightless_points_but_first(plan.algorithm))
         })
         .collect()
 }
@@ -180,59 +185,127 @@ fn sparse_arms(model: &Model, plan: &Plan) -> Option<Vec<Arm>> {
 /// into `__acc_{output}` (per term in rule order, as the dense code does).
 fn sparse_firing(model: &Model, plan: &Plan, names: &Names, in_arms: &[bool]) -> TokenStream {
     let mut out = TokenStream::new();
-    let used = used_inputs(model);
-    for (i, var) in model.inputs.iter().enumerate() {
-        let x = &names.inputs[i];
-        if !used.contains(&i) {
-            let doc = format!(" Input `{}` is used by no rule.", var.name);
-            out.extend(quote! { #[doc = #doc] let _ = #x; });
-            continue;
+    for i in 0..model.inputs.len() {
+        out.extend(term_consts(model, names, i));
+        out.extend(placement(model, plan, names, i));
+    }
+    out.extend(acc_decls(model, plan, names));
+    let Some(arms) = sparse_arms(model, plan) else {
+        return out;
+    };
+    let scrutinee = segments_scrutinee(model);
+    let n_arms = arms.len();
+    let arms = arms.iter().enumerate().map(|(a, arm)| {
+        let pattern = arm_pattern(arm, a + 1 == n_arms);
+        let body = arm_body(model, plan, names, arm, in_arms);
+        let live_doc = live_comment(model, arm);
+        quote! {
+            #[doc = #live_doc]
+            #pattern => { #body }
         }
-        let segs = &plan.segments[i];
-        let u = universe(var.universe);
-        for (k, t) in var.terms.iter().enumerate() {
-            let c = format_ident!("__S_{}_{}", i, k);
-            let set = it2_set(&t.set);
-            let doc = format!(
-                " `{}` is `{}` = {} ({}:{}:{})",
-                var.name, t.name, t.source, names.spec_path, t.location.line, t.location.col
-            );
-            out.extend(quote! {
-                #[doc = #doc]
-                const #c: fz::It2Set = #set;
-            });
-        }
-        let (xi, seg) = (format_ident!("__x_{}", i), format_ident!("__seg_{}", i));
-        let cuts = float_array_in(&segs.cuts, names.precision);
-        let ft = &names.ft;
-        let n_cuts = index(segs.cuts.len());
-        let nan = index(segs.nan());
-        let doc = format!(
-            " `{}` clamped to its universe, and its segment: the number of its terms' support \
-             bounds below it ({}: NaN, where no term is live).",
-            var.name,
-            segs.nan()
-        );
-        let some = if segs.cuts.is_empty() {
-            quote!((x, 0))
-        } else {
-            quote! {{
-                const __CUTS: [#ft; #n_cuts] = #cuts;
-                (x, fz::segment(x, &__CUTS))
-            }}
-        };
+    });
+    let reduced: Vec<Ident> =
+        (0..plan.outputs.len()).filter(|&o| in_arms[o]).map(tr_ident).collect();
+    if reduced.is_empty() {
+        let doc = SPARSE_DOC;
         out.extend(quote! {
             #[doc = #doc]
-            let (#xi, #seg): (#ft, usize) = match #u.clamp(#x) {
-                ::core::option::Option::Some(x) => #some,
-                ::core::option::Option::None => (0.0, #nan),
+            match #scrutinee {
+                #(#arms)*
+            }
+        });
+    } else {
+        let (ftp, n) = (&names.ftp, index(reduced.len()));
+        let doc = reduced_doc(model, in_arms);
+        out.extend(quote! {
+            #[doc = #doc]
+            let [#(#reduced),*]: [fz::Interval #ftp; #n] = match #scrutinee {
+                #(#arms)*
             };
         });
     }
-    let acc_fn = match plan.type_reduction {
-        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
-        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    out
+}
+
+const SPARSE_DOC: &str = " Only the terms and rules that can be non-zero in the inputs' segments \
+                          are evaluated; the others are exactly `[0, 0]` and merging them would \
+                          change no bit.";
+
+/// [`SPARSE_DOC`], and which outputs each arm type-reduces.
+fn reduced_doc(model: &Model, in_arms: &[bool]) -> String {
+    format!(
+        "{SPARSE_DOC} Each arm then type-reduces {} over the terms its rules conclude.",
+        (0..model.outputs.len())
+            .filter(|&o| in_arms[o])
+            .map(|o| format!("`{}`", model.outputs[o].name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    )
+}
+
+/// `__S_{i}_{k}`: the `It2Set` constants of input `i`'s terms (none for an
+/// input no rule uses).
+fn term_consts(model: &Model, names: &Names, i: usize) -> TokenStream {
+    let var = &model.inputs[i];
+    if !used_inputs(model).contains(&i) {
+        return TokenStream::new();
+    }
+    let consts = var.terms.iter().enumerate().map(|(k, t)| {
+        let c = format_ident!("__S_{}_{}", i, k);
+        let set = it2_set(&t.set);
+        let doc = format!(
+            " `{}` is `{}` = {} ({}:{}:{})",
+            var.name, t.name, t.source, names.spec_path, t.location.line, t.location.col
+        );
+        quote! {
+            #[doc = #doc]
+            const #c: fz::It2Set = #set;
+        }
+    });
+    quote!(#(#consts)*)
+}
+
+/// `let (__x_{i}, __seg_{i}) = …`: input `i` clamped to its universe and
+/// placed in its segment (`let _ = x;` for an input no rule uses).
+fn placement(model: &Model, plan: &Plan, names: &Names, i: usize) -> TokenStream {
+    let (var, x) = (&model.inputs[i], &names.inputs[i]);
+    if !used_inputs(model).contains(&i) {
+        let doc = format!(" Input `{}` is used by no rule.", var.name);
+        return quote! { #[doc = #doc] let _ = #x; };
+    }
+    let segs = &plan.segments[i];
+    let u = universe(var.universe);
+    let (xi, seg) = (format_ident!("__x_{}", i), format_ident!("__seg_{}", i));
+    let cuts = float_array_in(&segs.cuts, names.precision);
+    let ft = &names.ft;
+    let n_cuts = index(segs.cuts.len());
+    let nan = index(segs.nan());
+    let doc = format!(
+        " `{}` clamped to its universe, and its segment: the number of its terms' support \
+         bounds below it ({}: NaN, where no term is live).",
+        var.name,
+        segs.nan()
+    );
+    let some = if segs.cuts.is_empty() {
+        quote!((x, 0))
+    } else {
+        quote! {{
+            const __CUTS: [#ft; #n_cuts] = #cuts;
+            (x, fz::segment(x, &__CUTS))
+        }}
     };
+    quote! {
+        #[doc = #doc]
+        let (#xi, #seg): (#ft, usize) = match #u.clamp(#x) {
+            ::core::option::Option::Some(x) => #some,
+            ::core::option::Option::None => (0.0, #nan),
+        };
+    }
+}
+
+/// `let mut __acc_{o} = [Interval::ZERO; n]` for every output.
+fn acc_decls(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let mut out = TokenStream::new();
     for (o, op) in plan.outputs.iter().enumerate() {
         let acc = acc_ident(o);
         let n = index(op.n_terms);
@@ -259,102 +332,84 @@ fn sparse_firing(model: &Model, plan: &Plan, names: &Names, in_arms: &[bool]) ->
             let mut #acc: [fz::Interval #ftp; #n] = [fz::Interval::ZERO; #n];
         });
     }
-    let Some(arms) = sparse_arms(model, plan) else {
-        return out;
-    };
-    let segs_of: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
-    // One input: its segment; several: their tuple (the patterns follow).
-    let scrutinee = match segs_of.as_slice() {
+    out
+}
+
+/// The scrutinee of the `match` on segments: the used input's segment, or
+/// the tuple of them.
+fn segments_scrutinee(model: &Model) -> TokenStream {
+    let segs_of: Vec<Ident> =
+        used_inputs(model).iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    match segs_of.as_slice() {
         [one] => quote!(#one),
         more => quote!((#(#more),*)),
-    };
-    let n_arms = arms.len();
-    let arms = arms.iter().enumerate().map(|(a, arm)| {
-        let pattern = if a + 1 == n_arms {
-            quote!(_)
-        } else {
-            let pats = arm.combinations.iter().map(|c| {
-                let c = c.iter().map(|&s| index(s));
-                quote!((#(#c),*))
-            });
-            quote!(#(#pats)|*)
-        };
-        let mut body = TokenStream::new();
-        for &(i, t) in &arm.terms {
-            let (mu, c, xi) =
-                (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
-            let (ftp, eval) = (&names.ftp, eval_fn(names));
-            body.extend(quote!(let #mu: fz::Interval #ftp = #c.#eval(#xi);));
-        }
-        for &r in &arm.rules {
-            let rule = &model.rules[r];
-            let f = firing_ident(r);
-            let live = |i: usize, t: usize| arm.terms.contains(&(i, t));
-            let expr = rule_expr(model, names, rule, &|i, t| {
-                if live(i, t) {
-                    let mu = mu_term_ident(i, t);
-                    quote!(#mu)
-                } else {
-                    quote!(fz::Interval::ZERO)
-                }
-            });
-            let doc = rule_doc(names, r, rule);
-            let ftp = &names.ftp;
-            let merges = rule.consequents.iter().map(|&(o, term)| {
-                let (acc, term) = (acc_ident(o), index(term));
-                quote!(#acc_fn(&mut #acc[#term], #f);)
-            });
-            body.extend(quote! {
-                #[doc = #doc]
-                let #f: fz::Interval #ftp = #expr;
-                #(#merges)*
-            });
-        }
-        let reduced: Vec<Ident> = (0..plan.outputs.len())
-            .filter(|&o| in_arms[o])
-            .map(|o| {
-                body.extend(arm_reduction(model, plan, names, arm, o));
-                tr_ident(o)
-            })
-            .collect();
-        if !reduced.is_empty() {
-            body.extend(quote!([#(#reduced),*]));
-        }
-        let live_doc = live_comment(model, arm);
-        quote! {
-            #[doc = #live_doc]
-            #pattern => { #body }
-        }
+    }
+}
+
+/// The pattern of an arm: its segment combinations, or `_` for the last.
+fn arm_pattern(arm: &Arm, last: bool) -> TokenStream {
+    if last {
+        return quote!(_);
+    }
+    let pats = arm.combinations.iter().map(|c| {
+        let c = c.iter().map(|&s| index(s));
+        quote!((#(#c),*))
     });
-    let doc = " Only the terms and rules that can be non-zero in the inputs' segments are \
-               evaluated; the others are exactly `[0, 0]` and merging them would change no bit.";
-    let reduced: Vec<Ident> =
-        (0..plan.outputs.len()).filter(|&o| in_arms[o]).map(tr_ident).collect();
-    if reduced.is_empty() {
-        out.extend(quote! {
-            #[doc = #doc]
-            match #scrutinee {
-                #(#arms)*
+    quote!(#(#pats)|*)
+}
+
+/// The body of an arm: its live terms evaluated, its rules fired and merged
+/// into `__acc_{o}`, then (`in_arms`) the outputs type-reduced in the arm,
+/// the block's value `[__tr_{o}, …]`.
+fn arm_body(model: &Model, plan: &Plan, names: &Names, arm: &Arm, in_arms: &[bool]) -> TokenStream {
+    let acc_fn = match plan.type_reduction {
+        TypeReduction::CentreOfSets => quote!(fz::accumulate_sum),
+        TypeReduction::Centroid => quote!(fz::accumulate_max),
+    };
+    let mut body = TokenStream::new();
+    for &(i, t) in &arm.terms {
+        let (mu, c, xi) =
+            (mu_term_ident(i, t), format_ident!("__S_{}_{}", i, t), format_ident!("__x_{}", i));
+        let ftp = &names.ftp;
+        // The input is never NaN here (NaN has a segment of its own, where
+        // no term is live): `eval_valid` skips the NaN test.
+        body.extend(quote!(let #mu: fz::Interval #ftp = #c.eval_valid(#xi);));
+    }
+    for &r in &arm.rules {
+        let rule = &model.rules[r];
+        let f = firing_ident(r);
+        let live = |i: usize, t: usize| arm.terms.contains(&(i, t));
+        let expr = rule_expr(model, names, rule, &|i, t| {
+            if live(i, t) {
+                let mu = mu_term_ident(i, t);
+                quote!(#mu)
+            } else {
+                quote!(fz::Interval::ZERO)
             }
         });
-    } else {
-        let (ftp, n) = (&names.ftp, index(reduced.len()));
-        let doc = format!(
-            "{doc} Each arm then type-reduces {} over the terms its rules conclude.",
-            (0..plan.outputs.len())
-                .filter(|&o| in_arms[o])
-                .map(|o| format!("`{}`", model.outputs[o].name))
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-        out.extend(quote! {
+        let doc = rule_doc(names, r, rule);
+        let ftp = &names.ftp;
+        let merges = rule.consequents.iter().map(|&(o, term)| {
+            let (acc, term) = (acc_ident(o), index(term));
+            quote!(#acc_fn(&mut #acc[#term], #f);)
+        });
+        body.extend(quote! {
             #[doc = #doc]
-            let [#(#reduced),*]: [fz::Interval #ftp; #n] = match #scrutinee {
-                #(#arms)*
-            };
+            let #f: fz::Interval #ftp = #expr;
+            #(#merges)*
         });
     }
-    out
+    let reduced: Vec<Ident> = (0..plan.outputs.len())
+        .filter(|&o| in_arms[o])
+        .map(|o| {
+            body.extend(arm_reduction(model, plan, names, arm, o));
+            tr_ident(o)
+        })
+        .collect();
+    if !reduced.is_empty() {
+        body.extend(quote!([#(#reduced),*]));
+    }
+    body
 }
 
 /// Centre-of-sets type reduction of output `o` in a sparse-firing arm: KM
@@ -368,7 +423,18 @@ fn arm_reduction(model: &Model, plan: &Plan, names: &Names, arm: &Arm, o: usize)
     let (op, var) = (&plan.outputs[o], &model.outputs[o]);
     let [left, right] = op.points_where(concluded);
     let (tr, ft, ftp) = (tr_ident(o), &names.ft, &names.ftp);
-    if left.is_empty() {
+    let nothing_concluded = left.is_empty();
+    // `exhaustive` also needs each end's first point, weightless or not
+    // (`drops_weightless_points_but_first`).
+    let [left, right] = if crate::core::tr::drops_weightless_points_but_first(plan.algorithm) {
+        let (first_l, first_r) = (op.order_l.first().copied(), op.order_r.last().copied());
+        let [left, _] = op.points_where(|t| concluded(t) || Some(t) == first_l);
+        let [_, right] = op.points_where(|t| concluded(t) || Some(t) == first_r);
+        [left, right]
+    } else {
+        [left, right]
+    };
+    if nothing_concluded {
         let doc = format!(" No rule here concludes `{}`: nothing fired.", var.name);
         return quote! {
             #[doc = #doc]
@@ -385,12 +451,24 @@ fn arm_reduction(model: &Model, plan: &Plan, names: &Names, arm: &Arm, o: usize)
     };
     let ((xl, lo_l, up_l), (xr, lo_r, up_r)) = (end(&left), end(&right));
     let alg = algorithm(plan.algorithm);
-    let doc = format!(
-        " `{}` over the terms concluded here ({}; the others fire `[0, 0]`), \
-         `c_l` and `c_r` ascending.",
-        var.name,
-        term_list(var, &left.iter().map(|p| p.0).collect::<Vec<_>>())
-    );
+    let names_of =
+        |points: &[(usize, f64)]| term_list(var, &points.iter().map(|p| p.0).collect::<Vec<_>>());
+    let doc = if crate::core::tr::drops_weightless_points_but_first(plan.algorithm) {
+        format!(
+            " `{}` over the terms concluded here and each end's first (left {}, right {}; \
+             the others fire `[0, 0]`), `c_l` and `c_r` ascending.",
+            var.name,
+            names_of(&left),
+            names_of(&right)
+        )
+    } else {
+        format!(
+            " `{}` over the terms concluded here ({}; the others fire `[0, 0]`), \
+             `c_l` and `c_r` ascending.",
+            var.name,
+            names_of(&left)
+        )
+    };
     quote! {
         #[doc = #doc]
         let #tr: fz::Interval #ftp =
@@ -418,14 +496,6 @@ fn live_comment(model: &Model, arm: &Arm) -> String {
     }
     let s = if arm.rules.len() == 1 { "" } else { "s" };
     format!(" Rule{s} {rules} ({}).", by_input.join("; "))
-}
-
-/// `eval` (`f64`) or `eval_as` (another precision) of an `It2Set`.
-fn eval_fn(names: &Names) -> Ident {
-    match names.precision {
-        crate::model::Precision::F64 => format_ident!("eval"),
-        crate::model::Precision::F32 => format_ident!("eval_as"),
-    }
 }
 
 fn mu_term_ident(input: usize, term: usize) -> Ident {
@@ -750,7 +820,7 @@ pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStre
 /// algorithm (`exhaustive`, `nie_tan`), every term of a used input a
 /// triangle or a trapezoid (the other shapes call libm or search tables),
 /// and no hedge but `not` and `very` (the others take square roots).
-fn vectorises(model: &Model, plan: &Plan) -> bool {
+pub(super) fn vectorises(model: &Model, plan: &Plan) -> bool {
     use crate::core::{Hedge, Mf, TrAlgorithm};
     let linear = |m: &Mf| matches!(m, Mf::Tri { .. } | Mf::Trap { .. });
     let arithmetic_hedges = |a: &Antecedent| {
@@ -803,4 +873,153 @@ fn norm_consts(model: &Model, plan: &Plan) -> (TokenStream, TokenStream) {
         TokenStream::new()
     };
     (t, s)
+}
+
+/// The arms of sparse firing as functions of their own, when every output
+/// is type-reduced in the arms ([`reduced_in_arms`]): `segments` (the used
+/// inputs clamped and placed in their segments) and `infer_arm::<ARM>`
+/// (one arm, numbered in `match` order); `infer_scalar` is then the `match`
+/// on the segments calling `infer_arm`, and a sparse batch
+/// ([`crate::core::arms`]) runs the same `infer_arm` in lanes.
+pub(super) struct ArmItems {
+    /// The `segments` and `infer_arm` functions.
+    pub items: TokenStream,
+    /// The number of arms.
+    pub count: usize,
+    /// Per combination of the used inputs' segments (the last input
+    /// fastest), its arm.
+    pub arm_of: Vec<usize>,
+    /// The used inputs (the arguments of `infer_arm`).
+    pub used: Vec<usize>,
+}
+
+/// [`ArmItems`] for a spec whose arms type-reduce every output, else `None`.
+pub(super) fn arm_items(model: &Model, plan: &Plan, names: &Names) -> Option<ArmItems> {
+    let arms = sparse_arms(model, plan)?;
+    let in_arms = reduced_in_arms(plan, true);
+    if !in_arms.iter().all(|&b| b) {
+        return None;
+    }
+    let (krate, ft, ftp, interval) = (&names.krate, &names.ft, &names.ftp, &names.interval);
+    let used = used_inputs(model);
+    let inputs = &names.inputs;
+    let xs: Vec<Ident> = used.iter().map(|&i| format_ident!("__x_{}", i)).collect();
+    let segs: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    let n_used = index(used.len());
+    let placements = (0..model.inputs.len()).map(|i| placement(model, plan, names, i));
+    let consts = (0..model.inputs.len()).map(|i| term_consts(model, names, i));
+    let accs = acc_decls(model, plan, names);
+    let (t, s) = norm_consts(model, plan);
+    let count = arms.len();
+    let bodies = arms.iter().enumerate().map(|(a, arm)| {
+        let pattern = if a + 1 == count {
+            quote!(_)
+        } else {
+            let a = index(a);
+            quote!(#a)
+        };
+        let body = arm_body(model, plan, names, arm, &in_arms);
+        let live_doc = live_comment(model, arm);
+        quote! {
+            #[doc = #live_doc]
+            #pattern => { #body }
+        }
+    });
+    let reduced: Vec<Ident> = (0..plan.outputs.len()).map(tr_ident).collect();
+    let n_out = index(reduced.len());
+    let reduced_doc = reduced_doc(model, &in_arms);
+    let outputs = plan.outputs.iter().enumerate().map(|(o, op)| {
+        let (name, tr, default) =
+            (&names.outputs[o], tr_ident(o), float_in(op.default, names.precision));
+        let doc = format!(
+            " Output `{}`: {} rule(s), {} term(s).",
+            model.outputs[o].name,
+            model.rules.iter().filter(|r| r.consequents.iter().any(|c| c.0 == o)).count(),
+            op.n_terms
+        );
+        quote! {
+            #[doc = #doc]
+            let #name: fz::Interval #ftp = fz::finish(#tr, #default);
+        }
+    });
+    let fields = &names.outputs;
+    let items = quote! {
+        /// The inputs that rules use, clamped to their universes, and the
+        /// segments they fall in (steps 1 of `infer_scalar` and of the
+        /// sparse batch).
+        #[inline(always)]
+        #[allow(unused_doc_comments)]
+        fn segments(#(#inputs: #ft),*) -> ([#ft; #n_used], [usize; #n_used]) {
+            use #krate::core as fz;
+            #(#placements)*
+            ([#(#xs),*], [#(#segs),*])
+        }
+
+        /// Arm `ARM` of sparse firing (numbered as in `infer_scalar`'s
+        /// `match`) on inputs clamped by [`Self::segments`]: only its live
+        /// terms and rules, and the type reduction over the terms they
+        /// conclude.
+        #[inline(always)]
+        #[allow(unused_doc_comments)]
+        fn infer_arm<const ARM: usize>(#(#xs: #ft),*) -> #interval {
+            use #krate::core as fz;
+            #t
+            #s
+            #(#consts)*
+            #accs
+            #[doc = #reduced_doc]
+            let [#(#reduced),*]: [fz::Interval #ftp; #n_out] = match ARM {
+                #(#bodies)*
+            };
+            #(#outputs)*
+            #interval { #(#fields),* }
+        }
+    };
+    let strides: Vec<usize> = {
+        let lens: Vec<usize> = used.iter().map(|&i| plan.segments[i].len()).collect();
+        (0..lens.len()).map(|k| lens[k + 1..].iter().product()).collect()
+    };
+    let total: usize = used.iter().map(|&i| plan.segments[i].len()).product();
+    let mut arm_of = vec![0usize; total];
+    for (a, arm) in arms.iter().enumerate() {
+        for c in &arm.combinations {
+            let flat: usize = c.iter().zip(&strides).map(|(s, k)| s * k).sum();
+            arm_of[flat] = a;
+        }
+    }
+    Some(ArmItems { items, count, arm_of, used })
+}
+
+/// `infer_scalar`'s body in the [`ArmItems`] form: the segments, then the
+/// `match` on them calling each combination's `infer_arm`.
+fn arm_dispatch_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
+    let Some(arms) = sparse_arms(model, plan) else {
+        return TokenStream::new();
+    };
+    let (ty, inputs) = (&names.ty, &names.inputs);
+    let used = used_inputs(model);
+    let xs: Vec<Ident> = used.iter().map(|&i| format_ident!("__x_{}", i)).collect();
+    let segs: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    let scrutinee = segments_scrutinee(model);
+    let n_arms = arms.len();
+    let calls = arms.iter().enumerate().map(|(a, arm)| {
+        let pattern = arm_pattern(arm, a + 1 == n_arms);
+        let live_doc = live_comment(model, arm);
+        let a = index(a);
+        quote! {
+            #[doc = #live_doc]
+            #pattern => #ty::infer_arm::<#a>(#(#xs),*),
+        }
+    });
+    let doc = format!(
+        "{SPARSE_DOC} Each segment combination runs its arm (`infer_arm`), which also \
+         type-reduces the outputs over the terms its rules conclude."
+    );
+    quote! {
+        let ([#(#xs),*], [#(#segs),*]) = #ty::segments(#(#inputs),*);
+        #[doc = #doc]
+        match #scrutinee {
+            #(#calls)*
+        }
+    }
 }

@@ -81,6 +81,7 @@ pub(super) fn items(
     names: &Names,
     body: TokenStream,
     lanes_body: TokenStream,
+    arms: Option<super::inference::ArmItems>,
 ) -> TokenStream {
     let Names { ty, output, interval, inputs, outputs, krate, ft, ftp, precision, .. } = names;
     let vis = &options.vis;
@@ -140,6 +141,14 @@ pub(super) fn items(
         crate::model::Precision::F64 => lanes(names, n_out.clone(), lanes_body),
         crate::model::Precision::F32 => TokenStream::new(),
     };
+    // The sparse batch: f64 lanes, arms whose code vectorises.
+    let sparse_batch = match (&arms, precision) {
+        (Some(a), crate::model::Precision::F64) if super::inference::vectorises(model, plan) => {
+            sparse_batch(model, plan, names, a)
+        }
+        _ => TokenStream::new(),
+    };
+    let arm_items = arms.map(|a| a.items).unwrap_or_default();
     let array_pat = quote!([#(#inputs),*]);
 
     quote! {
@@ -252,9 +261,13 @@ pub(super) fn items(
                 Self::infer_interval(#(#inputs),*).to_array()
             }
 
+            #arm_items
+
             #batch
 
             #lanes
+
+            #sparse_batch
         }
     }
 }
@@ -374,6 +387,141 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
                     for #rest_pat in #rest_iter {
                         *o = #ty::infer(#(#arrays),*);
                     }
+                }
+            }
+            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
+            n
+        }
+    }
+}
+
+/// `infer_batch_sparse`: [`crate::core::arms::bucketed`] over the arms of
+/// [`super::inference::ArmItems`], each arm in lanes, with run-time
+/// CPU-feature dispatch.
+fn sparse_batch(
+    model: &Model,
+    plan: &Plan,
+    names: &Names,
+    arms: &super::inference::ArmItems,
+) -> TokenStream {
+    let Names { ty, output, inputs, outputs, krate, .. } = names;
+    let (n_in, n_out) = (index(inputs.len()), index(outputs.len()));
+    let table = arms.arm_of.iter().map(|&a| {
+        let a = u8::try_from(a).unwrap_or(u8::MAX);
+        quote!(#a)
+    });
+    let xs: Vec<Ident> = arms.used.iter().map(|&i| format_ident!("__x_{}", i)).collect();
+    let segs: Vec<Ident> = arms.used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
+    // The flat combination: the last used input fastest.
+    let lens: Vec<usize> = arms.used.iter().map(|&i| plan.segments[i].len()).collect();
+    let flat = segs.iter().enumerate().map(|(k, s)| {
+        let stride: usize = lens[k + 1..].iter().product();
+        if stride == 1 {
+            quote!(#s)
+        } else {
+            let stride = index(stride);
+            quote!(#s * #stride)
+        }
+    });
+    let placed = (0..inputs.len()).map(|i| match arms.used.iter().position(|&u| u == i) {
+        Some(k) => {
+            let x = &xs[k];
+            quote!(#x)
+        }
+        None => quote!(0.0),
+    });
+    let runs = (0..arms.count).map(|a| {
+        let a = index(a);
+        quote!(#a => #ty::arm_lanes::<#a>(x),)
+    });
+    let lane_args = arms.used.iter().map(|&i| {
+        let i = index(i);
+        quote!(x[#i][l])
+    });
+    let lane_stores = (0..outputs.len()).map(|o| {
+        let o = index(o);
+        quote!(y[#o][l] = r[#o];)
+    });
+    let fields = outputs.iter().enumerate().map(|(k, f)| {
+        let k = index(k);
+        quote!(#f: y[#k])
+    });
+    let lens_min = inputs.iter().map(|x| quote!(.min(#x.len())));
+    let slices = quote!(#(#inputs: &[f64]),*);
+    let seg_doc = format!(
+        " Per combination of the segments of {} (the last fastest), its arm.",
+        arms.used
+            .iter()
+            .map(|&i| format!("`{}`", model.inputs[i].name))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let lanes = quote!(#krate::core::lanes);
+    quote! {
+        /// [`Self::infer_arm`] on `LANES` inputs of arm `ARM` side by side
+        /// (values from [`Self::segments`]), the crisp outputs per lane: the
+        /// kernel of [`Self::infer_batch_sparse`], a loop over the lanes that
+        /// LLVM vectorises (the arm's code is branch-free).
+        #[inline(always)]
+        fn arm_lanes<const ARM: usize>(x: &[#lanes::Lanes; #n_in]) -> [#lanes::Lanes; #n_out] {
+            let mut y = [[0.0; #lanes::LANES]; #n_out];
+            for l in 0..#lanes::LANES {
+                let r = #ty::infer_arm::<ARM>(#(#lane_args),*).midpoint().to_array();
+                #(#lane_stores)*
+            }
+            y
+        }
+
+        /// [`Self::infer_batch_simd`] by sparse-firing arm
+        /// (`fuzzy_dsl::core::arms`): the inputs sorted by the combination
+        /// of their segments (a counting sort in blocks on the stack), then
+        /// each combination's inputs `LANES` at a time through its arm's code alone
+        /// ([`Self::infer_arm`]: only its live terms and rules, the type
+        /// reduction over the terms they conclude), which LLVM vectorises
+        /// across the lanes. The same results, bit for bit, as
+        /// [`Self::infer`] per element, and the same contract as
+        /// [`Self::infer_batch`] (common length, never panics, never
+        /// allocates).
+        #[inline]
+        pub fn infer_batch_sparse(#slices, out: &mut [#output]) -> usize {
+            let n = out.len() #(#lens_min)*;
+            let ::core::option::Option::Some(out) = out.get_mut(..n) else { return 0 };
+            /// The arms, for `fuzzy_dsl::core::arms::bucketed`.
+            struct __Arms;
+            impl #krate::core::arms::Arms<#n_in, #n_out> for __Arms {
+                #[doc = #seg_doc]
+                const ARM_OF: &'static [u8] = &[#(#table),*];
+                #[inline(always)]
+                fn place(x: [f64; #n_in]) -> ([f64; #n_in], usize) {
+                    let [#(#inputs),*] = x;
+                    let ([#(#xs),*], [#(#segs),*]) = #ty::segments(#(#inputs),*);
+                    ([#(#placed),*], #(#flat)+*)
+                }
+                #[inline(always)]
+                fn run(arm: usize, x: &[#lanes::Lanes; #n_in]) -> [#lanes::Lanes; #n_out] {
+                    match arm {
+                        #(#runs)*
+                        _ => [[0.0; #lanes::LANES]; #n_out],
+                    }
+                }
+            }
+            /// The batch, run by `dispatch` inside each CPU-feature variant.
+            struct __Batch<'a> {
+                #(#inputs: &'a [f64],)*
+                out: &'a mut [#output],
+            }
+            impl #lanes::Kernel for __Batch<'_> {
+                #[inline(always)]
+                fn run(&mut self) {
+                    let out = &mut *self.out;
+                    #krate::core::arms::bucketed::<__Arms, #n_in, #n_out>(
+                        [#(self.#inputs),*],
+                        |k, y| {
+                            if let ::core::option::Option::Some(o) = out.get_mut(k) {
+                                *o = #output { #(#fields),* };
+                            }
+                        },
+                    );
                 }
             }
             #lanes::dispatch(&mut __Batch { #(#inputs,)* out });

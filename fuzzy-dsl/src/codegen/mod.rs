@@ -44,7 +44,15 @@
 //! ([`crate::core::tr::drops_weightless_points`]: `km` over ≤ 8 terms),
 //! each arm also does step 4 itself, over the centroids of just the terms
 //! its rules conclude ([`crate::plan::OutputPlan::points_where`], the
-//! interpreter's choice of points too). `infer_lanes` / `infer_batch_simd` run 8
+//! interpreter's choice of points too); with `exhaustive`, over those and
+//! each end's first point
+//! ([`crate::core::tr::drops_weightless_points_but_first`]; the interpreter
+//! reduces over all terms, the same bits). When every output is reduced in
+//! the arms, the arms are functions of their own (`infer_arm::<ARM>`, and
+//! `segments` for step 1), which `infer_scalar`'s `match` calls and, where
+//! they vectorise, `infer_batch_sparse` runs in lanes over a batch sorted
+//! by segment combination ([`crate::core::arms`]). `infer_lanes` /
+//! `infer_batch_simd` run 8
 //! inputs side by side ([`crate::core::lanes`]) as a loop over the lanes
 //! around the scalar code, the same bits per lane by construction: the dense
 //! body where it is branch-free (centre of sets by `exhaustive` or
@@ -158,7 +166,8 @@ pub fn generate(model: &Model, options: &Options) -> Result<TokenStream, Codegen
     let plan = Plan::new(model);
     let body = inference::infer_body(model, &plan, &names)?;
     let lanes = inference::lanes_body(model, &plan, &names);
-    Ok(items::items(model, &plan, options, &names, body, lanes))
+    let arms = inference::arm_items(model, &plan, &names);
+    Ok(items::items(model, &plan, options, &names, body, lanes, arms))
 }
 
 /// [`generate`], parsed with syn and formatted with prettyplease: the

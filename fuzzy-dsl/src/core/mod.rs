@@ -25,6 +25,7 @@
 // construction) are private behind guards; see `tr`.
 #![deny(clippy::indexing_slicing)]
 
+pub mod arms;
 pub mod defuzz;
 mod float;
 mod hedge;

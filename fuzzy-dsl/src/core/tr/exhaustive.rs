@@ -48,31 +48,35 @@ pub fn exhaustive_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Su
     if n == 0 {
         return F::NAN;
     }
-    // From every point at its lower weight, move point `i` to its upper one.
+    // From every point at its lower weight, move the points to their upper
+    // weight one by one: left from the first, right from the last. Plain
+    // loops and no closures, so that nothing is left out of line when a
+    // caller inlines many reductions (a sparse-firing arm's each).
     let (mut num, mut den) = (s.x_lo, s.lo);
-    let mut switch = |i: usize| {
+    let first = match side {
+        Side::Left => 0,
+        Side::Right => n - 1,
+    };
+    let d = up[first] - lo[first];
+    num += x[first] * d;
+    den += d;
+    let (mut best_n, mut best_d) = start(side, num, den);
+    for j in 1..n {
+        let i = match side {
+            Side::Left => j,
+            Side::Right => n - 1 - j,
+        };
         let d = up[i] - lo[i];
         num += x[i] * d;
         den += d;
-        (num, den)
-    };
-    let (better, first): (fn(F, F) -> bool, usize) = match side {
-        // Left: the points left of the switch take their upper weight.
-        Side::Left => (|a, b| a < b, 0),
-        // Right: the points right of the switch take their upper weight.
-        Side::Right => (|a, b| a > b, n - 1),
-    };
-    let (n1, d1) = switch(first);
-    let (mut best_n, mut best_d) = start(side, n1, d1);
-    let mut consider = |(num, den): (F, F)| {
         // No branches: the selects compile to conditional moves.
-        let take = better(num * best_d, best_n * den);
+        let (a, b) = (num * best_d, best_n * den);
+        let take = match side {
+            Side::Left => a < b,
+            Side::Right => a > b,
+        };
         best_n = if take { num } else { best_n };
         best_d = if take { den } else { best_d };
-    };
-    match side {
-        Side::Left => (1..n).for_each(|i| consider(switch(i))),
-        Side::Right => (0..n - 1).rev().for_each(|i| consider(switch(i))),
     }
     finish(best_n, best_d)
 }

@@ -187,6 +187,37 @@ pub const fn drops_weightless_points(alg: TrAlgorithm, n: usize) -> bool {
     matches!(alg, TrAlgorithm::Km) && n <= few_points::MAX_POINTS
 }
 
+/// Whether `alg` gives the same bits over any subset of the points that
+/// keeps every point with weight *and* each end's first point (the
+/// smallest `c_l` for `y_l`, the largest `c_r` for `y_r`, weightless or
+/// not): `exhaustive`. Sparse-firing arms use it to reduce over the terms
+/// their rules conclude plus that first point.
+///
+/// Why the bits stay: a weightless point (`lo = up = 0`) adds `x · 0 = ±0`
+/// to sums that start at `+0` and so are never `−0`, which changes no bit;
+/// every switch point of the full problem is then, bit for bit, a switch
+/// point of the subset repeated (a duplicate compares equal, and the
+/// strict comparison keeps the earlier one), except the all-lower
+/// configuration, which the full problem evaluates when its first point is
+/// weightless (its switch point 1) and the subset only if it keeps that
+/// point. KM's iterations and EIASC start elsewhere and are not covered;
+/// [`drops_weightless_points`] covers KM over ≤ 8 points.
+///
+/// ```
+/// use fuzzy_dsl::core::tr::{drops_weightless_points_but_first, reduce, Side, TrAlgorithm};
+/// assert!(drops_weightless_points_but_first(TrAlgorithm::Exhaustive));
+/// assert!(!drops_weightless_points_but_first(TrAlgorithm::Km));
+/// let (x, lo, up) = ([0.0f64, 0.25, 0.5, 1.0], [0.0, 0.25, 0.0, 0.5], [0.0, 0.5, 0.0, 0.75]);
+/// let ex = TrAlgorithm::Exhaustive;
+/// let all = reduce(ex, Side::Left, &x, &lo, &up);
+/// // Points 1 and 3 carry weight; point 0 is the left end's first.
+/// let some = reduce(ex, Side::Left, &[0.0f64, 0.25, 1.0], &[0.0, 0.25, 0.5], &[0.0, 0.5, 0.75]);
+/// assert_eq!(all.to_bits(), some.to_bits());
+/// ```
+pub const fn drops_weightless_points_but_first(alg: TrAlgorithm) -> bool {
+    matches!(alg, TrAlgorithm::Exhaustive)
+}
+
 /// The all-lower and all-upper sums `Σ x lo`, `Σ lo`, `Σ x up`, `Σ up` of
 /// one problem (left to right). Centroid type reduction reduces both ends
 /// over the same points and weights, so [`reduce_both`] computes them once.
