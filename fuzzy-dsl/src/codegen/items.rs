@@ -275,7 +275,8 @@ pub(super) fn items(
 /// `infer_batch`: one slice per input, zipped (no indexing, no bounds
 /// checks), over the common length.
 fn batch(names: &Names) -> TokenStream {
-    let Names { output, inputs, ft, .. } = names;
+    let Names { ty, output, inputs, ft, krate, .. } = names;
+    let lanes = quote!(#krate::core::lanes);
     let mut iter = quote!(out.iter_mut());
     let mut pat = quote!(o);
     for (k, x) in inputs.iter().enumerate() {
@@ -293,13 +294,27 @@ fn batch(names: &Names) -> TokenStream {
         /// Slices of different lengths are not an error: only the common
         /// length (the shortest of the inputs and `out`) is processed, the
         /// rest of `out` is left untouched, and that length is returned. Never
-        /// panics, never allocates.
+        /// panics, never allocates. The loop runs under one `dispatch`, compiled
+        /// for the best instruction set the CPU has (the same bits as
+        /// [`Self::infer`] in every variant).
         #[inline]
         pub fn infer_batch(#args, out: &mut [#output]) -> usize {
             let n = out.len() #(#lens)*;
-            for #pat in #iter {
-                *o = Self::infer(#(#vars),*);
+            /// The batch, run by `dispatch` inside each CPU-feature variant.
+            struct __Batch<'a> {
+                #(#inputs: &'a [#ft],)*
+                out: &'a mut [#output],
             }
+            impl #lanes::Kernel for __Batch<'_> {
+                #[inline(always)]
+                fn run(&mut self) {
+                    let __Batch { #(#inputs,)* out } = self;
+                    for #pat in #iter {
+                        *o = #ty::infer_scalar(#(#vars),*).midpoint();
+                    }
+                }
+            }
+            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
             n
         }
     }
