@@ -554,18 +554,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
         let mu = mu_ident(i);
         let n = index(var.terms.len());
         let u = universe(var.universe);
-        let consts = var.terms.iter().enumerate().map(|(k, t)| {
-            let c = format_ident!("__S_{}_{}", i, k);
-            let set = it2_set(&t.set);
-            let doc = format!(
-                " `{}` is `{}` = {} ({}:{}:{})",
-                var.name, t.name, t.source, names.spec_path, t.location.line, t.location.col
-            );
-            quote! {
-                #[doc = #doc]
-                const #c: fz::It2Set = #set;
-            }
-        });
+        let consts = term_consts(model, names, i);
         let sets = (0..var.terms.len()).map(|k| {
             let c = format_ident!("__S_{}_{}", i, k);
             quote!(#c.eval_valid(x))
@@ -576,7 +565,7 @@ fn memberships(model: &Model, names: &Names) -> TokenStream {
             var.terms.iter().map(|t| t.name.as_str()).collect::<Vec<_>>().join(", ")
         );
         out.extend(quote! {
-            #(#consts)*
+            #consts
             #[doc = #doc]
             let #mu: [fz::Interval #ftp; #n] = {
                 let x = #u.clamp_nan(#x);
