@@ -27,7 +27,6 @@ use super::shapes::rect;
 use super::{Family, FamilyEntry, Generator};
 use crate::geometry::Vec2;
 use crate::planner::Plan;
-use crate::robot::RobotParams;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
@@ -203,12 +202,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
             }
         }
     }
-    let centre = |(i, j): Cell| [(i as f64 + 0.5) * s, (j as f64 + 0.5) * s];
-    let (start, target) = (centre(path[0]), centre(path[path.len() - 1]));
-    let mut d = Draft { obstacles, bounds: None, start, target, moving: vec![] };
-    d.finish(rng);
-    let plan = d.solve(&RobotParams::default(), END_MARGIN)?;
-    Some((d, plan))
+    Draft::on_grid(obstacles, s, path[0], path[path.len() - 1], END_MARGIN, rng)
 }
 
 #[cfg(test)]

@@ -112,6 +112,31 @@ impl Draft {
         }
     }
 
+    /// A walled grid scene (`corridor`, `maze`): the start and the target at
+    /// the centres of grid cells `(i, j)` of pitch `pitch`, no bounds (the
+    /// walls enclose it), finished ([`Draft::finish`]) and solved with the
+    /// default robot and `margin`.
+    pub fn on_grid(
+        obstacles: Vec<Vec<Vec2>>,
+        pitch: f64,
+        start: (usize, usize),
+        target: (usize, usize),
+        margin: f64,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<(Draft, Plan)> {
+        let centre = |(i, j): (usize, usize)| [(i as f64 + 0.5) * pitch, (j as f64 + 0.5) * pitch];
+        let mut d = Draft {
+            obstacles,
+            bounds: None,
+            start: centre(start),
+            target: centre(target),
+            moving: vec![],
+        };
+        d.finish(rng);
+        let plan = d.solve(&RobotParams::default(), margin)?;
+        Some((d, plan))
+    }
+
     /// The shortest path of the static part, if the start and the target
     /// are clear by `margin` beyond the disc and a path exists.
     pub fn solve(&self, robot: &RobotParams, margin: f64) -> Option<Plan> {

@@ -45,7 +45,6 @@ use super::shapes::rect;
 use super::{Family, FamilyEntry, Generator};
 use crate::geometry::Vec2;
 use crate::planner::Plan;
-use crate::robot::RobotParams;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use std::collections::VecDeque;
@@ -253,17 +252,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
     }
     let (a, b, _) = walls.diameter();
     let (start, target) = if rng.random_bool(0.5) { (a, b) } else { (b, a) };
-    let centre = |(i, j): Cell| [(i as f64 + 0.5) * s, (j as f64 + 0.5) * s];
-    let mut d = Draft {
-        obstacles: slabs(&walls, s, t),
-        bounds: None,
-        start: centre(start),
-        target: centre(target),
-        moving: vec![],
-    };
-    d.finish(rng);
-    let plan = d.solve(&RobotParams::default(), END_MARGIN)?;
-    Some((d, plan))
+    Draft::on_grid(slabs(&walls, s, t), s, start, target, END_MARGIN, rng)
 }
 
 #[cfg(test)]
