@@ -113,7 +113,7 @@ pub enum NoiseScaleError {
     #[error("not a number: {0}")]
     NotANumber(#[source] std::num::ParseFloatError),
     /// NaN, negative or above [`MAX_NOISE_SCALE`].
-    #[error("must be in [0, {MAX_NOISE_SCALE}], got {0}")]
+    #[error("must be in [0, {MAX_NOISE_SCALE}], got {}", crate::scenario::validate::Shown(*.0))]
     OutOfRange(f64),
 }
 

@@ -6,6 +6,7 @@
 #![allow(clippy::unwrap_used)]
 
 use clap::{CommandFactory, Parser, error::ErrorKind};
+use nav_robot::bench::command::MAX_EPISODES;
 use nav_robot::cli::{Cli, Command, MAX_NOISE_SCALE};
 use nav_robot::sweep::MAX_SEEDS;
 use proptest::prelude::*;
@@ -13,7 +14,14 @@ use proptest::prelude::*;
 const WORDS: &[&str] = &[
     "run",
     "sweep",
+    "bench",
+    "feasibility",
+    "study",
+    "tune",
     "help",
+    "--episodes",
+    "--candidates",
+    "--cell",
     "--json",
     "--no-escape",
     "--out",
@@ -65,12 +73,14 @@ fn check(argv: &[String]) -> Result<(), TestCaseError> {
     let full: Vec<&str> =
         std::iter::once("nav-robot").chain(argv.iter().map(String::as_str)).collect();
     match Cli::try_parse_from(&full) {
-        Ok(cli) => {
-            if let Command::Sweep(s) = cli.command {
+        Ok(cli) => match cli.command {
+            Command::Sweep(s) => {
                 prop_assert!(!s.seeds.0.is_empty() && s.seeds.0.len() as u64 <= MAX_SEEDS);
                 prop_assert!((0.0..=MAX_NOISE_SCALE).contains(&s.noise_scale), "{}", s.noise_scale);
             }
-        }
+            Command::Bench(b) => prop_assert!((1..=MAX_EPISODES).contains(&b.episodes)),
+            _ => {}
+        },
         Err(e) => {
             let msg = e.render().to_string();
             prop_assert!(!msg.trim().is_empty());
@@ -121,6 +131,18 @@ fn known_bad_arguments_exit_2_with_their_reason() {
     assert!(refuse(&["run", "--seed", "-1"]).contains("unexpected argument '-1'"));
     assert!(refuse(&["run", "--seed=-1"]).contains("--seed"));
     assert!(refuse(&["fly"]).contains("fly"));
+    // Episode and candidate counts: at least one, at most the documented caps
+    // (a count of 2^64 - 1 used to reach the oracle's job list and abort on
+    // capacity overflow).
+    for cmd in ["bench", "feasibility", "study", "tune"] {
+        assert!(refuse(&[cmd, "--episodes", "0"]).contains("0 is not in 1..=1000000"), "{cmd}");
+        assert!(
+            refuse(&[cmd, "--episodes", "18446744073709551615"]).contains("is not in 1..=1000000"),
+            "{cmd}"
+        );
+    }
+    assert!(refuse(&["tune", "--candidates", "0"]).contains("0 is not in 1..=10000"));
+    assert!(refuse(&["feasibility", "--cell", "1e300"]).contains("got 1e300"));
     // And good ones parse to what they say.
     let cli =
         Cli::try_parse_from(["nav-robot", "sweep", "--seeds", "3,5..=6", "--noise-scale", "2"])

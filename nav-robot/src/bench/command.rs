@@ -18,6 +18,12 @@ use std::path::{Path, PathBuf};
 /// stays well under a minute on two shared cores (README, *Bench*).
 pub const DEFAULT_EPISODES: u64 = 20;
 
+/// Most episodes per family any command accepts (`bench`, `feasibility`,
+/// `study`, `tune`): about twelve hours of one navigator on two cores. Larger
+/// counts are refused by the argument parser instead of running for years or
+/// failing to allocate the job list.
+pub const MAX_EPISODES: u64 = 1_000_000;
+
 /// Options of `bench`.
 #[derive(Debug, clap::Args)]
 pub struct BenchArgs {
@@ -30,7 +36,8 @@ pub struct BenchArgs {
     #[arg(long, value_delimiter = ',', value_name = "NAMES", value_enum)]
     pub families: Vec<Family>,
     /// Episodes per family.
-    #[arg(long, default_value_t = DEFAULT_EPISODES)]
+    #[arg(long, default_value_t = DEFAULT_EPISODES,
+          value_parser = clap::value_parser!(u64).range(1..=MAX_EPISODES))]
     pub episodes: u64,
     /// Base seed of the episode seeds.
     #[arg(long, default_value_t = 1)]

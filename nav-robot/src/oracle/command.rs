@@ -39,7 +39,8 @@ pub struct FeasibilityArgs {
     )]
     pub families: Vec<Family>,
     /// Episodes per family (indices `0..N`, as in `bench`).
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 100,
+          value_parser = clap::value_parser!(u64).range(1..=crate::bench::command::MAX_EPISODES))]
     pub episodes: u64,
     /// Base seed of the episode seeds (as in `bench`).
     #[arg(long, default_value_t = 1)]
@@ -78,7 +79,7 @@ pub enum LengthArgError {
     #[error("must be above 0")]
     NotPositive,
     /// NaN or outside the range.
-    #[error("must be in [{lo}, {hi}], got {got}")]
+    #[error("must be in [{lo}, {hi}], got {}", crate::scenario::validate::Shown(*got))]
     OutOfRange {
         /// Smallest allowed.
         lo: f64,

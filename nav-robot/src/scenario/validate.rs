@@ -57,7 +57,7 @@ impl fmt::Display for KeyPath {
 /// A number as an error message shows it: in exponent form when plain
 /// decimals would spell out hundreds of digits (`1e300`, not a 301-digit
 /// integer) or only zeros (`1e-12`).
-struct Shown(f64);
+pub(crate) struct Shown(pub(crate) f64);
 
 impl fmt::Display for Shown {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {

@@ -26,7 +26,8 @@ pub struct StudyArgs {
     #[arg(long)]
     pub quick: bool,
     /// Paired episodes per (family, level) cell.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = 1000,
+          value_parser = clap::value_parser!(u64).range(1..=crate::bench::command::MAX_EPISODES))]
     pub episodes: u64,
     /// Families (default: the five tuned ones; held-out families only when
     /// named, on `--split test`).
@@ -212,6 +213,9 @@ pub fn study(args: StudyArgs) -> i32 {
     0
 }
 
+/// Most candidates per arm `tune` accepts: each costs a full dev bench.
+pub const MAX_CANDIDATES: u64 = 10_000;
+
 /// Options of `tune`.
 #[derive(Debug, clap::Args)]
 #[command(
@@ -219,10 +223,12 @@ pub fn study(args: StudyArgs) -> i32 {
 )]
 pub struct TuneArgs {
     /// Candidates per arm (the start included).
-    #[arg(long, default_value_t = 40)]
+    #[arg(long, default_value_t = 40,
+          value_parser = clap::builder::RangedU64ValueParser::<usize>::new().range(1..=MAX_CANDIDATES))]
     pub candidates: usize,
     /// Dev episodes per candidate.
-    #[arg(long, default_value_t = 60)]
+    #[arg(long, default_value_t = 60,
+          value_parser = clap::value_parser!(u64).range(1..=crate::bench::command::MAX_EPISODES))]
     pub episodes: u64,
     /// Base seed.
     #[arg(long, default_value_t = 1)]
