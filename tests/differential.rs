@@ -475,3 +475,72 @@ fn batch_sparse_agrees_with_infer() {
     check(&d[..LANES + 3], &th);
     check(&[], &th);
 }
+
+/// `precision = f32` in lanes (`LANES_F32 = 16` `f32` inputs side by side):
+/// `infer_batch_simd` of the exhaustive controller (the dense body,
+/// vectorised) and of the KM one (lane by lane) equal the `f32` `infer` per
+/// element bit for bit, on random inputs (in and out of range, breakpoints
+/// and their neighbouring `f32` values, ±0, ±∞, NaN, subnormals) in batches
+/// whose lengths are not multiples of `LANES_F32`; only the common length
+/// is written.
+#[test]
+fn batch_simd_f32_agrees_with_infer() {
+    use fuzzy_dsl::core::lanes::LANES_F32;
+    use integration_tests::{
+        FlcRtExhaustiveF32, FlcRtExhaustiveF32Output, FlcRtF32, FlcRtF32Output,
+    };
+    const SPECIAL_F32: [f32; 8] =
+        [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 0.0, -0.0, f32::MAX, f32::MIN_POSITIVE, 1e-45];
+    let spec = interpreter_with("specs/flc_rt.fzl", &[("algorithm", "exhaustive")]);
+    // Edges rounded to f32, and their f32 neighbours.
+    let edges: Vec<Vec<f32>> = (0..2)
+        .map(|i| {
+            edges(&spec, i)
+                .iter()
+                .flat_map(|&x| {
+                    let b = (x as f32).to_bits();
+                    [b, b.wrapping_add(1), b.wrapping_sub(1)].map(f32::from_bits)
+                })
+                .filter(|x| !x.is_nan())
+                .collect()
+        })
+        .collect();
+    let mut rng = Rng(0xF32_1A4E5);
+    let mut draw = |i: usize| {
+        if rng.unit() < 0.1 {
+            let e = &edges[i];
+            e[(rng.next() % e.len() as u64) as usize]
+        } else if rng.unit() < 0.05 {
+            SPECIAL_F32[(rng.next() % SPECIAL_F32.len() as u64) as usize]
+        } else {
+            sample(&mut rng, &spec, i, &[0.0]) as f32
+        }
+    };
+    let mut checked = 0;
+    for len in [0, 1, LANES_F32 - 1, LANES_F32, LANES_F32 + 1, 3 * LANES_F32 + 5, 1000] {
+        for _ in 0..if len >= 1000 { 100 } else { 20 } {
+            let d: Vec<f32> = (0..len).map(|_| draw(0)).collect();
+            let th: Vec<f32> = (0..len).map(|_| draw(1)).collect();
+            let sentinel = FlcRtExhaustiveF32Output { v_r: -1.0, v_l: -1.0 };
+            let mut ex = vec![sentinel; len + 3];
+            assert_eq!(FlcRtExhaustiveF32::infer_batch_simd(&d, &th, &mut ex), len);
+            let mut km = vec![FlcRtF32Output { v_r: -1.0, v_l: -1.0 }; len + 3];
+            assert_eq!(FlcRtF32::infer_batch_simd(&d, &th, &mut km), len);
+            for k in 0..len {
+                let at = (d[k], th[k]);
+                let (want, want_km) =
+                    (FlcRtExhaustiveF32::infer(at.0, at.1), FlcRtF32::infer(at.0, at.1));
+                assert_eq!(ex[k].v_r.to_bits(), want.v_r.to_bits(), "{k} of {len} at {at:?}");
+                assert_eq!(ex[k].v_l.to_bits(), want.v_l.to_bits(), "{k} of {len} at {at:?}");
+                assert_eq!(km[k].v_r.to_bits(), want_km.v_r.to_bits(), "{k} of {len} at {at:?}");
+                assert_eq!(km[k].v_l.to_bits(), want_km.v_l.to_bits(), "{k} of {len} at {at:?}");
+            }
+            assert!(ex[len..].iter().all(|o| *o == sentinel));
+            checked += len;
+        }
+    }
+    assert!(checked > 100_000, "{checked}");
+    // The common length: a shorter input slice bounds it.
+    let mut out = vec![FlcRtExhaustiveF32Output::default(); 40];
+    assert_eq!(FlcRtExhaustiveF32::infer_batch_simd(&[0.5; 40], &[0.1; 17], &mut out), 17);
+}

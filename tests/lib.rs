@@ -27,6 +27,12 @@ fuzzy_macros::controller!(
 
 fuzzy_macros::controller!(pub FlcRtF32 = "../specs/flc_rt.fzl", precision = f32);
 
+fuzzy_macros::controller!(
+    pub FlcRtExhaustiveF32 = "../specs/flc_rt.fzl",
+    algorithm = exhaustive,
+    precision = f32
+);
+
 /// The workspace root (the parent of this crate's directory).
 pub fn workspace_root() -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));

@@ -12,6 +12,8 @@
 //!   over 1024 inputs (throughput reported per inference);
 //! - `inference/flc_rt/batch1024_simd{,_km}`: `infer_batch_simd` (8 lanes,
 //!   run-time AVX-512/AVX2 dispatch) of the exhaustive and the KM controller;
+//! - `inference/flc_rt/batch1024_simd_f32`: `infer_batch_simd` of the
+//!   exhaustive controller with `precision = f32` (16 lanes);
 //! - `inference/flc_rt/batch1024_sparse`: `infer_batch_sparse` of the
 //!   exhaustive controller (the batch sorted by sparse-firing arm, each arm
 //!   in 8 lanes);
@@ -32,8 +34,8 @@ use std::time::Duration;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fuzzy_dsl::core::Interval;
 use integration_tests::{
-    FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtF32, FlcRtOutput, interpreter,
-    interpreter_with,
+    FlcRo, FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtExhaustiveF32, FlcRtF32, FlcRtOutput,
+    interpreter, interpreter_with,
 };
 
 fn bench_pair(
@@ -130,6 +132,14 @@ fn inference(c: &mut Criterion) {
     g.bench_function("batch1024_simd", |b| {
         b.iter(|| {
             FlcRtExhaustive::infer_batch_simd(black_box(&d), black_box(&th), &mut out_exhaustive)
+        })
+    });
+    let d32: Vec<f32> = d.iter().map(|&x| x as f32).collect();
+    let th32: Vec<f32> = th.iter().map(|&x| x as f32).collect();
+    let mut out_f32 = vec![integration_tests::FlcRtExhaustiveF32Output::default(); n];
+    g.bench_function("batch1024_simd_f32", |b| {
+        b.iter(|| {
+            FlcRtExhaustiveF32::infer_batch_simd(black_box(&d32), black_box(&th32), &mut out_f32)
         })
     });
     g.bench_function("batch1024_sparse", |b| {

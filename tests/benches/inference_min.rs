@@ -8,7 +8,7 @@
 //! `inference.rs`, cycled) of the time per call: a run that no other process
 //! interrupted. `c` adds centroid 101 (generated and interpreted), `b` the
 //! batches of 1024 (`infer_batch_simd` and `infer_batch_sparse` of the
-//! exhaustive controller, `infer_batch_simd` and `infer_batch` of the KM
+//! exhaustive controller, `infer_batch_simd` of it with `precision = f32`, `infer_batch_simd` and `infer_batch` of the KM
 //! one). Copy the binary
 //! (`target/release/deps/inference_min-*`) per build and run the copies in
 //! turn, so that both see the same load. The published figures are
@@ -25,8 +25,8 @@ use std::time::Instant;
 
 use fuzzy_dsl::core::Interval;
 use integration_tests::{
-    FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtExhaustiveOutput, FlcRtF32, FlcRtOutput,
-    interpreter, interpreter_with,
+    FlcRt, FlcRtCentroid, FlcRtExhaustive, FlcRtExhaustiveF32, FlcRtExhaustiveF32Output,
+    FlcRtExhaustiveOutput, FlcRtF32, FlcRtOutput, interpreter, interpreter_with,
 };
 
 /// The fastest of 300 runs of `reps` calls of `f(k)`, `k` cycling over
@@ -55,7 +55,10 @@ fn main() {
     let xb = inputs([0.0, -pi], [6.0, pi], n);
     let d: Vec<f64> = xb.iter().map(|x| x[0]).collect();
     let th: Vec<f64> = xb.iter().map(|x| x[1]).collect();
+    let d32: Vec<f32> = d.iter().map(|&x| x as f32).collect();
+    let th32: Vec<f32> = th.iter().map(|&x| x as f32).collect();
     let mut out_ex = vec![FlcRtExhaustiveOutput::default(); n];
+    let mut out_ex32 = vec![FlcRtExhaustiveF32Output::default(); n];
     let mut out_km = vec![FlcRtOutput::default(); n];
     let mut rows: Vec<(&str, f64)> = Vec::new();
     // Two rounds, the better of each kept.
@@ -113,6 +116,16 @@ fn main() {
                 "batch1024_simd",
                 min_ns(1, n, |_| {
                     FlcRtExhaustive::infer_batch_simd(black_box(&d), black_box(&th), &mut out_ex);
+                }),
+            ));
+            rows.push((
+                "batch1024_simd_f32",
+                min_ns(1, n, |_| {
+                    FlcRtExhaustiveF32::infer_batch_simd(
+                        black_box(&d32),
+                        black_box(&th32),
+                        &mut out_ex32,
+                    );
                 }),
             ));
             rows.push((

@@ -769,7 +769,6 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
 /// nothing would vectorise, and the loop calls `infer_scalar`, the body of
 /// `infer_interval` (sparse firing where it pays): the fastest scalar code.
 pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
-    let krate = &names.krate;
     let (ty, inputs, interval) = (&names.ty, &names.inputs, &names.interval);
     let lane = if vectorises(model, plan) {
         let body = scalar_body(model, plan, names, false);
@@ -786,6 +785,7 @@ pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStre
         }
     };
     let n_out = index(model.outputs.len());
+    let (ft, super::items::LaneTypes { count, intervals, .. }) = (&names.ft, names.lane_types());
     let store = names.outputs.iter().enumerate().map(|(o, f)| {
         let o = index(o);
         quote! {
@@ -794,9 +794,9 @@ pub(super) fn lanes_body(model: &Model, plan: &Plan, names: &Names) -> TokenStre
         }
     });
     quote! {
-        let mut __out = [#krate::core::lanes::IntervalLanes::ZERO; #n_out];
-        for __l in 0..#krate::core::lanes::LANES {
-            #(let #inputs: f64 = #inputs[__l];)*
+        let mut __out = [#intervals::ZERO; #n_out];
+        for __l in 0..#count {
+            #(let #inputs: #ft = #inputs[__l];)*
             #lane
             #(#store)*
         }

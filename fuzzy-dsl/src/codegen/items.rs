@@ -62,6 +62,37 @@ impl Names {
     }
 }
 
+/// The lane types of [`crate::core::lanes`] for a precision: 8 lanes of
+/// `f64`, or 16 of `f32` (the same register width).
+pub(super) struct LaneTypes {
+    /// `LANES` or `LANES_F32`.
+    pub count: TokenStream,
+    /// `Lanes` or `LanesF32`.
+    pub lanes: TokenStream,
+    /// `IntervalLanes` or `IntervalLanesF32`.
+    pub intervals: TokenStream,
+}
+
+impl Names {
+    /// The lane types for [`Names::precision`].
+    pub(super) fn lane_types(&self) -> LaneTypes {
+        let krate = &self.krate;
+        let m = quote!(#krate::core::lanes);
+        match self.precision {
+            crate::model::Precision::F64 => LaneTypes {
+                count: quote!(#m::LANES),
+                lanes: quote!(#m::Lanes),
+                intervals: quote!(#m::IntervalLanes),
+            },
+            crate::model::Precision::F32 => LaneTypes {
+                count: quote!(#m::LANES_F32),
+                lanes: quote!(#m::LanesF32),
+                intervals: quote!(#m::IntervalLanesF32),
+            },
+        }
+    }
+}
+
 /// `const _: &str = include_str!(path);` for rebuild tracking, if asked.
 pub(super) fn include(options: &Options) -> TokenStream {
     match &options.include_path {
@@ -136,11 +167,7 @@ pub(super) fn items(
         docs::INPUT_HANDLING.join(" "),
     ]);
     let batch = batch(names);
-    // Lanes are `f64` only.
-    let lanes = match precision {
-        crate::model::Precision::F64 => lanes(names, n_out.clone(), lanes_body),
-        crate::model::Precision::F32 => TokenStream::new(),
-    };
+    let lanes = lanes(names, n_out.clone(), lanes_body);
     // The sparse batch: f64 lanes, arms whose code vectorises.
     let sparse_batch = match (&arms, precision) {
         (Some(a), crate::model::Precision::F64) if super::inference::vectorises(model, plan) => {
@@ -324,10 +351,11 @@ fn batch(names: &Names) -> TokenStream {
 /// `fuzzy_dsl::core::lanes::LANES` inputs side by side, and the batch over
 /// it with run-time CPU-feature dispatch.
 fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> TokenStream {
-    let Names { ty, output, inputs, outputs, krate, .. } = names;
+    let Names { ty, output, inputs, outputs, krate, ft, .. } = names;
     let lanes = quote!(#krate::core::lanes);
-    let args = quote!(#(#inputs: #lanes::Lanes),*);
-    let slices = quote!(#(#inputs: &[f64]),*);
+    let LaneTypes { count, lanes: lanes_ty, intervals } = names.lane_types();
+    let args = quote!(#(#inputs: #lanes_ty),*);
+    let slices = quote!(#(#inputs: &[#ft]),*);
     let chunks: Vec<Ident> =
         (0..inputs.len()).map(|k| Ident::new(&format!("__c{k}"), Span::call_site())).collect();
     let lens = inputs.iter().map(|x| quote!(.min(#x.len())));
@@ -360,7 +388,7 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
         #[inline(always)]
         #[must_use]
         #[allow(unused_doc_comments, clippy::let_and_return)]
-        pub fn infer_lanes(#args) -> [#lanes::IntervalLanes; #n_out] {
+        pub fn infer_lanes(#args) -> [#intervals; #n_out] {
             #body
         }
 
@@ -380,17 +408,17 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
             #(let #inputs = #inputs.get(..n).unwrap_or(&[]);)*
             /// The batch, run by `dispatch` inside each CPU-feature variant.
             struct __Batch<'a> {
-                #(#inputs: &'a [f64],)*
+                #(#inputs: &'a [#ft],)*
                 out: &'a mut [#output],
             }
             impl #lanes::Kernel for __Batch<'_> {
                 #[inline(always)]
                 fn run(&mut self) {
-                    let mut __outs = self.out.chunks_exact_mut(#lanes::LANES);
-                    #(let mut #chunks = self.#inputs.chunks_exact(#lanes::LANES);)*
+                    let mut __outs = self.out.chunks_exact_mut(#count);
+                    #(let mut #chunks = self.#inputs.chunks_exact(#count);)*
                     for #pat in #iter {
                         #(
-                            let ::core::result::Result::Ok(#arrays) = <#lanes::Lanes>::try_from(#chunks) else {
+                            let ::core::result::Result::Ok(#arrays) = <#lanes_ty>::try_from(#chunks) else {
                                 continue;
                             };
                         )*

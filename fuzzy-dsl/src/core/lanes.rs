@@ -1,6 +1,9 @@
 //! Inference in lanes: [`LANES`] independent inputs side by side, for the
 //! generated `infer_lanes` and `infer_batch_simd` (structure of arrays).
 //!
+//! `precision = f32` controllers run [`LANES_F32`] lanes of `f32` (the
+//! same register width, twice the inputs).
+//!
 //! The generated `infer_lanes` is a loop over the lanes around the scalar
 //! inference of one lane, so each lane's result is the scalar result by
 //! construction. Where that scalar code is branch-free (centre of sets
@@ -19,26 +22,37 @@
 /// register (two AVX2, four SSE2 registers).
 pub const LANES: usize = 8;
 
+/// The number of `f32` inputs evaluated side by side (`precision = f32`):
+/// 16, the same 64 bytes as [`LANES`] `f64` (one AVX-512 register).
+pub const LANES_F32: usize = 16;
+
 /// One `f64` per lane.
 pub type Lanes = [f64; LANES];
 
-/// A type-reduced interval per lane.
+/// One `f32` per lane (`precision = f32`).
+pub type LanesF32 = [f32; LANES_F32];
+
+/// A type-reduced interval per lane: `N` lanes of `F` ([`LANES`] of `f64`
+/// by default; [`IntervalLanesF32`] for `precision = f32`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct IntervalLanes {
+pub struct IntervalLanes<F = f64, const N: usize = LANES> {
     /// Lower ends.
-    pub lo: Lanes,
+    pub lo: [F; N],
     /// Upper ends.
-    pub hi: Lanes,
+    pub hi: [F; N],
 }
 
-impl IntervalLanes {
-    /// `[0, 0]` in every lane.
-    pub const ZERO: IntervalLanes = IntervalLanes { lo: [0.0; LANES], hi: [0.0; LANES] };
+/// [`IntervalLanes`] of [`LANES_F32`] `f32` lanes.
+pub type IntervalLanesF32 = IntervalLanes<f32, LANES_F32>;
 
-    /// Lane `l` (`l < LANES`; a larger `l` reads the last lane).
+impl<F: super::Float, const N: usize> IntervalLanes<F, N> {
+    /// `[0, 0]` in every lane.
+    pub const ZERO: IntervalLanes<F, N> = IntervalLanes { lo: [F::ZERO; N], hi: [F::ZERO; N] };
+
+    /// Lane `l` (`l < N`; a larger `l` reads the last lane).
     #[inline(always)]
-    pub fn lane(&self, l: usize) -> super::Interval {
-        let l = l.min(LANES - 1);
+    pub fn lane(&self, l: usize) -> super::Interval<F> {
+        let l = l.min(N.saturating_sub(1));
         super::Interval { lo: self.lo[l], hi: self.hi[l] }
     }
 }
