@@ -989,25 +989,66 @@ fn arm_dispatch_body(model: &Model, plan: &Plan, names: &Names) -> TokenStream {
     let used = used_inputs(model);
     let xs: Vec<Ident> = used.iter().map(|&i| format_ident!("__x_{}", i)).collect();
     let segs: Vec<Ident> = used.iter().map(|&i| format_ident!("__seg_{}", i)).collect();
-    let scrutinee = segments_scrutinee(model);
+    // One `match` on the flat number of the combination (the last input
+    // fastest), which LLVM compiles to one jump table, instead of a tuple
+    // `match` (a jump table per input).
+    let strides: Vec<usize> = {
+        let lens: Vec<usize> = used.iter().map(|&i| plan.segments[i].len()).collect();
+        (0..lens.len()).map(|k| lens[k + 1..].iter().product()).collect()
+    };
+    let scrutinee = segs.iter().zip(&strides).map(|(s, &k)| {
+        if k == 1 {
+            quote!(#s)
+        } else {
+            let k = index(k);
+            quote!(#s * #k)
+        }
+    });
     let n_arms = arms.len();
     let calls = arms.iter().enumerate().map(|(a, arm)| {
-        let pattern = arm_pattern(arm, a + 1 == n_arms);
+        let last = a + 1 == n_arms;
+        let pattern = if last {
+            quote!(_)
+        } else {
+            let flat = arm
+                .combinations
+                .iter()
+                .map(|c| index(c.iter().zip(&strides).map(|(s, k)| s * k).sum::<usize>()));
+            quote!(#(#flat)|*)
+        };
+        let segments = if last {
+            " Every other combination.".to_string()
+        } else {
+            let c: Vec<String> = arm
+                .combinations
+                .iter()
+                .map(|c| {
+                    let c: Vec<String> = c.iter().map(usize::to_string).collect();
+                    format!("({})", c.join(", "))
+                })
+                .collect();
+            format!(" Segments {}.", c.join(", "))
+        };
         let live_doc = live_comment(model, arm);
         let a = index(a);
         quote! {
+            #[doc = #segments]
             #[doc = #live_doc]
             #pattern => #ty::infer_arm::<#a>(#(#xs),*),
         }
     });
+    let segments_of =
+        used.iter().map(|&i| format!("`{}`", model.inputs[i].name)).collect::<Vec<_>>().join(", ");
     let doc = format!(
         "{SPARSE_DOC} Each segment combination runs its arm (`infer_arm`), which also \
-         type-reduces the outputs over the terms its rules conclude."
+         type-reduces the outputs over the terms its rules conclude. The `match` is on \
+         the combination's number (the segments of {segments_of}, the last fastest), \
+         so that it compiles to a single jump table."
     );
     quote! {
         let ([#(#xs),*], [#(#segs),*]) = #ty::segments(#(#inputs),*);
         #[doc = #doc]
-        match #scrutinee {
+        match #(#scrutinee)+* {
             #(#calls)*
         }
     }

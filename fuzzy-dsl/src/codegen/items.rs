@@ -348,8 +348,8 @@ fn batch(names: &Names) -> TokenStream {
 }
 
 /// `infer_lanes` and `infer_batch_simd`: the inference on
-/// `fuzzy_dsl::core::lanes::LANES` inputs side by side, and the batch over
-/// it with run-time CPU-feature dispatch.
+/// `fuzzy_dsl::core::lanes::LANES` `f64` inputs (`LANES_F32` `f32` ones)
+/// side by side, and the batch over it with run-time CPU-feature dispatch.
 fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> TokenStream {
     let Names { ty, output, inputs, outputs, krate, ft, .. } = names;
     let lanes = quote!(#krate::core::lanes);
@@ -377,8 +377,16 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
         let k = super::literals::index(k);
         quote!(#f: __y[#k].lane(l).midpoint())
     });
+    let n_lanes = match names.precision {
+        crate::model::Precision::F64 => "LANES",
+        crate::model::Precision::F32 => "LANES_F32",
+    };
+    let (lanes_doc, batch_doc) = (
+        format!(" [`Self::infer_interval`] on `{n_lanes}` inputs per variable side by side"),
+        format!(" [`Self::infer_batch`] in lanes: `{n_lanes}` inputs at a time through"),
+    );
     quote! {
-        /// [`Self::infer_interval`] on `LANES` inputs per variable side by side
+        #[doc = #lanes_doc]
         /// (`fuzzy_dsl::core::lanes`): a loop over the lanes around the scalar
         /// inference, so each lane is bit for bit [`Self::infer_interval`] of
         /// its inputs. Where the scalar code is branch-free (centre of sets by
@@ -392,7 +400,7 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
             #body
         }
 
-        /// [`Self::infer_batch`] in lanes: `LANES` inputs at a time through
+        #[doc = #batch_doc]
         /// [`Self::infer_lanes`] (structure of arrays), the rest one by one,
         /// compiled for the best instruction set the CPU has
         /// (`fuzzy_dsl::core::lanes::dispatch`). The same results, bit for bit,

@@ -51,8 +51,9 @@
 //! the arms, the arms are functions of their own (`infer_arm::<ARM>`, and
 //! `segments` for step 1), which `infer_scalar`'s `match` calls and, where
 //! they vectorise, `infer_batch_sparse` runs in lanes over a batch sorted
-//! by segment combination ([`crate::core::arms`]). `infer_lanes` /
-//! `infer_batch_simd` run 8
+//! by segment combination ([`crate::core::arms`]); `infer_scalar`'s
+//! `match` is on the combination's number, one jump table. `infer_lanes` /
+//! `infer_batch_simd` run 8 `f64` (16 `f32`)
 //! inputs side by side ([`crate::core::lanes`]) as a loop over the lanes
 //! around the scalar code, the same bits per lane by construction: the dense
 //! body where it is branch-free (centre of sets by `exhaustive` or
@@ -61,7 +62,8 @@
 //! [`crate::core::lanes::dispatch`] too, so that a build for the baseline
 //! CPU still evaluates one inference with AVX2 or AVX-512 where the CPU has
 //! them (the same bits). `precision = f32` emits the same code over
-//! `f32` (the core's [`crate::core::Float`] instance; no lanes).
+//! `f32` (the core's [`crate::core::Float`] instance), lanes included; the
+//! sparse batch is `f64` only.
 //!
 //! ```
 //! use fuzzy_dsl::{codegen, Spec};
