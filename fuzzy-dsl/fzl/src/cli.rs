@@ -112,7 +112,7 @@ pub struct PlotArgs {
     /// The two inputs spanning the surface (default: the first two).
     #[arg(long, value_name = "A,B", value_delimiter = ',', requires = "surface")]
     pub inputs: Vec<String>,
-    /// The value of an input not on the surface (default: its universe's
+    /// The value (finite) of an input not on the surface (default: its universe's
     /// midpoint); repeatable.
     #[arg(long, value_name = "NAME=VALUE", requires = "surface")]
     pub at: Vec<String>,

@@ -33,6 +33,14 @@ pub fn write_all(spec: &Spec, args: &PlotArgs) -> Result<Vec<String>, Fail> {
         return Err(usage("`--inputs` names the same input twice"));
     }
     let given = assign(&names, &args.at, false)?;
+    // `eval` takes NaN and ±∞ to show what the controller does with them; a
+    // surface is drawn over the universes, and a non-finite fixed input
+    // would only draw that fallback, so it is refused.
+    if let Some((name, v)) =
+        names.iter().zip(&given).find_map(|(n, g)| g.filter(|v| !v.is_finite()).map(|v| (n, v)))
+    {
+        return Err(usage(format!("`--at {name}={v}`: a surface needs a finite value")));
+    }
     let fixed: Vec<f64> =
         m.inputs.iter().zip(&given).map(|(v, g)| g.unwrap_or(v.universe.midpoint())).collect();
     let surfaces = surface::sample(spec, a, b, &fixed, args.cells as usize).map_err(bad)?;

@@ -100,6 +100,8 @@ fn surface_usage_errors_list_the_inputs() {
         (vec!["--inputs", "a,q"], "unknown input `q` (inputs: a, b, c)"),
         (vec!["--inputs", "a"], "`--inputs` takes two input names, got 1 (inputs: a, b, c)"),
         (vec!["--at", "z=1"], "unknown input `z` (inputs: a, b, c)"),
+        (vec!["--at", "c=nan"], "`--at c=NaN`: a surface needs a finite value"),
+        (vec!["--at", "c=-inf"], "`--at c=-inf`: a surface needs a finite value"),
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_fzl"))
             .args(["plot", file.to_str().unwrap(), "--surface", "--out", dir.to_str().unwrap()])
