@@ -217,3 +217,55 @@ vertices = [[2.2, 0.7], [3.8, 0.7], [3.8, 0.8], [2.2, 0.8]]
     // short of the 600 s limit.
     assert!(m.time_s < 300.0, "gave up only after {} s", m.time_s);
 }
+
+#[test]
+fn a_doorway_seen_head_on_is_driven_through_without_turning_back() {
+    // A straight corridor 1 m wide with a 0.85 m doorway 3 m ahead, seen
+    // head-on: from about 1 m every forward cone holds a jamb and smears
+    // its arc across the gap, which then reads closed until the robot is
+    // within about 0.6 m. The probe keeps the gap open to the route until
+    // it has been seen from close by, so the robot drives straight through
+    // instead of turning back (without the probe it turned back on 9 of
+    // these 15 sonar seeds, driving 8.7-10 m instead of 6.5, and one of
+    // them timed out).
+    let src = r#"
+name = "doorway"
+dt = 0.3
+time_limit = 200.0
+tolerance = 0.25
+start = { x = 0.55, y = 0.55, heading_deg = 0.0 }
+target = [7.15, 0.55]
+
+[[obstacles]]
+vertices = [[-0.05, -0.05], [7.75, -0.05], [7.75, 0.05], [-0.05, 0.05]]
+
+[[obstacles]]
+vertices = [[-0.05, 1.05], [7.75, 1.05], [7.75, 1.15], [-0.05, 1.15]]
+
+[[obstacles]]
+vertices = [[-0.05, 0.05], [0.05, 0.05], [0.05, 1.05], [-0.05, 1.05]]
+
+[[obstacles]]
+vertices = [[7.65, 0.05], [7.75, 0.05], [7.75, 1.05], [7.65, 1.05]]
+
+[[obstacles]]
+name = "lower jamb"
+vertices = [[3.475, 0.05], [3.625, 0.05], [3.625, 0.125], [3.475, 0.125]]
+
+[[obstacles]]
+name = "upper jamb"
+vertices = [[3.475, 0.975], [3.625, 0.975], [3.625, 1.05], [3.475, 1.05]]
+"#;
+    let f = route(ControllerChoice::default());
+    for seed in 1..=15 {
+        let sc = Scenario::from_str_at(src, std::path::Path::new("doorway.toml"));
+        let mut sc = match sc {
+            Ok(sc) => sc,
+            Err(e) => panic!("{e}"),
+        };
+        sc.seed = seed;
+        let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "seed {seed}: {m:?}");
+        assert!(m.path_length_m < 7.5, "seed {seed}: turned back, path {} m", m.path_length_m);
+    }
+}

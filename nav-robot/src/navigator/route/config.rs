@@ -31,6 +31,19 @@ pub struct RouteConfig {
     /// Echoes farther than this are not mapped (the 30° cone smears them
     /// across more than a corridor's width), metres.
     pub map_range: f64,
+    /// Echoes read nearer than this make their cells *firm*: seen from close
+    /// by, where the 30° cone smears little, metres.
+    pub firm_range: f64,
+    /// Within this distance of the robot only firm cells block the route
+    /// (0: every occupied cell blocks everywhere), so that a gap closed only
+    /// by echoes read from afar (a doorway's jambs smeared across it when
+    /// seen head-on) is driven up to and looked at from close by before the
+    /// route turns away from it, metres.
+    pub probe_radius: f64,
+    /// Firm cells lose a point only every this many fades (1: as every
+    /// other cell): a wall seen from close by stays remembered longer than
+    /// one seen from afar.
+    pub firm_fade: usize,
     /// Steps between replannings (also replanned when the route is blocked).
     pub replan_every: usize,
     /// A replanning keeps the route being followed while no cell on it is
@@ -110,6 +123,9 @@ impl Default for RouteConfig {
             tight: 0.31,
             tight_cost: 3.5,
             map_range: 1.76,
+            firm_range: 0.6,
+            probe_radius: 1.5,
+            firm_fade: 1,
             replan_every: 3,
             route_hysteresis: 0.0,
             lookahead: 0.62,
@@ -154,6 +170,8 @@ impl RouteConfig {
             ("tight", self.tight, 0.0, 3.0),
             ("tight_cost", self.tight_cost, 0.0, 1000.0),
             ("map_range", self.map_range, 0.0, 10.0),
+            ("firm_range", self.firm_range, 0.0, 2.5),
+            ("probe_radius", self.probe_radius, 0.0, 5.0),
             ("lookahead", self.lookahead, 0.0, 10.0),
             ("route_hysteresis", self.route_hysteresis, 0.0, 100.0),
             ("free_radius", self.free_radius, 0.0, 2.0),
@@ -177,6 +195,7 @@ impl RouteConfig {
         let counts = [
             ("replan_every", self.replan_every, 1, 1000),
             ("fade_every", self.fade_every, 1, 100_000),
+            ("firm_fade", self.firm_fade, 1, 100_000),
             ("give_up_after", self.give_up_after, 1, 100_000),
             ("trail_len", self.trail_len, 0, 10_000),
             ("fresh_starts", self.fresh_starts, 0, 1000),

@@ -58,7 +58,20 @@ pub struct EchoMap {
     tight_disk: Vec<(i32, i32)>,
     /// Extra cost per metre through a cell within the tight radius.
     tight_cost: f64,
+    /// The nearest range an echo that put evidence on each cell was read
+    /// at, centimetres ([`NEVER`]: none since the cell last held none).
+    nearest: Vec<u8>,
+    /// Echoes read nearer than this (centimetres) make their cells firm.
+    firm_cm: u8,
+    /// Firm occupied cells within `inflate` cells of each cell.
+    near_firm: Vec<u16>,
+    /// Cells within `probe.1` metres of `probe.0` are blocked only by firm
+    /// cells ([`EchoMap::with_probe`]).
+    probe: (Vec2, f64),
 }
+
+/// [`EchoMap::nearest`] of a cell no echo has put evidence on.
+const NEVER: u8 = u8::MAX;
 
 /// The cell offsets within `radius_m` of a cell.
 fn disk(radius_m: f64, cell: f64) -> Vec<(i32, i32)> {
@@ -102,7 +115,30 @@ impl EchoMap {
             near_tight: vec![0; w * h],
             tight_disk: Vec::new(),
             tight_cost: 0.0,
+            nearest: vec![NEVER; w * h],
+            firm_cm: NEVER,
+            near_firm: vec![0; w * h],
+            probe: ([0.0, 0.0], 0.0),
         }
+    }
+
+    /// The map with echoes read nearer than `firm_m` metres making their
+    /// cells *firm*: an occupied cell is firm once an echo read from nearer
+    /// than that has put evidence on it since it last held none. Within the
+    /// probe radius ([`EchoMap::set_probe`]) only firm cells block. Call it
+    /// on a new map, before any evidence.
+    pub fn with_firm_range(mut self, firm_m: f64) -> EchoMap {
+        self.firm_cm = (100.0 * firm_m).round().clamp(0.0, f64::from(NEVER)) as u8;
+        self
+    }
+
+    /// Cells within `radius` metres of `centre` are blocked only by firm
+    /// occupied cells (see [`EchoMap::with_firm_range`]); 0: every occupied
+    /// cell blocks everywhere. A gap that only echoes read from afar close
+    /// (a jamb's arc smeared across a doorway seen head-on) stays open to
+    /// the route until the robot is near enough to see it from close by.
+    pub fn set_probe(&mut self, centre: Vec2, radius: f64) {
+        self.probe = (centre, radius);
     }
 
     /// The map with a tight radius of `tight_m` metres, through whose
@@ -160,9 +196,29 @@ impl EchoMap {
         y * self.w + x
     }
 
-    /// True when an occupied cell lies within the inflation radius.
+    /// True when an occupied cell lies within the inflation radius (within
+    /// the probe radius: a firm occupied cell, see [`EchoMap::set_probe`]).
     pub fn blocked(&self, c: (usize, usize)) -> bool {
-        self.near.get(self.index(c)).is_some_and(|&n| n > 0)
+        let i = self.index(c);
+        if !self.near.get(i).is_some_and(|&n| n > 0) {
+            return false;
+        }
+        let (centre, radius) = self.probe;
+        let p = self.centre(c);
+        let probed = radius > 0.0
+            && (p[0] - centre[0]).powi(2) + (p[1] - centre[1]).powi(2) <= radius * radius;
+        !probed || self.near_firm[i] > 0
+    }
+
+    /// True when the cell is occupied and firm (see
+    /// [`EchoMap::with_firm_range`]).
+    pub fn firm(&self, c: (usize, usize)) -> bool {
+        let i = self.index(c);
+        self.is_firm(i)
+    }
+
+    fn is_firm(&self, i: usize) -> bool {
+        self.score.get(i).is_some_and(|&s| s >= OCCUPIED) && self.nearest[i] < self.firm_cm
     }
 
     /// True when the cell itself holds enough evidence.
@@ -192,14 +248,21 @@ impl EchoMap {
 
     fn set(&mut self, c: (usize, usize), s: u8) {
         let i = self.index(c);
+        let Some(&near) = self.nearest.get(i) else { return };
+        self.update(c, s, near);
+    }
+
+    /// Sets a cell's score and nearest range, keeping the neighbourhood
+    /// counts.
+    fn update(&mut self, c: (usize, usize), s: u8, nearest: u8) {
+        let i = self.index(c);
         let Some(old) = self.score.get(i).copied() else { return };
-        let (was, now) = (old >= OCCUPIED, s >= OCCUPIED);
+        let (was, firm_was) = (old >= OCCUPIED, self.is_firm(i));
         self.score[i] = s;
-        if was == now {
-            return;
-        }
+        self.nearest[i] = if s == 0 { NEVER } else { nearest };
+        let (now, firm_now) = (s >= OCCUPIED, self.is_firm(i));
         let (w, h) = (self.w as i64, self.h as i64);
-        let update = |counts: &mut [u16], offsets: &[(i32, i32)]| {
+        let update = |counts: &mut [u16], offsets: &[(i32, i32)], now: bool| {
             for &(dx, dy) in offsets {
                 let (x, y) = (c.0 as i64 + i64::from(dx), c.1 as i64 + i64::from(dy));
                 if x < 0 || y < 0 || x >= w || y >= h {
@@ -210,33 +273,46 @@ impl EchoMap {
                     if now { counts[j].saturating_add(1) } else { counts[j].saturating_sub(1) };
             }
         };
-        update(&mut self.near, &self.disk);
-        update(&mut self.near_soft, &self.soft_disk);
-        update(&mut self.near_tight, &self.tight_disk);
+        if was != now {
+            update(&mut self.near, &self.disk, now);
+            update(&mut self.near_soft, &self.soft_disk, now);
+            update(&mut self.near_tight, &self.tight_disk, now);
+        }
+        if firm_was != firm_now {
+            update(&mut self.near_firm, &self.disk, firm_now);
+        }
     }
 
-    /// Adds the evidence of an echo at `p`.
+    /// Adds the evidence of an echo at `p`, read from close by (firm).
     pub fn echo(&mut self, p: Vec2) {
-        self.add(p, HIT);
+        self.add(p, HIT, 0.0);
     }
 
-    /// Adds `k` points of evidence to the cell containing `p`.
-    pub fn add(&mut self, p: Vec2, k: u8) {
+    /// Adds `k` points of evidence to the cell containing `p`, from an echo
+    /// read at `range` metres.
+    pub fn add(&mut self, p: Vec2, k: u8, range: f64) {
         if let Some(c) = self.cell_of(p) {
-            let s = self.score[self.index(c)];
-            self.set(c, s.saturating_add(k).min(MAX_SCORE));
+            let i = self.index(c);
+            let cm = (100.0 * range).round().clamp(0.0, f64::from(NEVER - 1)) as u8;
+            let near = self.nearest[i].min(cm);
+            self.update(c, self.score[i].saturating_add(k).min(MAX_SCORE), near);
         }
     }
 
     /// Removes `k` points of evidence from every cell: what is not seen
     /// again is forgotten (a mover's trail behind the robot, a phantom).
     pub fn fade(&mut self, k: u8) {
+        self.fade_where(k, true);
+    }
+
+    /// [`EchoMap::fade`], sparing the firm cells when `firm` is false.
+    pub fn fade_where(&mut self, k: u8, firm: bool) {
         for f in &mut self.free {
             *f = f.saturating_sub(k);
         }
         for i in 0..self.score.len() {
             let s = self.score[i];
-            if s > 0 {
+            if s > 0 && (firm || !self.is_firm(i)) {
                 let c = (i % self.w, i / self.w);
                 self.set(c, s.saturating_sub(k));
             }
@@ -332,7 +408,7 @@ mod tests {
         assert!(m.explained(gap));
         // Three echoes (score 3 > free 1): no longer explained ...
         for _ in 0..3 {
-            m.add(gap, 1);
+            m.add(gap, 1, 0.0);
         }
         assert!(!m.explained(gap));
         // ... until a ray of the scan crosses it (score 2 now, free 2).
@@ -341,7 +417,7 @@ mod tests {
         // An occupied cell is explained away only by this scan's rays.
         m.begin_scan();
         for _ in 0..6 {
-            m.add(wall, 1);
+            m.add(wall, 1, 0.0);
         }
         m.pass_through([0.0, 1.55], [2.0, 1.55]);
         assert!(m.occupied((10, 15)) && m.explained(wall));
@@ -362,5 +438,45 @@ mod tests {
         plain.echo([1.05, 1.05]);
         plain.echo([1.05, 1.05]);
         assert_eq!(plain.tight_cost((11, 10)), 0.0);
+    }
+
+    #[test]
+    fn within_the_probe_radius_only_echoes_read_from_close_by_block() {
+        let mut m = EchoMap::new([0.0, 0.0], [4.0, 2.0], 0.1, 0.25, 0.5).with_firm_range(0.6);
+        let (far, near) = ([2.05, 1.05], [3.05, 1.05]);
+        // Two echoes read from 1.2 m: occupied, not firm; two from 0.4 m:
+        // firm.
+        for _ in 0..2 {
+            m.add(far, 2, 1.2);
+            m.add(near, 2, 0.4);
+        }
+        let (cf, cn) = ((20, 10), (30, 10));
+        assert!(m.occupied(cf) && !m.firm(cf) && m.occupied(cn) && m.firm(cn));
+        // No probe: both block their neighbourhood.
+        assert!(m.blocked((21, 10)) && m.blocked((31, 10)));
+        // The robot 1 m from both: within a 1.5 m probe only the firm one
+        // blocks; outside the probe radius both do.
+        m.set_probe([2.55, 0.05], 1.5);
+        assert!(!m.blocked((21, 10)) && m.blocked((31, 10)));
+        m.set_probe([2.55, 0.05], 0.5);
+        assert!(m.blocked((21, 10)));
+        // An echo read from close by makes the far one firm, whatever the
+        // probe.
+        m.add(far, 1, 0.5);
+        m.set_probe([2.55, 0.05], 1.5);
+        assert!(m.firm(cf) && m.blocked((21, 10)));
+        // Fading that spares firm cells leaves them; a cell that loses all
+        // its evidence forgets the range it was read from.
+        let mut m = EchoMap::new([0.0, 0.0], [4.0, 2.0], 0.1, 0.25, 0.5).with_firm_range(0.6);
+        m.add(far, 4, 1.2);
+        m.add(near, 4, 0.4);
+        m.fade_where(1, false);
+        assert!(!m.occupied(cf) && m.occupied(cn));
+        for _ in 0..4 {
+            m.fade(1);
+        }
+        assert!(!m.occupied(cn));
+        m.add(near, 4, 1.2);
+        assert!(m.occupied(cn) && !m.firm(cn), "read from afar since it held none");
     }
 }

@@ -227,7 +227,9 @@ impl RouteNavigator {
             let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
             let lo = [p[0].min(t[0]) - c.margin, p[1].min(t[1]) - c.margin];
             let hi = [p[0].max(t[0]) + c.margin, p[1].max(t[1]) + c.margin];
-            EchoMap::new(lo, hi, c.cell, c.inflate, c.caution).with_tight(c.tight, c.tight_cost)
+            EchoMap::new(lo, hi, c.cell, c.inflate, c.caution)
+                .with_tight(c.tight, c.tight_cost)
+                .with_firm_range(c.firm_range)
         });
         let (s, co) = obs.pose.theta.sin_cos();
         let half = self.cone / 2.0;
@@ -273,7 +275,7 @@ impl RouteNavigator {
             let all = explained.iter().all(|&e| e);
             for (q, e) in arc.into_iter().zip(explained) {
                 if all || !e {
-                    map.add(q, 1);
+                    map.add(q, 1, r);
                 }
             }
         }
@@ -381,6 +383,9 @@ impl Navigator for RouteNavigator {
             c.guard_view_tol,
         );
         let p = [obs.pose.x, obs.pose.y];
+        if let Some(m) = &mut self.map {
+            m.set_probe(p, c.probe_radius);
+        }
         let blocked_ahead = self.waypoint(p).is_none_or(|(wp, _)| {
             self.map.as_ref().is_some_and(|m| !line_of_sight(m, p, wp, c.free_radius))
         });
@@ -388,7 +393,9 @@ impl Navigator for RouteNavigator {
             && self.steps.is_multiple_of(c.fade_every.max(1))
             && let Some(m) = &mut self.map
         {
-            m.fade(1);
+            // Firm cells (seen from close by) fade every `firm_fade`-th time.
+            let fades = self.steps / c.fade_every.max(1);
+            m.fade_where(1, fades.is_multiple_of(c.firm_fade.max(1)));
         }
         if self.steps.is_multiple_of(c.replan_every.max(1)) || blocked_ahead {
             self.replan(p, obs.target);
