@@ -200,7 +200,7 @@ impl EchoMap {
     /// the probe radius: a firm occupied cell, see [`EchoMap::set_probe`]).
     pub fn blocked(&self, c: (usize, usize)) -> bool {
         let i = self.index(c);
-        if !self.near.get(i).is_some_and(|&n| n > 0) {
+        if self.near.get(i).is_none_or(|&n| n == 0) {
             return false;
         }
         let (centre, radius) = self.probe;
