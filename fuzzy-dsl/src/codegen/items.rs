@@ -314,6 +314,18 @@ fn batch(names: &Names) -> TokenStream {
     let vars = (0..inputs.len()).map(|k| Ident::new(&format!("__x{k}"), Span::call_site()));
     let lens = inputs.iter().map(|x| quote!(.min(#x.len())));
     let args = quote!(#(#inputs: &[#ft]),*);
+    let kernel = batch_kernel(
+        inputs,
+        &quote!(#ft),
+        output,
+        &lanes,
+        quote! {
+            let __Batch { #(#inputs,)* out } = self;
+            for #pat in #iter {
+                *o = #ty::infer_scalar(#(#vars),*).midpoint();
+            }
+        },
+    );
     quote! {
         /// [`Self::infer`] over slices: `out[k]` receives the outputs for the
         /// `k`-th element of every input slice.
@@ -327,21 +339,7 @@ fn batch(names: &Names) -> TokenStream {
         #[inline]
         pub fn infer_batch(#args, out: &mut [#output]) -> usize {
             let n = out.len() #(#lens)*;
-            /// The batch, run by `dispatch` inside each CPU-feature variant.
-            struct __Batch<'a> {
-                #(#inputs: &'a [#ft],)*
-                out: &'a mut [#output],
-            }
-            impl #lanes::Kernel for __Batch<'_> {
-                #[inline(always)]
-                fn run(&mut self) {
-                    let __Batch { #(#inputs,)* out } = self;
-                    for #pat in #iter {
-                        *o = #ty::infer_scalar(#(#vars),*).midpoint();
-                    }
-                }
-            }
-            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
+            #kernel
             n
         }
     }
@@ -385,6 +383,30 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
         format!(" [`Self::infer_interval`] on `{n_lanes}` inputs per variable side by side"),
         format!(" [`Self::infer_batch`] in lanes: `{n_lanes}` inputs at a time through"),
     );
+    let kernel = batch_kernel(
+        inputs,
+        &quote!(#ft),
+        output,
+        &lanes,
+        quote! {
+            let mut __outs = self.out.chunks_exact_mut(#count);
+            #(let mut #chunks = self.#inputs.chunks_exact(#count);)*
+            for #pat in #iter {
+                #(
+                    let ::core::result::Result::Ok(#arrays) = <#lanes_ty>::try_from(#chunks) else {
+                        continue;
+                    };
+                )*
+                let __y = #ty::infer_lanes(#(#arrays),*);
+                for (l, o) in o.iter_mut().enumerate() {
+                    *o = #output { #(#fields),* };
+                }
+            }
+            for #rest_pat in #rest_iter {
+                *o = #ty::infer(#(#arrays),*);
+            }
+        },
+    );
     quote! {
         #[doc = #lanes_doc]
         /// (`fuzzy_dsl::core::lanes`): a loop over the lanes around the scalar
@@ -414,33 +436,7 @@ fn lanes(names: &Names, n_out: proc_macro2::Literal, body: TokenStream) -> Token
             let n = out.len() #(#lens)*;
             let ::core::option::Option::Some(out) = out.get_mut(..n) else { return 0 };
             #(let #inputs = #inputs.get(..n).unwrap_or(&[]);)*
-            /// The batch, run by `dispatch` inside each CPU-feature variant.
-            struct __Batch<'a> {
-                #(#inputs: &'a [#ft],)*
-                out: &'a mut [#output],
-            }
-            impl #lanes::Kernel for __Batch<'_> {
-                #[inline(always)]
-                fn run(&mut self) {
-                    let mut __outs = self.out.chunks_exact_mut(#count);
-                    #(let mut #chunks = self.#inputs.chunks_exact(#count);)*
-                    for #pat in #iter {
-                        #(
-                            let ::core::result::Result::Ok(#arrays) = <#lanes_ty>::try_from(#chunks) else {
-                                continue;
-                            };
-                        )*
-                        let __y = #ty::infer_lanes(#(#arrays),*);
-                        for (l, o) in o.iter_mut().enumerate() {
-                            *o = #output { #(#fields),* };
-                        }
-                    }
-                    for #rest_pat in #rest_iter {
-                        *o = #ty::infer(#(#arrays),*);
-                    }
-                }
-            }
-            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
+            #kernel
             n
         }
     }
@@ -508,6 +504,23 @@ fn sparse_batch(
             .join(", ")
     );
     let lanes = quote!(#krate::core::lanes);
+    let kernel = batch_kernel(
+        inputs,
+        &quote!(f64),
+        output,
+        &lanes,
+        quote! {
+            let out = &mut *self.out;
+            #krate::core::arms::bucketed::<__Arms, #n_in, #n_out>(
+                [#(self.#inputs),*],
+                |k, y| {
+                    if let ::core::option::Option::Some(o) = out.get_mut(k) {
+                        *o = #output { #(#fields),* };
+                    }
+                },
+            );
+        },
+    );
     quote! {
         /// [`Self::infer_arm`] on `LANES` inputs of arm `ARM` side by side
         /// (values from [`Self::segments`]), the crisp outputs per lane: the
@@ -556,26 +569,7 @@ fn sparse_batch(
                     }
                 }
             }
-            /// The batch, run by `dispatch` inside each CPU-feature variant.
-            struct __Batch<'a> {
-                #(#inputs: &'a [f64],)*
-                out: &'a mut [#output],
-            }
-            impl #lanes::Kernel for __Batch<'_> {
-                #[inline(always)]
-                fn run(&mut self) {
-                    let out = &mut *self.out;
-                    #krate::core::arms::bucketed::<__Arms, #n_in, #n_out>(
-                        [#(self.#inputs),*],
-                        |k, y| {
-                            if let ::core::option::Option::Some(o) = out.get_mut(k) {
-                                *o = #output { #(#fields),* };
-                            }
-                        },
-                    );
-                }
-            }
-            #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
+            #kernel
             n
         }
     }
@@ -605,5 +599,31 @@ pub(super) fn stub(options: &Options) -> TokenStream {
         #[doc = #doc]
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
         #vis struct #interval;
+    }
+}
+
+/// The `__Batch` kernel of a batch method: the input slices and `out` as a
+/// struct, `body` as its `Kernel::run` (run by `dispatch` inside each
+/// CPU-feature variant), then the `dispatch` call.
+fn batch_kernel(
+    inputs: &[Ident],
+    ft: &TokenStream,
+    output: &Ident,
+    lanes: &TokenStream,
+    body: TokenStream,
+) -> TokenStream {
+    quote! {
+        /// The batch, run by `dispatch` inside each CPU-feature variant.
+        struct __Batch<'a> {
+            #(#inputs: &'a [#ft],)*
+            out: &'a mut [#output],
+        }
+        impl #lanes::Kernel for __Batch<'_> {
+            #[inline(always)]
+            fn run(&mut self) {
+                #body
+            }
+        }
+        #lanes::dispatch(&mut __Batch { #(#inputs,)* out });
     }
 }
