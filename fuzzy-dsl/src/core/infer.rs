@@ -135,17 +135,16 @@ fn aggregate_with<F: Float>(
         let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(s..e), out_up.get_mut(s..e)) else {
             return;
         };
+        // The maximum as a select stored every time (not a store under a
+        // branch, which LLVM may not make unconditional, so the loop stayed
+        // scalar): the same value, `max` packed over the samples.
         for (o, &m) in out_lo.iter_mut().zip(lo_row) {
             let l = t(m, f.lo);
-            if l > *o {
-                *o = l;
-            }
+            *o = if l > *o { l } else { *o };
         }
         for (o, &m) in out_up.iter_mut().zip(up_row) {
             let u = t(m, f.hi);
-            if u > *o {
-                *o = u;
-            }
+            *o = if u > *o { u } else { *o };
         }
     }
 }
