@@ -12,6 +12,14 @@ use nav_robot::navigator::{NavigatorFactory, NavigatorOptions, find};
 use nav_robot::scenario::{Scenario, paper_scenarios};
 use nav_robot::sim::Sim;
 
+/// The scenario in the TOML text `src`, as if read from the file `name`.
+fn scene(src: &str, name: &str) -> Scenario {
+    match Scenario::from_str_at(src, std::path::Path::new(name)) {
+        Ok(sc) => sc,
+        Err(e) => panic!("{e}"),
+    }
+}
+
 fn route(choice: ControllerChoice) -> Box<dyn NavigatorFactory> {
     (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
         controllers: choice,
@@ -204,11 +212,7 @@ vertices = [[2.2, -0.8], [3.8, -0.8], [3.8, -0.7], [2.2, -0.7]]
 name = "upper wall"
 vertices = [[2.2, 0.7], [3.8, 0.7], [3.8, 0.8], [2.2, 0.8]]
 "#;
-    let sc = Scenario::from_str_at(src, std::path::Path::new("enclosed.toml"));
-    let sc = match sc {
-        Ok(sc) => sc,
-        Err(e) => panic!("{e}"),
-    };
+    let sc = scene(src, "enclosed.toml");
     let m = Sim::new(sc.clone(), route(ControllerChoice::default()).build(&sc)).run().metrics;
     assert_eq!(Outcome::of(&m), Outcome::GaveUp, "{m:?}");
     assert!(m.gave_up && !m.reached && !m.collision);
@@ -258,11 +262,7 @@ vertices = [[3.475, 0.975], [3.625, 0.975], [3.625, 1.05], [3.475, 1.05]]
 "#;
     let f = route(ControllerChoice::default());
     for seed in 1..=15 {
-        let sc = Scenario::from_str_at(src, std::path::Path::new("doorway.toml"));
-        let mut sc = match sc {
-            Ok(sc) => sc,
-            Err(e) => panic!("{e}"),
-        };
+        let mut sc = scene(src, "doorway.toml");
         sc.seed = seed;
         let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
         assert!(m.reached && !m.collision, "seed {seed}: {m:?}");
