@@ -305,14 +305,14 @@ impl EchoMap {
         self.fade_where(k, true);
     }
 
-    /// [`EchoMap::fade`], sparing the firm cells when `firm` is false.
-    pub fn fade_where(&mut self, k: u8, firm: bool) {
+    /// [`EchoMap::fade`], the firm cells too only when `firm_too`.
+    pub fn fade_where(&mut self, k: u8, firm_too: bool) {
         for f in &mut self.free {
             *f = f.saturating_sub(k);
         }
         for i in 0..self.score.len() {
             let s = self.score[i];
-            if s > 0 && (firm || !self.is_firm(i)) {
+            if s > 0 && (firm_too || !self.is_firm(i)) {
                 let c = (i % self.w, i / self.w);
                 self.set(c, s.saturating_sub(k));
             }
