@@ -269,3 +269,46 @@ vertices = [[3.475, 0.975], [3.625, 0.975], [3.625, 1.05], [3.475, 1.05]]
         assert!(m.path_length_m < 7.5, "seed {seed}: turned back, path {} m", m.path_length_m);
     }
 }
+
+#[test]
+fn a_way_that_leaves_the_box_around_start_and_target_is_followed() {
+    // Two parallel corridors 1 m wide, joined 10 m away; the target in the
+    // other corridor, 2 m from the start through a 1 m wall. The echo map
+    // starts as the box around start and target grown by `margin` (6 m),
+    // which ends 4 m short of the bend: cells off the map block every
+    // route, so without growing the map the navigator gave up on all three
+    // seeds. It grows as the robot nears its edge, and the robot drives
+    // round the bend (about 22 m, the shortest way).
+    let src = r#"
+name = "u-turn"
+dt = 0.3
+time_limit = 300.0
+tolerance = 0.25
+start = { x = 0.0, y = 0.5, heading_deg = 0.0 }
+target = [0.0, 2.5]
+
+[[obstacles]]
+vertices = [[-1.1, -0.1], [11.1, -0.1], [11.1, 0.0], [-1.1, 0.0]]
+
+[[obstacles]]
+vertices = [[-1.1, 3.0], [11.1, 3.0], [11.1, 3.1], [-1.1, 3.1]]
+
+[[obstacles]]
+vertices = [[-1.1, 0.0], [-1.0, 0.0], [-1.0, 3.0], [-1.1, 3.0]]
+
+[[obstacles]]
+vertices = [[11.0, 0.0], [11.1, 0.0], [11.1, 3.0], [11.0, 3.0]]
+
+[[obstacles]]
+name = "middle wall"
+vertices = [[-1.0, 1.0], [10.0, 1.0], [10.0, 2.0], [-1.0, 2.0]]
+"#;
+    let f = route(ControllerChoice::default());
+    for seed in 1..=3 {
+        let mut sc = scene(src, "u-turn.toml");
+        sc.seed = seed;
+        let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "seed {seed}: {m:?}");
+        assert!(m.path_length_m < 25.0, "seed {seed}: path {} m", m.path_length_m);
+    }
+}

@@ -9,7 +9,9 @@ use serde::{Deserialize, Serialize};
 pub struct RouteConfig {
     /// Echo map cell size, metres.
     pub cell: f64,
-    /// The map covers the box around start and target grown by this, metres.
+    /// The map covers the box around start and target grown by this, and
+    /// grows to this around the robot whenever the robot comes within half
+    /// of it of an edge (cells off the map block every route), metres.
     pub margin: f64,
     /// Route cells keep this far from every echo, metres (rounded to the
     /// cells within it). Less than the footprint's circumscribed radius

@@ -122,6 +122,67 @@ impl EchoMap {
         }
     }
 
+    /// This map over the box `lo..hi` grown outward to whole cells: the
+    /// same cell size, evidence and settings, the new cells empty. `None`
+    /// when the box already lies within this map, or when the grown map
+    /// would be wider than [`MAX_CELLS`] cells (then the map stays as it
+    /// is: growing never coarsens the cells).
+    pub fn grown(&self, lo: Vec2, hi: Vec2) -> Option<EchoMap> {
+        let cells = |d: f64| {
+            let k = (d / self.cell).ceil();
+            if k.is_finite() && k > 0.0 { k.min(MAX_CELLS as f64) as usize } else { 0 }
+        };
+        let left = cells(self.origin[0] - lo[0]);
+        let down = cells(self.origin[1] - lo[1]);
+        let right = cells(hi[0] - (self.origin[0] + self.w as f64 * self.cell));
+        let up = cells(hi[1] - (self.origin[1] + self.h as f64 * self.cell));
+        let (w, h) = (self.w + left + right, self.h + down + up);
+        if left + right + down + up == 0 || w > MAX_CELLS || h > MAX_CELLS {
+            return None;
+        }
+        let origin =
+            [self.origin[0] - left as f64 * self.cell, self.origin[1] - down as f64 * self.cell];
+        let mut m = EchoMap {
+            origin,
+            cell: self.cell,
+            w,
+            h,
+            score: vec![0; w * h],
+            crossed: vec![0; w * h],
+            free: vec![0; w * h],
+            scan: self.scan,
+            near: vec![0; w * h],
+            disk: self.disk.clone(),
+            near_soft: vec![0; w * h],
+            soft_disk: self.soft_disk.clone(),
+            near_tight: vec![0; w * h],
+            tight_disk: self.tight_disk.clone(),
+            tight_cost: self.tight_cost,
+            nearest: vec![NEVER; w * h],
+            firm_cm: self.firm_cm,
+            near_firm: vec![0; w * h],
+            probe: self.probe,
+        };
+        for y in 0..self.h {
+            for x in 0..self.w {
+                let (i, c) = (self.index((x, y)), (x + left, y + down));
+                let j = m.index(c);
+                m.crossed[j] = self.crossed[i];
+                m.free[j] = self.free[i];
+                // `update` from an empty cell counts the cell into its
+                // neighbourhoods as `EchoMap::add` did.
+                m.update(c, self.score[i], self.nearest[i]);
+            }
+        }
+        Some(m)
+    }
+
+    /// The box the map covers, `(lo, hi)`, metres.
+    pub fn bounds(&self) -> (Vec2, Vec2) {
+        let o = self.origin;
+        (o, [o[0] + self.w as f64 * self.cell, o[1] + self.h as f64 * self.cell])
+    }
+
     /// The map with echoes read nearer than `firm_m` metres making their
     /// cells *firm*: an occupied cell is firm once an echo read from nearer
     /// than that has put evidence on it since it last held none. Within the
@@ -345,6 +406,7 @@ impl EchoMap {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -359,6 +421,46 @@ mod tests {
         assert!(m.cell_of([999.99, 9.99]).is_some());
         // A box that fits keeps the configured cell.
         assert_eq!(EchoMap::new([0.0, 0.0], [400.0, 1.0], 0.1, 0.25, 0.5).cell(), 0.1);
+    }
+
+    #[test]
+    fn a_grown_map_keeps_every_cell_where_it_was_and_blocks_across_the_old_edge() {
+        let mut m = EchoMap::new([0.0, 0.0], [2.0, 2.0], 0.1, 0.25, 0.5)
+            .with_tight(0.35, 3.0)
+            .with_firm_range(0.6);
+        // A firm echo in the left column and one read from afar.
+        let (edge, far) = ([0.05, 1.05], [1.55, 0.55]);
+        m.add(edge, 4, 0.4);
+        m.add(far, 4, 1.2);
+        m.begin_scan();
+        m.pass_through([0.0, 1.85], [2.0, 1.85]);
+        // Grown by 1.0 m to the left and 0.55 m (six cells) up: 10 + 20 by
+        // 20 + 6 cells, the origin moved by ten cells.
+        let g = m.grown([-1.0, 0.5], [1.0, 2.55]).unwrap();
+        assert_eq!((g.size(), g.cell()), ((30, 26), 0.1));
+        assert_eq!(g.bounds(), ([-1.0, 0.0], [2.0, 2.6]));
+        for p in [edge, far, [1.05, 1.85], [0.55, 0.25]] {
+            let (a, b) = (m.cell_of(p).unwrap(), g.cell_of(p).unwrap());
+            assert_eq!(b, (a.0 + 10, a.1));
+            assert_eq!(
+                (m.occupied(a), m.firm(a), m.blocked(a), m.cautious(a), m.tight_cost(a)),
+                (g.occupied(b), g.firm(b), g.blocked(b), g.cautious(b), g.tight_cost(b)),
+                "{p:?}"
+            );
+            assert_eq!(m.explained(p), g.explained(p), "{p:?}");
+        }
+        assert!(g.firm(g.cell_of(edge).unwrap()) && !g.firm(g.cell_of(far).unwrap()));
+        // The cells the old edge cut off the echo's neighbourhood: 0.2 m
+        // left of it blocked, 0.3 m left not (the 0.25 m inflation); 0.3 m
+        // within the 0.35 m tight radius, 0.4 m not; the new cells empty.
+        let at = |x: f64| g.cell_of([x, 1.05]).unwrap();
+        assert!(g.blocked(at(-0.15)) && !g.blocked(at(-0.25)));
+        assert!(g.tight_cost(at(-0.25)) > 0.0 && g.tight_cost(at(-0.35)) == 0.0);
+        assert!(g.cell_of([-0.95, 2.5]).is_some_and(|c| !g.occupied(c) && !g.blocked(c)));
+        // A box inside the map, or wider than the grid may be: no growth.
+        assert!(m.grown([0.5, 0.5], [1.5, 1.5]).is_none());
+        assert!(m.grown([-500.0, 0.0], [2.0, 2.0]).is_none());
+        assert!(m.grown([f64::NAN, 0.0], [2.0, 2.0]).is_none());
     }
 
     #[test]

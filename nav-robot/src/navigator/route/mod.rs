@@ -231,6 +231,23 @@ impl RouteNavigator {
                 .with_tight(c.tight, c.tight_cost)
                 .with_firm_range(c.firm_range)
         });
+        // The way to the target may lead far outside the box around start
+        // and target (a winding corridor): within half the margin of an
+        // edge the map grows to the margin around the robot, so that no
+        // edge of the map ever stands in for a wall.
+        let p = [obs.pose.x, obs.pose.y];
+        let (lo, hi) = map.bounds();
+        let reach = c.margin / 2.0;
+        if p[0] - lo[0] < reach
+            || hi[0] - p[0] < reach
+            || p[1] - lo[1] < reach
+            || hi[1] - p[1] < reach
+        {
+            let m = c.margin;
+            if let Some(grown) = map.grown([p[0] - m, p[1] - m], [p[0] + m, p[1] + m]) {
+                *map = grown;
+            }
+        }
         let (s, co) = obs.pose.theta.sin_cos();
         let half = self.cone / 2.0;
         // The echo came from somewhere on the arc of radius r across the
