@@ -48,9 +48,13 @@ fn blending_spec_means_what_its_comments_say() {
     // A wall 0.1 m ahead: Near only: Full/Stop.
     let o = RouteBlend::infer(0.1, 0.0);
     assert!((o.avoid - 1.0).abs() < 1e-3 && o.speed.abs() < 1e-3, "{o:?}");
-    // Clear but a mover closing at 0.3 m/s: stop, no avoidance.
+    // Clear and a mover closing at 0.3 m/s: the same, route only at full
+    // speed (only Clear/Fast fires, No/Cruise).
     let o = RouteBlend::infer(3.0, 0.3);
-    assert!(o.avoid.abs() < 1e-3 && o.speed.abs() < 1e-3, "{o:?}");
+    assert!(o.avoid.abs() < 1e-3 && (o.speed - 1.0).abs() < 1e-3, "{o:?}");
+    // Close with a mover closing: Some/Slow, as without it.
+    let (a, b) = (RouteBlend::infer(0.35, 0.3), RouteBlend::infer(0.35, 0.0));
+    assert!((a.avoid - b.avoid).abs() < 1e-12 && (a.speed - b.speed).abs() < 1e-12, "{a:?} {b:?}");
     // Close (0.35 m, the Close peak): Some/Slow: half-blended, slow.
     let o = RouteBlend::infer(0.35, 0.0);
     assert!((o.avoid - 0.5).abs() < 0.05 && (o.speed - 0.45).abs() < 0.05, "{o:?}");

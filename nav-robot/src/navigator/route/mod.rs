@@ -21,7 +21,8 @@
 //!    `specs/route_blend.fzl` weighs FLC-RO in as an obstacle comes close in
 //!    front and sets the forward speed from the room ahead and a closing
 //!    mover (an echo that closes faster than the robot's own motion
-//!    explains); `specs/route_turn.fzl` blends in a turn on the spot as the
+//!    explains; the spec's rules ignore it today: stopping for a mover was
+//!    measured to get the robot hit more often); `specs/route_turn.fzl` blends in a turn on the spot as the
 //!    waypoint comes off the heading (Table 1 has no negative speeds, so
 //!    FLC-RT alone circles a target behind it), backing off first when the
 //!    front is near.
@@ -102,7 +103,7 @@ const LEGEND: &[LegendEntry] = &[
     LegendEntry { colour: TRACK, text: "path: FLC-RT along the route" },
     LegendEntry { colour: AVOID, text: "path: FLC-RO blended in" },
     LegendEntry { colour: TURN, text: "path: turning on the spot" },
-    LegendEntry { colour: WAIT, text: "path: yielding to a mover / no route" },
+    LegendEntry { colour: WAIT, text: "path: stopped by the guard / no route" },
 ];
 
 /// The route navigator.
@@ -502,9 +503,6 @@ impl Navigator for RouteNavigator {
         // Forward speed scaled, turn rate kept.
         let (v, om) = (0.5 * (r + l), 0.5 * (r - l));
         (r, l) = (speed * v + om, speed * v - om);
-        if closing > 0.0 && speed < 0.2 {
-            lab = label(lab.source, "yield", WAIT);
-        }
         if spin > 0.0 {
             // The turn on the spot, weighted by `spin`. Clockwise bearing > 0:
             // the waypoint is on the right, turn clockwise (right wheel
