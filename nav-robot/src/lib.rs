@@ -20,6 +20,7 @@ pub mod controllers;
 pub mod csv;
 pub mod families;
 pub mod geometry;
+pub mod map_plot;
 pub mod metrics;
 pub mod navigator;
 pub mod oracle;

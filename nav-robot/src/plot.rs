@@ -14,17 +14,17 @@ use plotters::prelude::*;
 #[error("plotting failed: {0}")]
 pub struct PlotError(String);
 
-fn err<E: std::fmt::Debug>(e: E) -> PlotError {
+pub(crate) fn err<E: std::fmt::Debug>(e: E) -> PlotError {
     PlotError(format!("{e:?}"))
 }
 
 const OBST: RGBColor = RGBColor(150, 150, 150);
 const MOVER: RGBColor = RGBColor(148, 103, 189);
 
-/// Renders the episode as an SVG document.
-pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
+/// The plotted box `(x0, x1, y0, y1)`: obstacles (bounds included), path,
+/// movers' sweeps, start and target, with a 0.5 m pad, metres.
+pub(crate) fn extent(sc: &Scenario, ep: &Episode) -> (f64, f64, f64, f64) {
     let world = sc.world();
-    // Extent: obstacles (bounds included), path, start, target.
     let mut lo = [sc.start.x.min(sc.target[0]), sc.start.y.min(sc.target[1])];
     let mut hi = [sc.start.x.max(sc.target[0]), sc.start.y.max(sc.target[1])];
     let mut grow = |p: [f64; 2]| {
@@ -43,7 +43,13 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
         }
     }
     let pad = 0.5;
-    let (x0, x1, y0, y1) = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad);
+    (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad)
+}
+
+/// Renders the episode as an SVG document.
+pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
+    let world = sc.world();
+    let (x0, x1, y0, y1) = extent(sc, ep);
     // Equal scale on both axes.
     let scale = 900.0 / (x1 - x0).max(y1 - y0);
     let size = (((x1 - x0) * scale) as u32 + 120, ((y1 - y0) * scale) as u32 + 110);

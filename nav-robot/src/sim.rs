@@ -246,6 +246,12 @@ impl Sim {
         m
     }
 
+    /// The navigator's map and route as they are now
+    /// ([`Navigator::map_view`]).
+    pub fn map_view(&self) -> Option<crate::navigator::map_view::MapView> {
+        self.nav.map_view()
+    }
+
     /// Runs the episode to the end.
     pub fn run(&mut self) -> Episode {
         let steps = (self.scenario.time_limit / self.scenario.dt).ceil() as usize;

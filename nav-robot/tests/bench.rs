@@ -232,6 +232,8 @@ fn only_reproduces_one_episode() {
         let f = dir.join("trace").join(format!("fuzzy-it2-clutter-2.{ext}"));
         assert!(f.exists(), "{} missing", f.display());
     }
+    // The paper navigator keeps no map: no map plot.
+    assert!(!dir.join("trace/fuzzy-it2-clutter-2-map.svg").exists());
     // The written scenario loads as an ordinary scenario file.
     let sc = nav_robot::scenario::Scenario::from_file(dir.join("trace/fuzzy-it2-clutter-2.toml"));
     assert!(sc.is_ok(), "{:?}", sc.err());
@@ -322,4 +324,21 @@ proptest::proptest! {
             let _ = merge::merge(vec![(PathBuf::from("damaged"), r)]);
         }
     }
+}
+
+/// `--trace` also plots a mapping navigator's echo map and route at the
+/// end of the episode, next to the trajectory plot.
+#[test]
+fn trace_plots_the_route_navigators_map() {
+    let dir = tmp("trace-map");
+    let args = ["bench", "--navigators", "fuzzy-route", "--families", "corridor", "--seed", "1"];
+    nav_robot(&[&args[..], &["--split", "test", "--only", "0", "--trace", "trace"]].concat(), &dir);
+    let svg = std::fs::read_to_string(dir.join("trace/fuzzy-route-corridor-0-map.svg")).unwrap();
+    // Walls seen along a corridor: many cells drawn, each state in the
+    // legend, and the true outlines over them.
+    assert!(svg.matches("<rect").count() > 50, "{} rects", svg.matches("<rect").count());
+    for text in ["occupied, seen from close by", "blocked (inflation)", "route last planned"] {
+        assert!(svg.contains(text), "{text} missing");
+    }
+    assert!(svg.contains("the echo map and route at the end"));
 }

@@ -126,27 +126,49 @@ fn write_file(path: &Path, body: &str) -> Result<(), BenchError> {
 
 /// Re-runs `row` with navigator `n` and renders its trajectory; also says
 /// whether the re-run ended as the recorded run did.
+/// An episode run again: its scene, trajectory, plot, whether its outcome
+/// is the recorded one, and the navigator's map at the end.
+struct Replay {
+    scene: crate::families::GeneratedScene,
+    ep: crate::sim::Episode,
+    svg: String,
+    same: bool,
+    map: Option<crate::navigator::map_view::MapView>,
+}
+
 fn replay(
     result: &BenchResult,
     factories: &[Box<dyn NavigatorFactory>],
     n: usize,
     row: &EpisodeRow,
-) -> Result<(crate::families::GeneratedScene, crate::sim::Episode, String, bool), BenchError> {
+) -> Result<Replay, BenchError> {
     let cfg = &result.config;
     let scene = runner::scene(row.family, cfg.seed, cfg.split, row.index)?;
-    let ep = runner::trace(&scene, factories[n].as_ref());
-    let svg = crate::plot::render_svg(&scene.scenario, &ep).map_err(|source| BenchError::Plot {
-        navigator: cfg.navigators[n].clone(),
+    let (ep, map) = runner::trace(&scene, factories[n].as_ref());
+    let svg =
+        crate::plot::render_svg(&scene.scenario, &ep).map_err(|e| plot_error(result, n, row, e))?;
+    let same = row.runs.get(n).is_some_and(|r| r.outcome == Outcome::of(&ep.metrics));
+    Ok(Replay { scene, ep, svg, same, map })
+}
+
+fn plot_error(
+    result: &BenchResult,
+    n: usize,
+    row: &EpisodeRow,
+    source: crate::plot::PlotError,
+) -> BenchError {
+    BenchError::Plot {
+        navigator: result.config.navigators[n].clone(),
         family: row.family,
         index: row.index,
         source,
-    })?;
-    let same = row.runs.get(n).is_some_and(|r| r.outcome == Outcome::of(&ep.metrics));
-    Ok((scene, ep, svg, same))
+    }
 }
 
 /// `--trace DIR`: every run of the result (meant for an `--only` episode)
-/// as `<navigator>-<family>-<index>.{toml,csv,svg}`.
+/// as `<navigator>-<family>-<index>.{toml,csv,svg}`, and for navigators
+/// with a map ([`Navigator::map_view`](crate::navigator::Navigator::map_view))
+/// `<navigator>-<family>-<index>-map.svg`: the map and route at the end.
 pub fn trace_dir(
     result: &BenchResult,
     factories: &[Box<dyn NavigatorFactory>],
@@ -155,8 +177,13 @@ pub fn trace_dir(
     create_dir(dir)?;
     for row in &result.rows {
         for (n, name) in result.config.navigators.iter().enumerate() {
-            let (scene, ep, svg, _) = replay(result, factories, n, row)?;
+            let Replay { scene, ep, svg, map, .. } = replay(result, factories, n, row)?;
             let stem = dir.join(file_stem(name, row));
+            if let Some(map) = &map {
+                let plot = crate::map_plot::render_map_svg(&scene.scenario, &ep, map)
+                    .map_err(|e| plot_error(result, n, row, e))?;
+                write_file(&dir.join(format!("{}-map.svg", file_stem(name, row))), &plot)?;
+            }
             let comment = format!("{}: {name}", reproduce_command(result, name, row));
             let toml = crate::families::files::to_toml(&scene.scenario, &comment)
                 .map_err(BenchError::Scene)?;
@@ -301,7 +328,7 @@ pub fn write(
         h.push_str("<p>No failures.</p>\n");
     }
     for (f, rep) in chosen.iter().zip(replays) {
-        let (_, ep, svg, same) = rep?;
+        let Replay { ep, svg, same, .. } = rep?;
         let name = &cfg.navigators[f.navigator];
         let file = format!("{}.svg", file_stem(name, f.row));
         write_file(&gallery.join(&file), &svg)?;

@@ -117,8 +117,13 @@ pub fn run_one(scene: &GeneratedScene, factory: &dyn NavigatorFactory) -> (Run, 
 
 /// Runs one navigator on one scene and keeps the whole trajectory (for
 /// plots and `--trace`); the same episode as [`run_one`]'s, step for step.
-pub fn trace(scene: &GeneratedScene, factory: &dyn NavigatorFactory) -> Episode {
-    Sim::new(scene.scenario.clone(), factory.build(&scene.scenario)).run()
+pub fn trace(
+    scene: &GeneratedScene,
+    factory: &dyn NavigatorFactory,
+) -> (Episode, Option<crate::navigator::map_view::MapView>) {
+    let mut sim = Sim::new(scene.scenario.clone(), factory.build(&scene.scenario));
+    let ep = sim.run();
+    (ep, sim.map_view())
 }
 
 /// Runs `config`'s shard `shard` with `factories` (one per navigator, in

@@ -23,6 +23,7 @@ pub mod bug2;
 pub mod configured;
 pub mod dwa;
 pub mod fuzzy;
+pub mod map_view;
 mod registry;
 pub mod route;
 mod sensing;
@@ -114,6 +115,11 @@ pub trait Navigator: Send {
     /// to the time limit). Navigators that never give up keep the default.
     fn gave_up(&self) -> bool {
         false
+    }
+    /// Its map and route as they are now, for traces; navigators without
+    /// a map keep the default (none).
+    fn map_view(&self) -> Option<map_view::MapView> {
+        None
     }
 }
 

@@ -45,6 +45,7 @@ pub mod wedge;
 pub use config::RouteConfig;
 
 use super::fuzzy::{NavigatorConfig, govern};
+use super::map_view::MapView;
 use super::{
     Command, Label, LegendEntry, Navigator, NavigatorEntry, NavigatorError, NavigatorFactory,
     Observation, Rgb, cone_offsets, front_min, target_errors,
@@ -549,5 +550,34 @@ impl Navigator for RouteNavigator {
 
     fn legend(&self) -> &'static [LegendEntry] {
         LEGEND
+    }
+
+    fn map_view(&self) -> Option<MapView> {
+        use super::map_view::CellView;
+        let map = self.map.as_ref()?;
+        let (w, h) = map.size();
+        let cells = (0..h)
+            .flat_map(|y| (0..w).map(move |x| (x, y)))
+            .map(|c| {
+                if map.firm(c) {
+                    CellView::Firm
+                } else if map.occupied(c) {
+                    CellView::Occupied
+                } else if map.blocked(c) {
+                    CellView::Blocked
+                } else if map.cautious(c) || map.tight_cost(c) > 0.0 {
+                    CellView::Costly
+                } else {
+                    CellView::Open
+                }
+            })
+            .collect();
+        Some(MapView {
+            origin: map.bounds().0,
+            cell: map.cell(),
+            size: (w, h),
+            cells,
+            route: self.route.as_ref().map(|r| r.points.clone()).unwrap_or_default(),
+        })
     }
 }
