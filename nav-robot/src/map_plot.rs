@@ -4,7 +4,7 @@
 //! episode's plot by `bench --only I --trace DIR`.
 
 use crate::navigator::map_view::{CellView, MapView};
-use crate::plot::{PlotError, err, extent};
+use crate::plot::{PlotError, err, extent, svg_chart};
 use crate::scenario::Scenario;
 use crate::sim::Episode;
 use plotters::prelude::*;
@@ -24,26 +24,8 @@ fn style(c: CellView) -> (RGBColor, &'static str) {
 pub fn render_map_svg(sc: &Scenario, ep: &Episode, map: &MapView) -> Result<String, PlotError> {
     let world = sc.world();
     let (x0, x1, y0, y1) = extent(sc, ep);
-    let scale = 900.0 / (x1 - x0).max(y1 - y0);
-    let size = (((x1 - x0) * scale) as u32 + 120, ((y1 - y0) * scale) as u32 + 110);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(err)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(format!("{}: the echo map and route at the end", sc.name), ("sans-serif", 20))
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(50)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(err)?;
-        chart
-            .configure_mesh()
-            .x_desc("x (m)")
-            .y_desc("y (m)")
-            .light_line_style(WHITE.mix(0.0))
-            .draw()
-            .map_err(err)?;
+    let title = format!("{}: the echo map and route at the end", sc.name);
+    svg_chart((x0, x1, y0, y1), &title, |chart, _| {
         let inside = |p: [f64; 2]| {
             p[0] + map.cell >= x0 && p[0] <= x1 && p[1] + map.cell >= y0 && p[1] <= y1
         };
@@ -93,14 +75,6 @@ pub fn render_map_svg(sc: &Scenario, ep: &Episode, map: &MapView) -> Result<Stri
             .map_err(err)?
             .label("robot at the end, target")
             .legend(|(x, y)| Circle::new((x + 7, y), 5, BLUE.filled()));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }

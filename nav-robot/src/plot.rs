@@ -7,6 +7,7 @@ use crate::robot::{Pose, RobotParams};
 use crate::scenario::Scenario;
 use crate::sim::Episode;
 use crate::sonar::SonarMount;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 /// Why a plot failed.
@@ -46,33 +47,24 @@ pub(crate) fn extent(sc: &Scenario, ep: &Episode) -> (f64, f64, f64, f64) {
     (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad)
 }
 
-/// Renders the episode as an SVG document.
-pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
-    let world = sc.world();
-    let (x0, x1, y0, y1) = extent(sc, ep);
-    // Equal scale on both axes.
+/// A chart in metres on an SVG page.
+pub(crate) type Chart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// An SVG document of one chart over `extent` (`x0, x1, y0, y1`, metres)
+/// at equal scale on both axes, captioned `title`: `draw` draws the series
+/// (given the scale, pixels per metre), then the legend goes top left.
+pub(crate) fn svg_chart(
+    (x0, x1, y0, y1): (f64, f64, f64, f64),
+    title: &str,
+    draw: impl FnOnce(&mut Chart<'_, '_>, f64) -> Result<(), PlotError>,
+) -> Result<String, PlotError> {
     let scale = 900.0 / (x1 - x0).max(y1 - y0);
     let size = (((x1 - x0) * scale) as u32 + 120, ((y1 - y0) * scale) as u32 + 110);
-
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(err)?;
-        let m = &ep.metrics;
-        let title = format!(
-            "{}: {} in {:.1} s, path {:.2} m, clearance {:.2} m",
-            sc.name,
-            if m.reached {
-                "reached"
-            } else if m.collision {
-                "COLLISION"
-            } else {
-                "NOT reached"
-            },
-            m.time_s,
-            m.path_length_m,
-            m.min_clearance_m
-        );
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 20))
             .margin(10)
@@ -87,7 +79,38 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;
+        draw(&mut chart, scale)?;
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()
+            .map_err(err)?;
+        root.present().map_err(err)?;
+    }
+    Ok(svg)
+}
 
+/// Renders the episode as an SVG document.
+pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
+    let world = sc.world();
+    let m = &ep.metrics;
+    let title = format!(
+        "{}: {} in {:.1} s, path {:.2} m, clearance {:.2} m",
+        sc.name,
+        if m.reached {
+            "reached"
+        } else if m.collision {
+            "COLLISION"
+        } else {
+            "NOT reached"
+        },
+        m.time_s,
+        m.path_length_m,
+        m.min_clearance_m
+    );
+    svg_chart(extent(sc, ep), &title, |chart, scale| {
         // Obstacles.
         let polys = world.statics.iter().map(|o| {
             Polygon::new(
@@ -204,16 +227,8 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
             .map_err(err)?
             .label("target (tolerance circle)")
             .legend(|(x, y)| Circle::new((x + 7, y), 5, BLACK.stroke_width(1)));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
-        root.present().map_err(err)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// The world-frame segment from a sonar's mount along its axis, `range`
