@@ -62,7 +62,8 @@ pub struct BenchArgs {
     #[arg(long, value_name = "DIR", requires = "only")]
     pub trace: Option<PathBuf>,
     /// Interpret the fuzzy navigators' specs (`flc_rt.fzl`, `flc_ro.fzl`,
-    /// `route_blend.fzl`) from DIR instead of the compiled-in controllers.
+    /// `route_blend.fzl`, `route_turn.fzl`) from DIR instead of the
+    /// compiled-in controllers.
     #[arg(long, value_name = "DIR")]
     pub specs: Option<PathBuf>,
     /// `fuzzy-route`'s settings: a TOML file of `RouteConfig` fields.

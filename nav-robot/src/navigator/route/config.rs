@@ -102,12 +102,34 @@ pub struct RouteConfig {
     pub guard_range: f64,
     /// The guard keeps the footprint this far from every echo point, metres.
     pub guard_margin: f64,
+    /// A point the footprint is already within `guard_margin` of stops
+    /// only commands that bring the footprint nearer it (`false`: every
+    /// command that sweeps within the margin), so that a robot that came
+    /// that close can leave.
+    pub guard_escape: bool,
     /// A back-off only drives the rear into the footprints of this many
     /// past poses (space the robot's own body has just occupied).
     pub trail_len: usize,
     /// Check every command with the guard (`false`: only back-offs, against
     /// the trail).
     pub guard_all: bool,
+    /// A diagnostic, not a navigator setting: the echo map holds the
+    /// scene's true static obstacles (firm, never fading) instead of the
+    /// sonar's echoes ([`truth`](super::truth)).
+    pub oracle_map: bool,
+    /// A diagnostic, not a navigator setting: the guard sweeps against the
+    /// true outlines of the static obstacles within `guard_range` instead
+    /// of the remembered echo points ([`truth`](super::truth)).
+    pub oracle_guard: bool,
+    /// A diagnostic: echoes put evidence only on the 0.1 m cells that a
+    /// true static outline crosses (the arcs' smear off the surfaces is
+    /// dropped; what the echoes miss stays missing).
+    pub oracle_phantoms: bool,
+    /// A diagnostic: the echo map holds the true static outlines that a
+    /// perfect range sensor would have seen so far (within `map_range`,
+    /// ±105° of the heading like the front ring, in line of sight), never
+    /// fading, instead of the sonar's echoes.
+    pub oracle_seen: bool,
 }
 
 /// Nine of the defaults were chosen by a random search over ten of these
@@ -146,13 +168,28 @@ impl Default for RouteConfig {
             guard_view_tol: 0.35,
             guard_range: 1.5,
             guard_margin: 0.022,
+            guard_escape: true,
             trail_len: 40,
             guard_all: true,
+            oracle_map: false,
+            oracle_guard: false,
+            oracle_phantoms: false,
+            oracle_seen: false,
         }
     }
 }
 
 impl RouteConfig {
+    /// Does a perfect-sensing diagnostic replace the echoes in the map?
+    pub fn true_map(&self) -> bool {
+        self.oracle_map || self.oracle_seen
+    }
+
+    /// Does a perfect-sensing diagnostic read the scene?
+    pub fn reads_scene(&self) -> bool {
+        self.true_map() || self.oracle_guard || self.oracle_phantoms
+    }
+
     /// Checks every setting is finite and in a range where the navigator
     /// works and stays bounded (the map is at most 4096² cells whatever
     /// the settings); the message names the first bad field.

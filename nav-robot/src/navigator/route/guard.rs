@@ -39,15 +39,39 @@ pub fn sweep_hits(
     points: &[Vec2],
     margin: f64,
 ) -> bool {
-    let [hx, hy] = robot.half_extents();
-    let (hx, hy) = (hx + margin, hy + margin);
+    sweep(robot, pose, (v_r, v_l), dt, points, margin, false)
+}
+
+/// How far `p` lies outside the footprint at `q`, in the box norm: the
+/// larger of its distances beyond the half length and the half width
+/// (negative inside). The footprint grown by `m` holds `p` when this is at
+/// most `m`.
+fn box_gap([hx, hy]: [f64; 2], q: Pose, p: Vec2) -> f64 {
+    let (s, c) = q.theta.sin_cos();
+    let (dx, dy) = (p[0] - q.x, p[1] - q.y);
+    let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+    (lx.abs() - hx).max(ly.abs() - hy)
+}
+
+/// [`sweep_hits`]; with `escape`, a point already within `margin` of the
+/// footprint counts only where the sweep brings the footprint nearer it
+/// than it is now, so that a robot that has come that close (an unseen
+/// face, a turn's corner) may still leave or slide along, never close in.
+fn sweep(
+    robot: &RobotParams,
+    pose: Pose,
+    (v_r, v_l): (f64, f64),
+    dt: f64,
+    points: &[Vec2],
+    margin: f64,
+    escape: bool,
+) -> bool {
+    let half = robot.half_extents();
     (1..=SWEEP_STEPS).any(|k| {
         let q = robot.step(pose, v_r, v_l, dt * k as f64 / SWEEP_STEPS as f64);
-        let (s, c) = q.theta.sin_cos();
-        points.iter().any(|p| {
-            let (dx, dy) = (p[0] - q.x, p[1] - q.y);
-            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
-            lx.abs() <= hx && ly.abs() <= hy
+        points.iter().any(|&p| {
+            let gap = box_gap(half, q, p);
+            gap <= margin && !(escape && gap >= box_gap(half, pose, p))
         })
     })
 }
@@ -67,7 +91,9 @@ pub enum Guarded {
 /// sweep is clear, otherwise the first clear one of the fallbacks listed in
 /// the module documentation, `turn_speed` being the wheel speed of a turn on
 /// the spot. A fallback that reverses is only taken when `rear_clear` says
-/// so (the sonars do not see behind; see [`Trail`]).
+/// so (the sonars do not see behind; see [`Trail`]). With `escape`, the
+/// sweeps let the robot leave points it is already within `margin` of (see
+/// [`sweep`]).
 #[allow(clippy::too_many_arguments)]
 pub fn guard(
     robot: &RobotParams,
@@ -76,10 +102,11 @@ pub fn guard(
     dt: f64,
     points: &[Vec2],
     margin: f64,
+    escape: bool,
     turn_speed: f64,
     rear_clear: impl Fn((f64, f64)) -> bool,
 ) -> ((f64, f64), Guarded) {
-    let swept = |c: (f64, f64)| !sweep_hits(robot, pose, c.0, c.1, dt, points, margin);
+    let swept = |c: (f64, f64)| !sweep(robot, pose, c, dt, points, margin, escape);
     let clear = |c: (f64, f64)| swept(c) && (c.0 + c.1 >= 0.0 || rear_clear(c));
     if swept((v_r, v_l)) {
         return ((v_r, v_l), Guarded::Kept);
@@ -122,6 +149,36 @@ mod tests {
     }
 
     #[test]
+    fn a_robot_already_within_the_margin_may_slide_along_or_leave_but_not_close_in() {
+        // A point beside the left face's middle, 0.23 m from the axis: 1.5
+        // cm outside the face (half width 0.215), inside the 2 cm margin.
+        let side = [[0.0, 0.23]];
+        // Straight on keeps it 1.5 cm from the face: within the margin at
+        // every sub-step, so the plain sweep refuses it; so does every
+        // fallback (standing, the turns on the spot swing the face nearer,
+        // backing keeps 1.5 cm): stopped for good.
+        assert_eq!(
+            guard(&P, AT, (0.2, 0.2), 0.3, &side, 0.02, false, 0.15, |_| true).1,
+            Guarded::Stopped
+        );
+        // With `escape` the same command is kept (never nearer than now)...
+        assert_eq!(
+            guard(&P, AT, (0.2, 0.2), 0.3, &side, 0.02, true, 0.15, |_| true),
+            ((0.2, 0.2), Guarded::Kept)
+        );
+        // ... and a right turn (v_l > v_r) is not: the body turns about a
+        // centre on its right, which swings the left face into the point.
+        // Its fallbacks close in too (half speed with the same turn, both
+        // turns on the spot: a point at the middle of a face comes nearer
+        // as the face turns under it); the straight reverse keeps 1.5 cm.
+        assert!(sweep(&P, AT, (0.1, 0.3), 0.3, &side, 0.02, true));
+        assert_eq!(
+            guard(&P, AT, (0.1, 0.3), 0.3, &side, 0.02, true, 0.15, |_| true),
+            ((-0.15, -0.15), Guarded::Replaced)
+        );
+    }
+
+    #[test]
     fn the_guard_falls_back_in_order() {
         // A wall across the front 0.29 m ahead, 0.015 m beyond the grown
         // face: forward is unsafe; so is the smallest turn on the spot, as
@@ -129,24 +186,24 @@ mod tests {
         // m/s) reaches x = 0.275 cos 0.09 + 0.235 sin 0.09 = 0.295; backing
         // is safe.
         let wall: Vec<Vec2> = (0..21).map(|k| [0.29, -0.5 + 0.05 * k as f64]).collect();
-        let (c, g) = guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, 0.15, |_| true);
+        let (c, g) = guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, false, 0.15, |_| true);
         assert_eq!(g, Guarded::Replaced);
         assert_eq!(c, (-0.15, -0.15));
         // Nothing around: kept.
         assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &[], 0.02, 0.15, |_| true),
+            guard(&P, AT, (0.4, 0.3), 0.3, &[], 0.02, false, 0.15, |_| true),
             ((0.4, 0.3), Guarded::Kept)
         );
         // Boxed in front and behind: stop.
         let mut boxed = wall.clone();
         boxed.extend(wall.iter().map(|p| [-p[0], p[1]]));
         assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &boxed, 0.02, 0.15, |_| true).1,
+            guard(&P, AT, (0.4, 0.3), 0.3, &boxed, 0.02, false, 0.15, |_| true).1,
             Guarded::Stopped
         );
         // Nothing seen behind, but the rear is not known to be clear: stop.
         assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, 0.15, |_| false).1,
+            guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, false, 0.15, |_| false).1,
             Guarded::Stopped
         );
     }

@@ -40,6 +40,7 @@ pub mod guard;
 pub mod plan;
 pub mod progress;
 pub mod recall;
+pub mod truth;
 pub mod wedge;
 
 pub use config::RouteConfig;
@@ -78,12 +79,17 @@ pub struct RouteFactory {
 
 impl NavigatorFactory for RouteFactory {
     fn build(&self, scenario: &Scenario) -> Box<dyn Navigator> {
-        Box::new(RouteNavigator::new(
+        let mut nav = RouteNavigator::new(
             self.config,
             &self.loaded,
             scenario.sonar.max_range,
             scenario.sonar.cone_deg,
-        ))
+        );
+        if self.config.reads_scene() {
+            // The perfect-sensing diagnostic reads the scene.
+            nav.truth = Some(truth::Truth::of(scenario));
+        }
+        Box::new(nav)
     }
 
     fn describe(&self) -> String {
@@ -145,6 +151,9 @@ pub struct RouteNavigator {
     fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
+    /// The scene's static obstacles, for the perfect-sensing diagnostic
+    /// (`oracle_map`, `oracle_guard`; `None` otherwise).
+    truth: Option<truth::Truth>,
 }
 
 impl std::fmt::Debug for RouteNavigator {
@@ -189,6 +198,7 @@ impl RouteNavigator {
             wedge: wedge::Wedge::default(),
             fresh_starts: 0,
             gave_up: false,
+            truth: None,
         }
     }
 
@@ -202,17 +212,22 @@ impl RouteNavigator {
             return Command { v_r: r, v_l: l, label };
         }
         self.guard_points.clear();
-        self.guard_points.extend(self.recent.points());
-        let (pts, trail) = (&self.guard_points, &self.trail);
+        match &self.truth {
+            Some(t) if c.oracle_guard => {
+                self.guard_points.extend(t.near(obs.pose, c.guard_range, obs.t));
+            }
+            _ => self.guard_points.extend(self.recent.points()),
+        }
         let ((r, l), g) = guard::guard(
             obs.robot,
             obs.pose,
             (r, l),
             obs.dt,
-            pts,
+            &self.guard_points,
             c.guard_margin,
+            c.guard_escape,
             c.turn_speed,
-            |cmd| trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt),
+            |cmd| self.rear_clear(obs, cmd),
         );
         let label = match g {
             guard::Guarded::Kept => label,
@@ -223,8 +238,18 @@ impl RouteNavigator {
         Command { v_r: r, v_l: l, label }
     }
 
+    /// May `cmd` reverse? Only into the robot's own recent footprints, as
+    /// nothing looks behind; with the perfect-sensing guard
+    /// (`oracle_guard`) always, as the true outlines cover the rear and the
+    /// guard sweeps the reverse against them.
+    fn rear_clear(&self, obs: &Observation<'_>, cmd: (f64, f64)) -> bool {
+        (self.config.oracle_guard && self.truth.is_some())
+            || self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt)
+    }
+
     fn remember(&mut self, obs: &Observation<'_>) {
         let c = self.config;
+        let fresh = self.map.is_none();
         let map = self.map.get_or_insert_with(|| {
             let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
             let lo = [p[0].min(t[0]) - c.margin, p[1].min(t[1]) - c.margin];
@@ -249,6 +274,19 @@ impl RouteNavigator {
             if let Some(grown) = map.grown([p[0] - m, p[1] - m], [p[0] + m, p[1] + m]) {
                 *map = grown;
             }
+        }
+        if let Some(t) = self.truth.as_mut().filter(|_| c.true_map()) {
+            // The perfect-sensing diagnostics: the true obstacles (all, or
+            // those seen so far), no echoes.
+            if c.oracle_map {
+                t.stamp(map);
+            } else {
+                if fresh {
+                    t.stamp_seen(map);
+                }
+                t.see(map, obs.pose, obs.t, c.map_range, 105f64.to_radians());
+            }
+            return;
         }
         let (s, co) = obs.pose.theta.sin_cos();
         let half = self.cone / 2.0;
@@ -290,10 +328,13 @@ impl RouteNavigator {
                 continue;
             }
             let arc = ARC.map(|k| ray(o, dir + k * half, r));
+            let phantom = |q: Vec2| {
+                c.oracle_phantoms && self.truth.as_ref().is_some_and(|t| !t.near_static(q))
+            };
             let explained = arc.map(|q| map.explained(q));
             let all = explained.iter().all(|&e| e);
             for (q, e) in arc.into_iter().zip(explained) {
-                if all || !e {
+                if (all || !e) && !phantom(q) {
                     map.add(q, 1, r);
                 }
             }
@@ -409,6 +450,7 @@ impl Navigator for RouteNavigator {
             self.map.as_ref().is_some_and(|m| !line_of_sight(m, p, wp, c.free_radius))
         });
         if self.steps > 0
+            && !c.true_map()
             && self.steps.is_multiple_of(c.fade_every.max(1))
             && let Some(m) = &mut self.map
         {
@@ -418,7 +460,7 @@ impl Navigator for RouteNavigator {
         }
         if self.steps.is_multiple_of(c.replan_every.max(1)) || blocked_ahead {
             self.replan(p, obs.target);
-            if self.route.is_none() {
+            if self.route.is_none() && !c.true_map() {
                 // No way through what is remembered: forget the weakest
                 // evidence and try again next step.
                 if let Some(m) = &mut self.map {
@@ -514,7 +556,7 @@ impl Navigator for RouteNavigator {
             let at = |v: f64, om: f64| (v - om, v + om);
             let mut cmd = at(creep * c.turn_speed, s * (1.0 - 0.5 * creep.abs()));
             let mut mode = if creep < -0.5 { "back-off" } else { "turn" };
-            let rear_clear = |cmd| self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt);
+            let rear_clear = |cmd| self.rear_clear(obs, cmd);
             if cmd.0 + cmd.1 < 0.0 && !rear_clear(cmd) {
                 let straight = at(creep * c.turn_speed, 0.0);
                 (cmd, mode) =
