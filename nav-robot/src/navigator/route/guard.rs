@@ -91,9 +91,10 @@ pub enum Guarded {
 /// sweep is clear, otherwise the first clear one of the fallbacks listed in
 /// the module documentation, `turn_speed` being the wheel speed of a turn on
 /// the spot. A fallback that reverses is only taken when `rear_clear` says
-/// so (the sonars do not see behind; see [`Trail`]). With `escape`, the
-/// sweeps let the robot leave points it is already within `margin` of (see
-/// [`sweep`]).
+/// so (the sonars do not see behind; see [`Trail`]). With `escape`, a point
+/// the footprint is already within `margin` of counts only where a sweep
+/// brings the footprint nearer it than it is now, so that the robot may
+/// leave it or slide along, never close in.
 #[allow(clippy::too_many_arguments)]
 pub fn guard(
     robot: &RobotParams,
