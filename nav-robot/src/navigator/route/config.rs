@@ -68,7 +68,11 @@ pub struct RouteConfig {
     pub yield_rate: f64,
     /// Movers farther than this are ignored, metres.
     pub yield_range: f64,
-    /// Every this many steps the map forgets one point of evidence per cell.
+    /// Every this many steps the map forgets one point of evidence per cell
+    /// (0: never; evidence then goes only where rays pass through, or when
+    /// no route is left). A static world's walls stay where they were seen,
+    /// so a dead end explored is not explored again; a mover's trace is
+    /// crossed out by the rays that later pass through it.
     pub fade_every: usize,
     /// Consecutive failed replannings after which the navigator gives up
     /// (the outcome `gave-up`, labelled `no-route`).
@@ -157,7 +161,7 @@ impl Default for RouteConfig {
             turn_speed: 0.27,
             yield_rate: 0.15,
             yield_range: 1.5,
-            fade_every: 22,
+            fade_every: 0,
             give_up_after: 30,
             give_up_time: 60.0,
             progress_cell: 1.0,
@@ -233,7 +237,7 @@ impl RouteConfig {
         }
         let counts = [
             ("replan_every", self.replan_every, 1, 1000),
-            ("fade_every", self.fade_every, 1, 100_000),
+            ("fade_every", self.fade_every, 0, 100_000),
             ("firm_fade", self.firm_fade, 1, 100_000),
             ("give_up_after", self.give_up_after, 1, 100_000),
             ("trail_len", self.trail_len, 0, 10_000),

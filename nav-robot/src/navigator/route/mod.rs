@@ -450,12 +450,13 @@ impl Navigator for RouteNavigator {
             self.map.as_ref().is_some_and(|m| !line_of_sight(m, p, wp, c.free_radius))
         });
         if self.steps > 0
+            && c.fade_every > 0
             && !c.true_map()
-            && self.steps.is_multiple_of(c.fade_every.max(1))
+            && self.steps.is_multiple_of(c.fade_every)
             && let Some(m) = &mut self.map
         {
             // Firm cells (seen from close by) fade every `firm_fade`-th time.
-            let fades = self.steps / c.fade_every.max(1);
+            let fades = self.steps / c.fade_every;
             m.fade_where(1, fades.is_multiple_of(c.firm_fade.max(1)));
         }
         if self.steps.is_multiple_of(c.replan_every.max(1)) || blocked_ahead {
