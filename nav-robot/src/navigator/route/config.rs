@@ -44,7 +44,7 @@ pub struct RouteConfig {
     pub probe_radius: f64,
     /// Firm cells lose a point only every this many fades (1: as every
     /// other cell): a wall seen from close by stays remembered longer than
-    /// one seen from afar.
+    /// one seen from afar (no effect while `fade_every` is 0).
     pub firm_fade: usize,
     /// Steps between replannings (also replanned when the route is blocked).
     pub replan_every: usize,

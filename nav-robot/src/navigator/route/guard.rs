@@ -239,13 +239,8 @@ impl Trail {
     /// True when `p` lies inside the footprint at one of the remembered
     /// poses.
     pub fn covers(&self, robot: &RobotParams, p: Vec2) -> bool {
-        let [hx, hy] = robot.half_extents();
-        self.poses.iter().any(|q| {
-            let (s, c) = q.theta.sin_cos();
-            let (dx, dy) = (p[0] - q.x, p[1] - q.y);
-            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
-            lx.abs() <= hx && ly.abs() <= hy
-        })
+        let half = robot.half_extents();
+        self.poses.iter().any(|&q| box_gap(half, q, p) <= 0.0)
     }
 
     /// True when driving `(v_r, v_l)` for `dt` keeps the footprint's rear
