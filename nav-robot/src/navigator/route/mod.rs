@@ -151,8 +151,8 @@ pub struct RouteNavigator {
     fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
-    /// The scene's static obstacles, for the perfect-sensing diagnostic
-    /// (`oracle_map`, `oracle_guard`; `None` otherwise).
+    /// The scene, for the perfect-sensing diagnostics
+    /// ([`RouteConfig::reads_scene`]; `None` otherwise).
     truth: Option<truth::Truth>,
 }
 
@@ -249,7 +249,7 @@ impl RouteNavigator {
 
     fn remember(&mut self, obs: &Observation<'_>) {
         let c = self.config;
-        let fresh = self.map.is_none();
+        let mut fresh = self.map.is_none();
         let map = self.map.get_or_insert_with(|| {
             let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
             let lo = [p[0].min(t[0]) - c.margin, p[1].min(t[1]) - c.margin];
@@ -273,18 +273,22 @@ impl RouteNavigator {
             let m = c.margin;
             if let Some(grown) = map.grown([p[0] - m, p[1] - m], [p[0] + m, p[1] + m]) {
                 *map = grown;
+                fresh = true;
             }
         }
         if let Some(t) = self.truth.as_mut().filter(|_| c.true_map()) {
             // The perfect-sensing diagnostics: the true obstacles (all, or
-            // those seen so far), no echoes.
+            // those seen so far), no echoes. A grown map has the old
+            // cells' evidence; stamping again covers its new cells.
             if c.oracle_map {
-                t.stamp(map);
+                if fresh {
+                    t.stamp(map);
+                }
             } else {
                 if fresh {
                     t.stamp_seen(map);
                 }
-                t.see(map, obs.pose, obs.t, c.map_range, 105f64.to_radians());
+                t.see(map, obs.pose, obs.t, c.map_range, truth::FRONT_FIELD_DEG.to_radians());
             }
             return;
         }

@@ -17,6 +17,10 @@ use crate::world::{MovingObstacle, World};
 /// under a tenth of the echo map's cell.
 pub const SAMPLE: f64 = 0.01;
 
+/// Half the front ring's field, degrees: its ±90° sonars' cones reach 15°
+/// beyond their axes.
+pub const FRONT_FIELD_DEG: f64 = 105.0;
+
 /// The scene as the simulator builds it ([`Scenario::world`]: the bounds
 /// as its walls), as points along the obstacles' outlines.
 #[derive(Debug, Clone)]
@@ -209,7 +213,7 @@ mod tests {
         let mut map = EchoMap::new([-0.55, -1.55], [3.45, 1.45], 0.1, 0.26, 0.5);
         let cell = |m: &EchoMap, p: Vec2| m.firm(m.cell_of(p).unwrap());
         let at = Pose { x: 0.0, y: 0.0, theta: 0.0 };
-        let (range, fov) = (3.0, 105f64.to_radians());
+        let (range, fov) = (3.0, FRONT_FIELD_DEG.to_radians());
         assert!(t.see(&mut map, at, 0.0, range, fov) > 0);
         assert!(cell(&map, [1.0, 0.0]) && cell(&map, [1.0, 0.45]), "the wall's face");
         assert!(!cell(&map, [2.1, 0.1]) && !cell(&map, [2.0, 0.0]), "behind the wall");
