@@ -316,3 +316,32 @@ vertices = [[-1.0, 1.0], [10.0, 1.0], [10.0, 2.0], [-1.0, 2.0]]
         assert!(m.path_length_m < 25.0, "seed {seed}: path {} m", m.path_length_m);
     }
 }
+
+#[test]
+fn with_perfect_sensing_the_paper_scenes_are_reached_and_the_guard_margin_holds() {
+    // The diagnostic settings (navigator/route/truth.rs): the map holds the
+    // true outlines and the guard sweeps against them, sampled every 1 cm.
+    // The guard then keeps every sample outside the footprint grown by
+    // `guard_margin` (2.2 cm) in x and y at the end of every step (the
+    // sweep's last sub-step is the step's pose). The edge between two
+    // samples 1 cm apart cannot cut into that box along a face, and at a
+    // corner by at most half its length, 0.5 cm along the diagonal: still
+    // 2.2 √2 − 0.5 ≈ 2.6 cm from the footprint's corner. So the true
+    // clearance stays at least 2.2 cm; the test allows 2.1.
+    let route = nav_robot::navigator::route::RouteConfig {
+        oracle_map: true,
+        oracle_guard: true,
+        ..Default::default()
+    };
+    let f =
+        (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions { route, ..Default::default() })
+            .unwrap();
+    for p in paper_scenarios() {
+        let sc = Scenario::from_file(&p).unwrap();
+        let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "{}: {m:?}", p.display());
+        if sc.moving.is_empty() {
+            assert!(m.min_clearance_m >= 0.021, "{}: {}", p.display(), m.min_clearance_m);
+        }
+    }
+}
