@@ -129,6 +129,26 @@ pub struct RouteConfig {
     /// true static outline crosses (the arcs' smear off the surfaces is
     /// dropped; what the echoes miss stays missing).
     pub oracle_phantoms: bool,
+    /// Seconds over which a command is rolled out against the movers'
+    /// forecast ([`give_way`](super::give_way)).
+    pub give_way_horizon: f64,
+    /// Giving way keeps the footprint this far from a mover's forecast
+    /// outline, metres.
+    pub give_way_margin: f64,
+    /// Wheel speed of giving way's dash straight ahead, m/s.
+    pub dash_speed: f64,
+    /// Give way to the movers the sonar ring sees coming
+    /// ([`tracks`](super::tracks), [`give_way`](super::give_way)).
+    pub give_way: bool,
+    /// A moving echo stays in the forecast this long, seconds.
+    pub track_memory: f64,
+    /// Echoes read while the heading changed more than this in one of the
+    /// last two periods are not taken for movers, radians.
+    pub track_max_turn: f64,
+    /// A diagnostic: the robot gives way ([`give_way`](super::give_way))
+    /// to the movers where their true paths will take them (perfect
+    /// prediction).
+    pub oracle_movers: bool,
     /// A diagnostic: the echo map holds the true static outlines that a
     /// perfect range sensor would have seen so far (within `map_range`,
     /// ±105° of the heading like the front ring, in line of sight), never
@@ -179,6 +199,13 @@ impl Default for RouteConfig {
             oracle_guard: false,
             oracle_phantoms: false,
             oracle_seen: false,
+            give_way_horizon: 3.0,
+            give_way_margin: 0.05,
+            dash_speed: 0.5,
+            oracle_movers: false,
+            give_way: false,
+            track_memory: 0.9,
+            track_max_turn: 0.3,
         }
     }
 }
@@ -191,7 +218,7 @@ impl RouteConfig {
 
     /// Does a perfect-sensing diagnostic read the scene?
     pub fn reads_scene(&self) -> bool {
-        self.true_map() || self.oracle_guard || self.oracle_phantoms
+        self.true_map() || self.oracle_guard || self.oracle_phantoms || self.oracle_movers
     }
 
     /// Checks every setting is finite and in a range where the navigator
@@ -229,6 +256,11 @@ impl RouteConfig {
             ("guard_view_tol", self.guard_view_tol, 0.0, 3.15),
             ("guard_range", self.guard_range, 0.0, 10.0),
             ("guard_margin", self.guard_margin, 0.0, 0.5),
+            ("give_way_horizon", self.give_way_horizon, 0.0, 30.0),
+            ("give_way_margin", self.give_way_margin, 0.0, 1.0),
+            ("dash_speed", self.dash_speed, 0.0, 2.0),
+            ("track_memory", self.track_memory, 0.0, 60.0),
+            ("track_max_turn", self.track_max_turn, 0.0, 3.15),
         ];
         for (name, v, lo, hi) in reals {
             if !(lo..=hi).contains(&v) {

@@ -46,7 +46,7 @@ pub fn sweep_hits(
 /// larger of its distances beyond the half length and the half width
 /// (negative inside). The footprint grown by `m` holds `p` when this is at
 /// most `m`.
-fn box_gap([hx, hy]: [f64; 2], q: Pose, p: Vec2) -> f64 {
+pub(super) fn box_gap([hx, hy]: [f64; 2], q: Pose, p: Vec2) -> f64 {
     let (s, c) = q.theta.sin_cos();
     let (dx, dy) = (p[0] - q.x, p[1] - q.y);
     let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
@@ -74,6 +74,23 @@ fn sweep(
             gap <= margin && !(escape && gap >= box_gap(half, pose, p))
         })
     })
+}
+
+/// Would the guard send `cmd` as one of its fallbacks: its sweep clear
+/// (see [`guard`]) and, when it reverses, `rear_clear`?
+#[allow(clippy::too_many_arguments)]
+pub fn admissible(
+    robot: &RobotParams,
+    pose: Pose,
+    cmd: (f64, f64),
+    dt: f64,
+    points: &[Vec2],
+    margin: f64,
+    escape: bool,
+    rear_clear: impl Fn((f64, f64)) -> bool,
+) -> bool {
+    !sweep(robot, pose, cmd, dt, points, margin, escape)
+        && (cmd.0 + cmd.1 >= 0.0 || rear_clear(cmd))
 }
 
 /// What the guard did to a command.
@@ -108,7 +125,7 @@ pub fn guard(
     rear_clear: impl Fn((f64, f64)) -> bool,
 ) -> ((f64, f64), Guarded) {
     let swept = |c: (f64, f64)| !sweep(robot, pose, c, dt, points, margin, escape);
-    let clear = |c: (f64, f64)| swept(c) && (c.0 + c.1 >= 0.0 || rear_clear(c));
+    let clear = |c: (f64, f64)| admissible(robot, pose, c, dt, points, margin, escape, &rear_clear);
     if swept((v_r, v_l)) {
         return ((v_r, v_l), Guarded::Kept);
     }

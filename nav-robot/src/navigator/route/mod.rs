@@ -36,10 +36,12 @@
 
 mod config;
 pub mod echo_map;
+pub mod give_way;
 pub mod guard;
 pub mod plan;
 pub mod progress;
 pub mod recall;
+pub mod tracks;
 pub mod truth;
 pub mod wedge;
 
@@ -105,12 +107,14 @@ const TRACK: Rgb = [31, 119, 180];
 const AVOID: Rgb = [214, 39, 40];
 const TURN: Rgb = [44, 160, 44];
 const WAIT: Rgb = [255, 127, 14];
+const YIELD: Rgb = [148, 103, 189];
 
 const LEGEND: &[LegendEntry] = &[
     LegendEntry { colour: TRACK, text: "path: FLC-RT along the route" },
     LegendEntry { colour: AVOID, text: "path: FLC-RO blended in" },
     LegendEntry { colour: TURN, text: "path: turning on the spot" },
     LegendEntry { colour: WAIT, text: "path: stopped by the guard / no route" },
+    LegendEntry { colour: YIELD, text: "path: giving way to a mover" },
 ];
 
 /// The route navigator.
@@ -133,7 +137,11 @@ pub struct RouteNavigator {
     failures: usize,
     /// Readings of the last two steps and the forward speed commanded then.
     history: [(Vec<f64>, f64); 2],
+    /// The headings of the last two steps.
+    headings: [f64; 2],
     last_v: f64,
+    /// The moving echoes of the last `track_memory` seconds.
+    tracks: tracks::Tracks,
     /// Echo points of the last `guard_memory` seconds that no reading has
     /// seen past since, for the guard.
     recent: recall::Recall,
@@ -141,6 +149,8 @@ pub struct RouteNavigator {
     offsets: Vec<f64>,
     /// The guard's echo points this step (kept to reuse its allocation).
     guard_points: Vec<Vec2>,
+    /// The movers' forecast over the give-way horizon (its buffers reused).
+    horizon: give_way::Horizon,
     /// The robot's recent footprints (where it may back into).
     trail: guard::Trail,
     /// Ground covered and nearest approach, for giving up.
@@ -189,10 +199,13 @@ impl RouteNavigator {
             steps: 0,
             failures: 0,
             history: [(Vec::new(), 0.0), (Vec::new(), 0.0)],
+            headings: [0.0; 2],
             last_v: 0.0,
+            tracks: tracks::Tracks::default(),
             recent: recall::Recall::default(),
             offsets: cone_offsets(cone_deg, 3),
             guard_points: Vec::new(),
+            horizon: give_way::Horizon::default(),
             trail: guard::Trail::default(),
             progress: progress::Progress::default(),
             wedge: wedge::Wedge::default(),
@@ -217,6 +230,49 @@ impl RouteNavigator {
                 self.guard_points.extend(t.near(obs.pose, c.guard_range, obs.t));
             }
             _ => self.guard_points.extend(self.recent.points()),
+        }
+        let (mut r, mut l) = (r, l);
+        let mut label = label;
+        let forecast: Option<&dyn give_way::Forecast> = match &self.truth {
+            Some(t) if c.oracle_movers => Some(t),
+            _ if c.give_way && !self.tracks.is_empty() => Some(&self.tracks),
+            _ => None,
+        };
+        if let Some(t) = forecast {
+            // Giving way to the movers' forecast, among the commands the
+            // guard would send.
+            let p = [obs.pose.x, obs.pose.y];
+            let speed = c.dash_speed.max(c.turn_speed).max(0.5 * (r + l).abs());
+            let reach = speed * c.give_way_horizon
+                + 0.5 * obs.robot.length.hypot(obs.robot.width)
+                + c.give_way_margin;
+            self.horizon.fill(t, obs.t, c.give_way_horizon, p, reach);
+            let (cmd, g) = give_way::give_way(
+                &self.horizon,
+                obs.robot,
+                obs.pose,
+                (r, l),
+                &self.guard_points,
+                c.give_way_margin,
+                c.dash_speed,
+                c.turn_speed,
+                |cmd| {
+                    guard::admissible(
+                        obs.robot,
+                        obs.pose,
+                        cmd,
+                        obs.dt,
+                        &self.guard_points,
+                        c.guard_margin,
+                        c.guard_escape,
+                        |k| self.rear_clear(obs, k),
+                    )
+                },
+            );
+            if g == give_way::GaveWay::Replaced {
+                (r, l) = cmd;
+                label = Label { source: "give-way", mode: "give-way", colour: YIELD };
+            }
         }
         let ((r, l), g) = guard::guard(
             obs.robot,
@@ -377,6 +433,46 @@ impl RouteNavigator {
         best
     }
 
+    /// The echoes of the whole ring that close faster than `yield_rate`
+    /// beyond the robot's own approach in each of the last two periods
+    /// (and slower than 1 m/s), within `yield_range`, read while the robot
+    /// turned less than `track_max_turn` a period (a turning beam sweeps
+    /// onto nearer faces of what stands still).
+    fn moving_echoes(&self, obs: &Observation<'_>) -> Vec<tracks::MovingEcho> {
+        let c = self.config;
+        let [(r1, v1), (r2, v2)] = &self.history;
+        let turned = |a: f64, b: f64| wrap_angle(a - b).abs() > c.track_max_turn;
+        let [h1, h2] = self.headings;
+        if turned(obs.pose.theta, h1) || turned(h1, h2) {
+            return Vec::new();
+        }
+        let (s, co) = obs.pose.theta.sin_cos();
+        let now = &obs.scan.ranges;
+        let mut out = Vec::new();
+        for (i, (m, &axis)) in obs.ring.mounts().iter().zip(obs.ring.axes()).enumerate() {
+            let (Some(&a), Some(&b), Some(&x)) = (r2.get(i), r1.get(i), now.get(i)) else {
+                continue;
+            };
+            if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
+                continue;
+            }
+            let own = |v: f64| v * axis.cos();
+            let rate1 = (a - b) / obs.dt - own(*v2);
+            let rate2 = (b - x) / obs.dt - own(*v1);
+            let plausible = |r: f64| r > c.yield_rate && r < 1.0;
+            if plausible(rate1) && plausible(rate2) {
+                let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+                out.push(tracks::MovingEcho {
+                    origin,
+                    direction: obs.pose.theta + axis,
+                    range: x,
+                    rate: rate1.min(rate2),
+                });
+            }
+        }
+        out
+    }
+
     /// Forgets the echo map and the route planned on it (the next step
     /// maps and plans afresh).
     fn forget_map(&mut self) {
@@ -476,6 +572,11 @@ impl Navigator for RouteNavigator {
         self.steps += 1;
         self.trail.push(obs.pose, c.trail_len);
         let mover = self.mover(obs, 60f64.to_radians());
+        if c.give_way {
+            let echoes = self.moving_echoes(obs);
+            self.tracks.update(obs.t, c.track_memory, self.cone / 2.0, &echoes);
+        }
+        self.headings = [obs.pose.theta, self.headings[0]];
         self.history.swap(0, 1);
         self.history[0].0.clone_from(&obs.scan.ranges);
         self.history[0].1 = self.last_v;
@@ -582,6 +683,8 @@ impl Navigator for RouteNavigator {
         self.steps = 0;
         self.failures = 0;
         self.history = [(Vec::new(), 0.0), (Vec::new(), 0.0)];
+        self.headings = [0.0; 2];
+        self.tracks.clear();
         self.last_v = 0.0;
         self.recent.clear();
         self.trail.clear();

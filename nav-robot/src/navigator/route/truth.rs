@@ -150,6 +150,26 @@ impl Truth {
     }
 }
 
+/// Every this many outline samples of a mover go to the forecast (3 cm
+/// apart, under the give-way margin).
+const FORECAST_THIN: usize = 3;
+
+/// Perfect prediction (`oracle_movers`): the movers where their true paths
+/// take them.
+impl super::give_way::Forecast for Truth {
+    fn movers_at(&self, t: f64, centre: Vec2, range: f64, out: &mut Vec<Vec2>) {
+        for (m, shape) in &self.movers {
+            let [x, y] = m.position(t);
+            let reach = range
+                + m.shape.polygon.vertices.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max);
+            if (x - centre[0]).hypot(y - centre[1]) > reach {
+                continue;
+            }
+            out.extend(shape.iter().step_by(FORECAST_THIN).map(|p| [p[0] + x, p[1] + y]));
+        }
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
