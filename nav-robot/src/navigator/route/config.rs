@@ -145,6 +145,12 @@ pub struct RouteConfig {
     /// Echoes read while the heading changed more than this in one of the
     /// last two periods are not taken for movers, radians.
     pub track_max_turn: f64,
+    /// An echo whose arc lies wholly on cells that rays short of their
+    /// echoes crossed within this many scans is a mover too (0: off).
+    pub novel_scans: usize,
+    /// The speed at which such an echo is forecast to come at the sensor,
+    /// m/s.
+    pub novel_rate: f64,
     /// A diagnostic: the robot gives way ([`give_way`](super::give_way))
     /// to the movers where their true paths will take them (perfect
     /// prediction).
@@ -206,6 +212,8 @@ impl Default for RouteConfig {
             give_way: false,
             track_memory: 0.9,
             track_max_turn: 0.3,
+            novel_scans: 10,
+            novel_rate: 0.3,
         }
     }
 }
@@ -261,6 +269,7 @@ impl RouteConfig {
             ("dash_speed", self.dash_speed, 0.0, 2.0),
             ("track_memory", self.track_memory, 0.0, 60.0),
             ("track_max_turn", self.track_max_turn, 0.0, 3.15),
+            ("novel_rate", self.novel_rate, 0.0, 2.0),
         ];
         for (name, v, lo, hi) in reals {
             if !(lo..=hi).contains(&v) {
@@ -274,6 +283,7 @@ impl RouteConfig {
             ("give_up_after", self.give_up_after, 1, 100_000),
             ("trail_len", self.trail_len, 0, 10_000),
             ("fresh_starts", self.fresh_starts, 0, 1000),
+            ("novel_scans", self.novel_scans, 0, 100_000),
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {

@@ -307,6 +307,17 @@ impl EchoMap {
         })
     }
 
+    /// True when the cell containing `p` is not occupied and a ray short
+    /// of its echo crossed it in this scan or one of the `scans` before
+    /// it: nothing stood there a moment ago.
+    pub fn crossed_within(&self, p: Vec2, scans: u32) -> bool {
+        self.cell_of(p).is_some_and(|c| {
+            let i = self.index(c);
+            let k = self.crossed[i];
+            k != 0 && self.scan.wrapping_sub(k) <= scans && self.score[i] < OCCUPIED
+        })
+    }
+
     fn set(&mut self, c: (usize, usize), s: u8) {
         let i = self.index(c);
         let Some(&near) = self.nearest.get(i) else { return };
@@ -409,6 +420,29 @@ impl EchoMap {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_cell_crossed_a_moment_ago_and_not_occupied_stood_empty() {
+        let mut m = EchoMap::new([0.0, 0.0], [2.0, 2.0], 0.1, 0.25, 0.5);
+        m.begin_scan();
+        // A ray along y = 0.55 from x = 0.05 to 1.05 crosses the cells
+        // x ∈ [0, 1.1) of that row.
+        m.pass_through([0.05, 0.55], [1.05, 0.55]);
+        assert!(m.crossed_within([0.55, 0.55], 0));
+        assert!(!m.crossed_within([1.55, 0.55], 3), "beyond the ray");
+        assert!(!m.crossed_within([0.55, 0.75], 3), "another row");
+        // Three scans later it is still within 3, not within 2.
+        for _ in 0..3 {
+            m.begin_scan();
+        }
+        assert!(m.crossed_within([0.55, 0.55], 3));
+        assert!(!m.crossed_within([0.55, 0.55], 2));
+        // An occupied cell is not taken for empty, however recently crossed.
+        m.pass_through([0.05, 0.55], [1.05, 0.55]);
+        m.add([0.35, 0.55], OCCUPIED + 2, 1.0);
+        assert!(!m.crossed_within([0.35, 0.55], 3));
+        assert!(m.crossed_within([0.45, 0.55], 3));
+    }
 
     #[test]
     fn a_box_wider_than_the_grid_gets_coarser_cells_not_a_smaller_map() {

@@ -142,6 +142,8 @@ pub struct RouteNavigator {
     last_v: f64,
     /// The moving echoes of the last `track_memory` seconds.
     tracks: tracks::Tracks,
+    /// This scan's echoes from where rays passed a moment ago.
+    novel: Vec<tracks::MovingEcho>,
     /// Echo points of the last `guard_memory` seconds that no reading has
     /// seen past since, for the guard.
     recent: recall::Recall,
@@ -202,6 +204,7 @@ impl RouteNavigator {
             headings: [0.0; 2],
             last_v: 0.0,
             tracks: tracks::Tracks::default(),
+            novel: Vec::new(),
             recent: recall::Recall::default(),
             offsets: cone_offsets(cone_deg, 3),
             guard_points: Vec::new(),
@@ -380,6 +383,24 @@ impl RouteNavigator {
             if clear_to > 0.0 {
                 for k in ARC {
                     map.pass_through(o, ray(o, dir + k * half, clear_to));
+                }
+            }
+        }
+        self.novel.clear();
+        if c.give_way && c.novel_scans > 0 {
+            // An echo whose whole arc lies where rays passed a moment ago:
+            // something has come where nothing stood (a mover).
+            let scans = u32::try_from(c.novel_scans).unwrap_or(u32::MAX);
+            for (o, dir, r) in readings().filter(|r| r.2 < c.yield_range) {
+                let arc = ARC.map(|k| ray(o, dir + k * half, r));
+                if arc.iter().all(|&q| map.crossed_within(q, scans)) {
+                    let rate = c.novel_rate;
+                    self.novel.push(tracks::MovingEcho {
+                        origin: o,
+                        direction: dir,
+                        range: r,
+                        rate,
+                    });
                 }
             }
         }
@@ -573,7 +594,8 @@ impl Navigator for RouteNavigator {
         self.trail.push(obs.pose, c.trail_len);
         let mover = self.mover(obs, 60f64.to_radians());
         if c.give_way {
-            let echoes = self.moving_echoes(obs);
+            let mut echoes = self.moving_echoes(obs);
+            echoes.extend(self.novel.iter().copied());
             self.tracks.update(obs.t, c.track_memory, self.cone / 2.0, &echoes);
         }
         self.headings = [obs.pose.theta, self.headings[0]];
