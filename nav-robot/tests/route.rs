@@ -345,3 +345,38 @@ fn with_perfect_sensing_the_paper_scenes_are_reached_and_the_guard_margin_holds(
         }
     }
 }
+
+#[test]
+fn with_perfect_prediction_the_robot_gives_way_to_a_crossing_mover() {
+    // An open 7 × 5 m field, the target 5 m ahead, a 0.4 m square
+    // shuttling across the way at x = 2.5 between y = ±2 at 0.3 m/s.
+    // Starting at y = -2 (phase 0) its centre reaches the robot's line after
+    // 6.7 s, about when the robot gets there at its 0.4 m/s: without a
+    // forecast the robot drives into its path and the episode ends in a
+    // collision. Given the mover's true path (`oracle_movers`,
+    // navigator/route/give_way.rs) the robot lets it pass, whatever the
+    // phase (0–9 s, a third of the 26.7 s period).
+    let src = |phase: u32| {
+        format!(
+            "name = \"crossing\"\ntime_limit = 60\ntolerance = 0.25\ndt = 0.3\nseed = 7\n\
+             start = {{ x = 0, y = 0, heading_deg = 0 }}\ntarget = [5, 0]\n\
+             bounds = [-1, -2.5, 6, 2.5]\n[[moving]]\n\
+             vertices = [[-0.2, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.2, 0.2]]\n\
+             waypoints = [[2.5, -2.0], [2.5, 2.0]]\nspeed = 0.3\nphase = {phase}\n"
+        )
+    };
+    let plain = route(ControllerChoice::default());
+    let sc = scene(&src(0), "crossing.toml");
+    let m = Sim::new(sc.clone(), plain.build(&sc)).run().metrics;
+    assert!(m.collision, "without a forecast the mover is met: {m:?}");
+    let route =
+        nav_robot::navigator::route::RouteConfig { oracle_movers: true, ..Default::default() };
+    let f =
+        (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions { route, ..Default::default() })
+            .unwrap();
+    for phase in 0..10 {
+        let sc = scene(&src(phase), "crossing.toml");
+        let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "phase {phase}: {m:?}");
+    }
+}
