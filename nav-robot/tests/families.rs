@@ -7,8 +7,8 @@ use nav_robot::families::draft::time_limit;
 use nav_robot::families::files::write_scenes;
 use nav_robot::families::split::{Source, Split, episode_seed, stream_seed};
 use nav_robot::families::{
-    FAMILIES, Family, GeneratedScene, clutter, corridor, dynamic, generate, maze, office, paper,
-    trap,
+    FAMILIES, Family, GeneratedScene, building, clutter, corridor, dynamic, generate, maze, office,
+    paper, trap,
 };
 use nav_robot::geometry::{Polygon, Vec2};
 use nav_robot::planner::{FreeSpace, robot_radius, shortest_path};
@@ -311,7 +311,7 @@ fn rect_sides(g: &GeneratedScene) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// `maze` and `office` (test seeds: they have no dev half): walls of one
+/// `maze`, `office` and `building` (test seeds: they have no dev half): walls of one
 /// thickness in [0.1, 0.2] m per scene, the start and the target in
 /// different places of a closed building (no `bounds`), and the office's
 /// furniture boxes of the drawn sizes.
@@ -353,6 +353,37 @@ fn held_out_family_parameters_hold() {
         assert!(straight >= 2.0 * (0.334 + 0.3) + 0.1 - 2e-3, "{}: {straight}", sc.name);
     }
     assert!(boxes as u64 > n, "furniture occurs: {boxes} boxes in {n} offices");
+    // `building`: walls and furniture as in `office`; 2 × 2 to 3 × 4 rooms
+    // of 2.5–4 m, so the outer walls span 5–16 m; 0–2 people walking back
+    // and forth, of circumradius 0.15–0.25 m (to the millimetre rounding)
+    // at 0.1–0.4 m/s.
+    let (mut boxes, mut people, mut loops) = (0, [0usize; 3], 0);
+    for g in scenes(building::FAMILY, Split::Test, n) {
+        let sc = &g.scenario;
+        assert!(sc.bounds.is_none());
+        let sides = rect_sides(&g);
+        let longest = sides.iter().map(|&(_, b)| b).fold(0.0, f64::max);
+        assert!((5.0..=16.0 + 0.2 + 2e-3).contains(&longest), "{}: {longest}", sc.name);
+        for &(a, b) in &sides {
+            let wall = (0.1 - 2e-3..=0.2 + 2e-3).contains(&a);
+            let furniture = (0.4 - 2e-3..=0.8 + 2e-3).contains(&a) && b <= 1.6 + 2e-3;
+            assert!(wall || furniture, "{}: {a} × {b}", sc.name);
+            boxes += usize::from(!wall);
+        }
+        assert!(sc.moving.len() <= 2, "{}", sc.name);
+        people[sc.moving.len()] += 1;
+        for m in &sc.moving {
+            let r = m.vertices.iter().map(|v| v[0].hypot(v[1])).fold(0.0, f64::max);
+            assert!((0.1..=0.25 + 2e-3).contains(&r), "{}: {r}", sc.name);
+            assert!((0.1..=0.4).contains(&m.speed) && m.waypoints.len() == 2, "{}", sc.name);
+        }
+        let straight = (sc.target[0] - sc.start.x).hypot(sc.target[1] - sc.start.y);
+        assert!(straight >= 2.0 * (0.334 + 0.3) + 0.1 - 2e-3, "{}: {straight}", sc.name);
+        loops += usize::from(g.shortest_path_m > 1.3 * straight);
+    }
+    assert!(boxes as u64 > n, "furniture occurs: {boxes} boxes in {n} buildings");
+    assert!(people.iter().all(|&k| k * 10 > n as usize), "0, 1 and 2 people all occur: {people:?}");
+    assert!(loops * 4 > n as usize, "ways through other rooms: {loops} of {n}");
 }
 
 /// The tangency pruning loses nothing on generated scenes either: without

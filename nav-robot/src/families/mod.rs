@@ -19,12 +19,14 @@
 //! [`corridor`] (grid corridors with bends, doorways and dead ends),
 //! [`dynamic`] (one of those plus 1–4 movers), [`paper`] (the paper's three
 //! scenes); and, held out from all tuning ([`registry`]), [`maze`] (grid
-//! mazes from random spanning trees) and [`office`] (rooms off a hallway).
+//! mazes from random spanning trees), [`office`] (rooms off a hallway) and
+//! [`building`] (a grid of rooms opening into each other, people walking).
 //! Each is one module with its `FAMILY` entry, listed once in
 //! [`registry::FAMILIES`]. Every procedural scene is finally turned by one of the eight
 //! symmetries of the square (no favoured direction or handedness); time
 //! limits are [`draft::time_limit`] of the shortest path.
 
+pub mod building;
 pub mod clutter;
 pub mod corridor;
 pub mod draft;

@@ -67,10 +67,10 @@ pub const BOX_GAP: f64 = 0.1;
 pub const DOOR_CLEAR: f64 = 0.8;
 
 /// An axis-aligned box `[x0, y0, x1, y1]`.
-type Aabb = [f64; 4];
+pub(super) type Aabb = [f64; 4];
 
 /// Distance from `p` to the box `b` (0 inside).
-fn box_distance(b: Aabb, p: Vec2) -> f64 {
+pub(super) fn box_distance(b: Aabb, p: Vec2) -> f64 {
     let dx = (b[0] - p[0]).max(p[0] - b[2]).max(0.0);
     let dy = (b[1] - p[1]).max(p[1] - b[3]).max(0.0);
     dx.hypot(dy)
@@ -102,6 +102,44 @@ fn wall_with_doors(y: f64, length: f64, t: f64, doors: &[(f64, f64)]) -> Vec<Vec
     }
     out.push(rect(x, y - h, length + h, y + h));
     out
+}
+
+/// Furniture for the room whose clear inside is `inside`: `0–4` boxes,
+/// each `[0.4, 1.6] × [0.4, 0.8]` m, long side along x or y, at a uniform
+/// place 0.05 m or more from the walls, kept if it is [`BOX_GAP`] from the
+/// other boxes, [`DOOR_CLEAR`] from every door centre in `doors` and `m`
+/// from every point of `clear` (30 tries per box).
+pub(super) fn furnish(
+    rng: &mut ChaCha8Rng,
+    inside: Aabb,
+    doors: &[Vec2],
+    clear: &[Vec2],
+    m: f64,
+) -> Vec<Vec<Vec2>> {
+    let [x0, y0, x1, y1] = inside;
+    let mut placed: Vec<Aabb> = Vec::new();
+    for _ in 0..rng.random_range(0..=4) {
+        let long = rng.random_range(0.4..1.6);
+        let short = rng.random_range(0.4..0.8);
+        let (bw, bh) = if rng.random_bool(0.5) { (long, short) } else { (short, long) };
+        let (fx0, fx1) = (x0 + 0.05, x1 - 0.05 - bw);
+        let (fy0, fy1) = (y0 + 0.05, y1 - 0.05 - bh);
+        if fx1 <= fx0 || fy1 <= fy0 {
+            continue;
+        }
+        for _ in 0..30 {
+            let (bx, by) = (rng.random_range(fx0..fx1), rng.random_range(fy0..fy1));
+            let bb = [bx, by, bx + bw, by + bh];
+            let ok = doors.iter().all(|&d| box_distance(bb, d) >= DOOR_CLEAR)
+                && clear.iter().all(|&p| box_distance(bb, p) >= m)
+                && placed.iter().all(|&o| box_gap(o, bb) >= BOX_GAP);
+            if ok {
+                placed.push(bb);
+                break;
+            }
+        }
+    }
+    placed.into_iter().map(|b| rect(b[0], b[1], b[2], b[3])).collect()
 }
 
 /// Room widths of both sides, the shorter side's scaled to the longer's
@@ -174,31 +212,7 @@ pub fn draw(rng: &mut ChaCha8Rng) -> Option<(Draft, Plan)> {
     let target = point_in(rng, &rooms[b]);
     // Furniture.
     for room in &rooms {
-        let [x0, y0, x1, y1] = room.inside;
-        let mut placed: Vec<Aabb> = Vec::new();
-        for _ in 0..rng.random_range(0..=4) {
-            let long = rng.random_range(0.4..1.6);
-            let short = rng.random_range(0.4..0.8);
-            let (bw, bh) = if rng.random_bool(0.5) { (long, short) } else { (short, long) };
-            let (fx0, fx1) = (x0 + 0.05, x1 - 0.05 - bw);
-            let (fy0, fy1) = (y0 + 0.05, y1 - 0.05 - bh);
-            if fx1 <= fx0 || fy1 <= fy0 {
-                continue;
-            }
-            for _ in 0..30 {
-                let (bx, by) = (rng.random_range(fx0..fx1), rng.random_range(fy0..fy1));
-                let bb = [bx, by, bx + bw, by + bh];
-                let ok = box_distance(bb, room.door) >= DOOR_CLEAR
-                    && box_distance(bb, start) >= m
-                    && box_distance(bb, target) >= m
-                    && placed.iter().all(|&o| box_gap(o, bb) >= BOX_GAP);
-                if ok {
-                    placed.push(bb);
-                    break;
-                }
-            }
-        }
-        obstacles.extend(placed.into_iter().map(|b| rect(b[0], b[1], b[2], b[3])));
+        obstacles.extend(furnish(rng, room.inside, &[room.door], &[start, target], m));
     }
     let mut d = Draft { obstacles, bounds: None, start, target, moving: vec![] };
     d.finish(rng);

@@ -28,6 +28,7 @@ pub const FAMILIES: &[Family] = &[
     super::paper::FAMILY,
     super::maze::FAMILY,
     super::office::FAMILY,
+    super::building::FAMILY,
 ];
 
 /// How a family makes the scene of an episode.
@@ -222,7 +223,7 @@ mod tests {
             assert_eq!(Family::find(name).unwrap().tag(), tag, "{name}");
         }
         let held: Vec<&str> = FAMILIES.iter().filter(|f| f.held_out()).map(|f| f.name()).collect();
-        assert_eq!(held, ["maze", "office"]);
+        assert_eq!(held, ["maze", "office", "building"]);
     }
 
     #[test]
