@@ -428,68 +428,51 @@ impl RouteNavigator {
     /// periods (the smaller of the two), m/s. `None`: no echo closes like a
     /// mover.
     fn mover(&self, obs: &Observation<'_>, half_width: f64) -> Option<f64> {
-        let c = self.config;
-        let [(r1, v1), (r2, v2)] = &self.history;
-        let now = &obs.scan.ranges;
-        let mut best: Option<f64> = None;
-        for i in obs.ring.within(0.0, half_width) {
-            let (Some(&a), Some(&b), Some(&x), Some(axis)) =
-                (r2.get(i), r1.get(i), now.get(i), obs.ring.axis(i))
-            else {
-                continue;
-            };
-            if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
-                continue;
-            }
-            // Closing rate beyond the robot's own approach along the axis.
-            let own = |v: f64| v * axis.cos();
-            let rate1 = (a - b) / obs.dt - own(*v2);
-            let rate2 = (b - x) / obs.dt - own(*v1);
-            let plausible = |r: f64| r > c.yield_rate && r < 1.0;
-            let rate = rate1.min(rate2);
-            if plausible(rate1) && plausible(rate2) && best.is_none_or(|b| rate > b) {
-                best = Some(rate);
-            }
-        }
-        best
+        obs.ring
+            .within(0.0, half_width)
+            .filter_map(|i| self.closing_rate(obs, i))
+            .fold(None, |best: Option<f64>, r| Some(best.map_or(r, |b| b.max(r))))
     }
 
-    /// The echoes of the whole ring that close faster than `yield_rate`
-    /// beyond the robot's own approach in each of the last two periods
-    /// (and slower than 1 m/s), within `yield_range`, read while the robot
-    /// turned less than `track_max_turn` a period (a turning beam sweeps
-    /// onto nearer faces of what stands still).
-    fn moving_echoes(&self, obs: &Observation<'_>) -> Vec<tracks::MovingEcho> {
+    /// How fast sonar `i`'s echo closes beyond the robot's own approach
+    /// along its axis: the smaller of the last two periods' rates, when
+    /// both exceed `yield_rate` and stay under 1 m/s and the echo is within
+    /// `yield_range` (`None` otherwise).
+    fn closing_rate(&self, obs: &Observation<'_>, i: usize) -> Option<f64> {
         let c = self.config;
         let [(r1, v1), (r2, v2)] = &self.history;
+        let (&a, &b, &x, axis) =
+            (r2.get(i)?, r1.get(i)?, obs.scan.ranges.get(i)?, obs.ring.axis(i)?);
+        if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
+            return None;
+        }
+        let own = |v: f64| v * axis.cos();
+        let rate1 = (a - b) / obs.dt - own(*v2);
+        let rate2 = (b - x) / obs.dt - own(*v1);
+        let plausible = |r: f64| r > c.yield_rate && r < 1.0;
+        (plausible(rate1) && plausible(rate2)).then_some(rate1.min(rate2))
+    }
+
+    /// The echoes of the whole ring that close like a mover
+    /// ([`Self::closing_rate`]), read while the robot turned less than
+    /// `track_max_turn` a period (a turning beam sweeps onto nearer faces
+    /// of what stands still).
+    fn moving_echoes(&self, obs: &Observation<'_>) -> Vec<tracks::MovingEcho> {
+        let c = self.config;
         let turned = |a: f64, b: f64| wrap_angle(a - b).abs() > c.track_max_turn;
         let [h1, h2] = self.headings;
         if turned(obs.pose.theta, h1) || turned(h1, h2) {
             return Vec::new();
         }
         let (s, co) = obs.pose.theta.sin_cos();
-        let now = &obs.scan.ranges;
         let mut out = Vec::new();
         for (i, (m, &axis)) in obs.ring.mounts().iter().zip(obs.ring.axes()).enumerate() {
-            let (Some(&a), Some(&b), Some(&x)) = (r2.get(i), r1.get(i), now.get(i)) else {
+            let (Some(rate), Some(&range)) = (self.closing_rate(obs, i), obs.scan.ranges.get(i))
+            else {
                 continue;
             };
-            if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
-                continue;
-            }
-            let own = |v: f64| v * axis.cos();
-            let rate1 = (a - b) / obs.dt - own(*v2);
-            let rate2 = (b - x) / obs.dt - own(*v1);
-            let plausible = |r: f64| r > c.yield_rate && r < 1.0;
-            if plausible(rate1) && plausible(rate2) {
-                let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
-                out.push(tracks::MovingEcho {
-                    origin,
-                    direction: obs.pose.theta + axis,
-                    range: x,
-                    rate: rate1.min(rate2),
-                });
-            }
+            let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+            out.push(tracks::MovingEcho { origin, direction: obs.pose.theta + axis, range, rate });
         }
         out
     }
