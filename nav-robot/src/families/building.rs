@@ -22,11 +22,11 @@
 //!   is on the spanning tree (Kruskal's on the walls in a uniformly
 //!   shuffled order), else with probability [`EXTRA_DOOR`]; a door is a gap
 //!   of clear width `[0.8, 1.2]` m whose centre leaves at least
-//!   [`JAMB`](super::office::JAMB) of wall to each crossing wall's face;
+//!   [`JAMB`] of wall to each crossing wall's face;
 //! - start and target: two distinct rooms (uniformly among ordered pairs),
 //!   each a uniform point of its room at least the robot's disc plus
 //!   [`START_MARGIN`] from its walls;
-//! - furniture: as in `office` ([`super::office::furnish`]), kept
+//! - furniture: as in `office` (its `furnish`), kept
 //!   [`DOOR_CLEAR`](super::office::DOOR_CLEAR) from each of the room's
 //!   doors;
 //! - people: `0–2` movers, each in a uniform room: a random convex polygon
@@ -35,7 +35,7 @@
 //!   uniform in its period; the two points are drawn again (up to
 //!   [`PERSON_TRIES`] times, then the person is left out) until its path
 //!   leaves its disc plus 0.05 m clear of every wall and box and its sweep
-//!   stays [`SWEEP_MARGIN`](super::dynamic::SWEEP_MARGIN) beyond the
+//!   stays [`SWEEP_MARGIN`] beyond the
 //!   robot's disc from the start. Solvability is that of the
 //!   static part, as in `dynamic`.
 //!
