@@ -155,6 +155,10 @@ pub struct RouteConfig {
     /// to the movers where their true paths will take them (perfect
     /// prediction).
     pub oracle_movers: bool,
+    /// A diagnostic: the robot gives way to the movers forecast from
+    /// their true positions and velocities now, at constant velocity
+    /// (perfect tracking, no knowledge of their paths' turns).
+    pub oracle_tracks: bool,
     /// A diagnostic: the echo map holds the true static outlines that a
     /// perfect range sensor would have seen so far (within `map_range`,
     /// ±105° of the heading like the front ring, in line of sight), never
@@ -209,6 +213,7 @@ impl Default for RouteConfig {
             give_way_margin: 0.05,
             dash_speed: 0.5,
             oracle_movers: false,
+            oracle_tracks: false,
             give_way: false,
             track_memory: 0.9,
             track_max_turn: 0.3,
@@ -226,7 +231,11 @@ impl RouteConfig {
 
     /// Does a perfect-sensing diagnostic read the scene?
     pub fn reads_scene(&self) -> bool {
-        self.true_map() || self.oracle_guard || self.oracle_phantoms || self.oracle_movers
+        self.true_map()
+            || self.oracle_guard
+            || self.oracle_phantoms
+            || self.oracle_movers
+            || self.oracle_tracks
     }
 
     /// Checks every setting is finite and in a range where the navigator

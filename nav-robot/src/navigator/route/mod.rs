@@ -236,8 +236,10 @@ impl RouteNavigator {
         }
         let (mut r, mut l) = (r, l);
         let mut label = label;
-        let forecast: Option<&dyn give_way::Forecast> = match &self.truth {
-            Some(t) if c.oracle_movers => Some(t),
+        let tracked = self.truth.as_ref().map(|truth| truth::Tracked { truth, now: obs.t });
+        let forecast: Option<&dyn give_way::Forecast> = match (&self.truth, &tracked) {
+            (Some(t), _) if c.oracle_movers => Some(t),
+            (_, Some(k)) if c.oracle_tracks => Some(k),
             _ if c.give_way && !self.tracks.is_empty() => Some(&self.tracks),
             _ => None,
         };

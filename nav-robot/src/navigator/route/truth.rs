@@ -7,6 +7,7 @@
 //! costs, the tracking and the non-holonomic body. Movers are not in it.
 
 use super::echo_map::EchoMap;
+use crate::families::shapes::circumradius;
 use crate::geometry::Vec2;
 use crate::robot::Pose;
 use crate::scenario::Scenario;
@@ -170,6 +171,36 @@ impl super::give_way::Forecast for Truth {
     }
 }
 
+/// Perfect tracking (`oracle_tracks`): each mover where it is at `now`,
+/// moving on at the velocity it has then (the best a tracker of position
+/// and velocity could forecast; the turns of its path are not known).
+#[derive(Debug, Clone, Copy)]
+pub struct Tracked<'a> {
+    /// The scene.
+    pub truth: &'a Truth,
+    /// When the movers were seen, seconds.
+    pub now: f64,
+}
+
+impl super::give_way::Forecast for Tracked<'_> {
+    fn movers_at(&self, t: f64, centre: Vec2, range: f64, out: &mut Vec<Vec2>) {
+        // Velocity by a central difference over 10 ms (exact on a leg).
+        const H: f64 = 0.005;
+        for (m, shape) in &self.truth.movers {
+            let [x0, y0] = m.position(self.now);
+            let ([xa, ya], [xb, yb]) = (m.position(self.now - H), m.position(self.now + H));
+            let (vx, vy) = ((xb - xa) / (2.0 * H), (yb - ya) / (2.0 * H));
+            let dt = t - self.now;
+            let [x, y] = [x0 + vx * dt, y0 + vy * dt];
+            let reach = range + circumradius(&m.shape.polygon.vertices);
+            if (x - centre[0]).hypot(y - centre[1]) > reach {
+                continue;
+            }
+            out.extend(shape.iter().step_by(FORECAST_THIN).map(|p| [p[0] + x, p[1] + y]));
+        }
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -219,6 +250,37 @@ mod tests {
         assert!(map.firm(cell([3.95, 0.35])), "on the right wall");
         assert!(!map.occupied(cell([0.05, -0.55])), "the mover is not mapped");
         assert!(!map.occupied(cell([0.5, 0.5])), "open floor");
+    }
+
+    #[test]
+    fn perfect_tracking_runs_on_at_the_present_velocity() {
+        use crate::navigator::route::give_way::Forecast;
+        // A 0.2 m square shuttling along y = -0.6 between x = 0 and 2 at
+        // 0.5 m/s (at x = 0 at t = 0, at x = 2 at t = 4 s, back at 8 s).
+        let toml = "time_limit = 10\ntolerance = 0.1\nstart = { x = 0, y = 0 }\n\
+                    target = [3, 0]\n\
+                    [[moving]]\nvertices = [[-0.1, -0.1], [0.1, -0.1], [0.1, 0.1], [-0.1, 0.1]]\n\
+                    waypoints = [[0, -0.6], [2, -0.6]]\nspeed = 0.5\n";
+        let sc = Scenario::from_str_at(toml, "t.toml".as_ref()).unwrap();
+        let t = Truth::of(&sc);
+        let centre = |f: &dyn Forecast, at: f64| {
+            let mut out = Vec::new();
+            f.movers_at(at, [0.0, 0.0], 100.0, &mut out);
+            let n = out.len() as f64;
+            let (x, y) = out.iter().fold((0.0, 0.0), |(x, y), p| (x + p[0], y + p[1]));
+            [x / n, y / n]
+        };
+        let near = |a: Vec2, b: Vec2| (a[0] - b[0]).abs() < 0.01 && (a[1] - b[1]).abs() < 0.01;
+        // Seen at 1 s (x = 0.5, +0.5 m/s): at 2 s x = 1, as the truth.
+        let k = Tracked { truth: &t, now: 1.0 };
+        assert!(near(centre(&k, 2.0), [1.0, -0.6]) && near(centre(&t, 2.0), [1.0, -0.6]));
+        // Seen at 3.5 s (x = 1.75): at 5 s it runs on to x = 2.5, where
+        // the true path has turned back to x = 1.5. (The outline samples
+        // are a square's, every third: their mean is within 1 cm of the
+        // centre.)
+        let k = Tracked { truth: &t, now: 3.5 };
+        assert!(near(centre(&k, 5.0), [2.5, -0.6]), "{:?}", centre(&k, 5.0));
+        assert!(near(centre(&t, 5.0), [1.5, -0.6]), "{:?}", centre(&t, 5.0));
     }
 
     #[test]
