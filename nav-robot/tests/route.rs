@@ -91,6 +91,12 @@ fn interpreted_specs_drive_identical_trajectories() {
             scenes.push(generate(fam, episode_seed(1, fam, Split::Dev, i)).unwrap().scenario);
         }
     }
+    // The held-out families too (test seeds: they have no dev half).
+    for &fam in nav_robot::families::FAMILIES.iter().filter(|f| f.held_out()) {
+        for i in 0..2 {
+            scenes.push(generate(fam, episode_seed(1, fam, Split::Test, i)).unwrap().scenario);
+        }
+    }
     for sc in scenes {
         let a = nav_robot::csv::to_csv(&Sim::new(sc.clone(), generated.build(&sc)).run());
         let b = nav_robot::csv::to_csv(&Sim::new(sc.clone(), interpreted.build(&sc)).run());
