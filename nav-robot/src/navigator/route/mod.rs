@@ -33,6 +33,11 @@
 //! 5. **Progress** ([`progress`]): no new ground and no nearer approach for
 //!    `give_up_time`, or no route left: the navigator gives up (the outcome
 //!    `gave-up`).
+//! 6. **Giving way** ([`give_way`], off unless a forecast is set): the
+//!    command is rolled out against a forecast of the movers and replaced
+//!    by the admissible alternative that meets them latest. The forecast
+//!    is the sonar's moving echoes ([`tracks`], `give_way`) or, as
+//!    diagnostics, the movers' true paths or states ([`truth`]).
 
 mod config;
 pub mod echo_map;
@@ -218,9 +223,10 @@ impl RouteNavigator {
         }
     }
 
-    /// The command the wheels get: `(r, l)` when its sweep over one period
-    /// is clear of the recent echoes ([`guard::guard`]), else a safe
-    /// fallback, relabelled.
+    /// The command the wheels get: `(r, l)`, or what giving way to a
+    /// forecast of the movers sends instead ([`give_way::give_way`]), when
+    /// its sweep over one period is clear of the recent echoes
+    /// ([`guard::guard`]), else a safe fallback, relabelled.
     fn guarded(&mut self, obs: &Observation<'_>, (r, l): (f64, f64), label: Label) -> Command {
         let c = self.config;
         if !c.guard_all {
