@@ -39,7 +39,7 @@ pub fn sweep_hits(
     points: &[Vec2],
     margin: f64,
 ) -> bool {
-    sweep(robot, pose, (v_r, v_l), dt, points, margin, false)
+    Sweep { robot, pose, dt, points, margin, escape: false }.hits((v_r, v_l))
 }
 
 /// How far `p` lies outside the footprint at `q`, in the box norm: the
@@ -53,44 +53,79 @@ pub(super) fn box_gap([hx, hy]: [f64; 2], q: Pose, p: Vec2) -> f64 {
     (lx.abs() - hx).max(ly.abs() - hy)
 }
 
-/// [`sweep_hits`]; with `escape`, a point already within `margin` of the
-/// footprint counts only where the sweep brings the footprint nearer it
-/// than it is now, so that a robot that has come that close (an unseen
-/// face, a turn's corner) may still leave or slide along, never close in.
-fn sweep(
-    robot: &RobotParams,
-    pose: Pose,
-    (v_r, v_l): (f64, f64),
-    dt: f64,
-    points: &[Vec2],
-    margin: f64,
-    escape: bool,
-) -> bool {
-    let half = robot.half_extents();
-    (1..=SWEEP_STEPS).any(|k| {
-        let q = robot.step(pose, v_r, v_l, dt * k as f64 / SWEEP_STEPS as f64);
-        points.iter().any(|&p| {
-            let gap = box_gap(half, q, p);
-            gap <= margin && !(escape && gap >= box_gap(half, pose, p))
-        })
-    })
+/// One period's test of commands: the footprint at `pose`, driven for
+/// `dt`, kept `margin` from `points`. With `escape`, a point already within
+/// `margin` of the footprint counts only where the sweep brings the
+/// footprint nearer it than it is now, so that a robot that has come that
+/// close (an unseen face, a turn's corner) may still leave or slide along,
+/// never close in.
+#[derive(Debug, Clone, Copy)]
+pub struct Sweep<'a> {
+    /// The robot's body and kinematics.
+    pub robot: &'a RobotParams,
+    /// Where it is now.
+    pub pose: Pose,
+    /// The control period, seconds.
+    pub dt: f64,
+    /// The echo points to keep clear of.
+    pub points: &'a [Vec2],
+    /// Clearance kept from each point, metres.
+    pub margin: f64,
+    /// See the type's documentation.
+    pub escape: bool,
 }
 
-/// Would the guard send `cmd` as one of its fallbacks: its sweep clear
-/// (see [`guard`]) and, when it reverses, `rear_clear`?
-#[allow(clippy::too_many_arguments)]
-pub fn admissible(
-    robot: &RobotParams,
-    pose: Pose,
-    cmd: (f64, f64),
-    dt: f64,
-    points: &[Vec2],
-    margin: f64,
-    escape: bool,
-    rear_clear: impl Fn((f64, f64)) -> bool,
-) -> bool {
-    !sweep(robot, pose, cmd, dt, points, margin, escape)
-        && (cmd.0 + cmd.1 >= 0.0 || rear_clear(cmd))
+impl Sweep<'_> {
+    /// Does `cmd` bring the footprint within the margin of a point at any
+    /// of the sweep's sub-steps ([`sweep_hits`], with `escape`)?
+    pub fn hits(&self, (v_r, v_l): (f64, f64)) -> bool {
+        let Sweep { robot, pose, dt, points, margin, escape } = *self;
+        let half = robot.half_extents();
+        (1..=SWEEP_STEPS).any(|k| {
+            let q = robot.step(pose, v_r, v_l, dt * k as f64 / SWEEP_STEPS as f64);
+            points.iter().any(|&p| {
+                let gap = box_gap(half, q, p);
+                gap <= margin && !(escape && gap >= box_gap(half, pose, p))
+            })
+        })
+    }
+
+    /// Would the guard send `cmd` as one of its fallbacks: its sweep clear
+    /// and, when it reverses, `rear_clear`?
+    pub fn admissible(&self, cmd: (f64, f64), rear_clear: impl Fn((f64, f64)) -> bool) -> bool {
+        !self.hits(cmd) && (cmd.0 + cmd.1 >= 0.0 || rear_clear(cmd))
+    }
+
+    /// The command to send instead of `(v_r, v_l)`: the command itself when
+    /// its sweep is clear, otherwise the first admissible one of the
+    /// fallbacks listed in the module documentation, `turn_speed` being
+    /// the wheel speed of a turn on the spot. A fallback that reverses is
+    /// only taken when `rear_clear` says so (the sonars do not see behind;
+    /// see [`Trail`]).
+    pub fn guard(
+        &self,
+        (v_r, v_l): (f64, f64),
+        turn_speed: f64,
+        rear_clear: impl Fn((f64, f64)) -> bool,
+    ) -> ((f64, f64), Guarded) {
+        if !self.hits((v_r, v_l)) {
+            return ((v_r, v_l), Guarded::Kept);
+        }
+        let (v, w) = (0.5 * (v_r + v_l), 0.5 * (v_r - v_l));
+        // Prefer turning the way the command turned.
+        let side = if w < 0.0 { -1.0 } else { 1.0 };
+        let fallbacks = [
+            (0.5 * v + w, 0.5 * v - w),
+            (w, -w),
+            (side * turn_speed, -side * turn_speed),
+            (-side * turn_speed, side * turn_speed),
+            (-turn_speed, -turn_speed),
+        ];
+        fallbacks
+            .into_iter()
+            .find(|&c| self.admissible(c, &rear_clear))
+            .map_or(((0.0, 0.0), Guarded::Stopped), |c| (c, Guarded::Replaced))
+    }
 }
 
 /// What the guard did to a command.
@@ -104,47 +139,6 @@ pub enum Guarded {
     Stopped,
 }
 
-/// The command to send instead of `(v_r, v_l)`: the command itself when its
-/// sweep is clear, otherwise the first clear one of the fallbacks listed in
-/// the module documentation, `turn_speed` being the wheel speed of a turn on
-/// the spot. A fallback that reverses is only taken when `rear_clear` says
-/// so (the sonars do not see behind; see [`Trail`]). With `escape`, a point
-/// the footprint is already within `margin` of counts only where a sweep
-/// brings the footprint nearer it than it is now, so that the robot may
-/// leave it or slide along, never close in.
-#[allow(clippy::too_many_arguments)]
-pub fn guard(
-    robot: &RobotParams,
-    pose: Pose,
-    (v_r, v_l): (f64, f64),
-    dt: f64,
-    points: &[Vec2],
-    margin: f64,
-    escape: bool,
-    turn_speed: f64,
-    rear_clear: impl Fn((f64, f64)) -> bool,
-) -> ((f64, f64), Guarded) {
-    let swept = |c: (f64, f64)| !sweep(robot, pose, c, dt, points, margin, escape);
-    let clear = |c: (f64, f64)| admissible(robot, pose, c, dt, points, margin, escape, &rear_clear);
-    if swept((v_r, v_l)) {
-        return ((v_r, v_l), Guarded::Kept);
-    }
-    let (v, w) = (0.5 * (v_r + v_l), 0.5 * (v_r - v_l));
-    // Prefer turning the way the command turned.
-    let side = if w < 0.0 { -1.0 } else { 1.0 };
-    let fallbacks = [
-        (0.5 * v + w, 0.5 * v - w),
-        (w, -w),
-        (side * turn_speed, -side * turn_speed),
-        (-side * turn_speed, side * turn_speed),
-        (-turn_speed, -turn_speed),
-    ];
-    fallbacks
-        .into_iter()
-        .find(|&c| clear(c))
-        .map_or(((0.0, 0.0), Guarded::Stopped), |c| (c, Guarded::Replaced))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -152,6 +146,12 @@ mod tests {
     const P: RobotParams =
         RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
     const AT: Pose = Pose { x: 0.0, y: 0.0, theta: 0.0 };
+
+    /// The sweep test of these tests: the robot `P` at `AT`, a 0.3 s
+    /// period, a 2 cm margin.
+    fn at<'a>(points: &'a [Vec2], escape: bool) -> Sweep<'a> {
+        Sweep { robot: &P, pose: AT, dt: 0.3, points, margin: 0.02, escape }
+    }
 
     #[test]
     fn a_turn_on_the_spot_sweeps_the_corners() {
@@ -175,23 +175,17 @@ mod tests {
         // every sub-step, so the plain sweep refuses it; so does every
         // fallback (standing, the turns on the spot swing the face nearer,
         // backing keeps 1.5 cm): stopped for good.
-        assert_eq!(
-            guard(&P, AT, (0.2, 0.2), 0.3, &side, 0.02, false, 0.15, |_| true).1,
-            Guarded::Stopped
-        );
+        assert_eq!(at(&side, false).guard((0.2, 0.2), 0.15, |_| true).1, Guarded::Stopped);
         // With `escape` the same command is kept (never nearer than now)...
-        assert_eq!(
-            guard(&P, AT, (0.2, 0.2), 0.3, &side, 0.02, true, 0.15, |_| true),
-            ((0.2, 0.2), Guarded::Kept)
-        );
+        assert_eq!(at(&side, true).guard((0.2, 0.2), 0.15, |_| true), ((0.2, 0.2), Guarded::Kept));
         // ... and a right turn (v_l > v_r) is not: the body turns about a
         // centre on its right, which swings the left face into the point.
         // Its fallbacks close in too (half speed with the same turn, both
         // turns on the spot: a point at the middle of a face comes nearer
         // as the face turns under it); the straight reverse keeps 1.5 cm.
-        assert!(sweep(&P, AT, (0.1, 0.3), 0.3, &side, 0.02, true));
+        assert!(at(&side, true).hits((0.1, 0.3)));
         assert_eq!(
-            guard(&P, AT, (0.1, 0.3), 0.3, &side, 0.02, true, 0.15, |_| true),
+            at(&side, true).guard((0.1, 0.3), 0.15, |_| true),
             ((-0.15, -0.15), Guarded::Replaced)
         );
     }
@@ -204,26 +198,17 @@ mod tests {
         // m/s) reaches x = 0.275 cos 0.09 + 0.235 sin 0.09 = 0.295; backing
         // is safe.
         let wall: Vec<Vec2> = (0..21).map(|k| [0.29, -0.5 + 0.05 * k as f64]).collect();
-        let (c, g) = guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, false, 0.15, |_| true);
+        let (c, g) = at(&wall, false).guard((0.4, 0.3), 0.15, |_| true);
         assert_eq!(g, Guarded::Replaced);
         assert_eq!(c, (-0.15, -0.15));
         // Nothing around: kept.
-        assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &[], 0.02, false, 0.15, |_| true),
-            ((0.4, 0.3), Guarded::Kept)
-        );
+        assert_eq!(at(&[], false).guard((0.4, 0.3), 0.15, |_| true), ((0.4, 0.3), Guarded::Kept));
         // Boxed in front and behind: stop.
         let mut boxed = wall.clone();
         boxed.extend(wall.iter().map(|p| [-p[0], p[1]]));
-        assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &boxed, 0.02, false, 0.15, |_| true).1,
-            Guarded::Stopped
-        );
+        assert_eq!(at(&boxed, false).guard((0.4, 0.3), 0.15, |_| true).1, Guarded::Stopped);
         // Nothing seen behind, but the rear is not known to be clear: stop.
-        assert_eq!(
-            guard(&P, AT, (0.4, 0.3), 0.3, &wall, 0.02, false, 0.15, |_| false).1,
-            Guarded::Stopped
-        );
+        assert_eq!(at(&wall, false).guard((0.4, 0.3), 0.15, |_| false).1, Guarded::Stopped);
     }
 }
 

@@ -226,7 +226,7 @@ impl RouteNavigator {
     /// The command the wheels get: `(r, l)`, or what giving way to a
     /// forecast of the movers sends instead ([`give_way::give_way`]), when
     /// its sweep over one period is clear of the recent echoes
-    /// ([`guard::guard`]), else a safe fallback, relabelled.
+    /// ([`guard::Sweep::guard`]), else a safe fallback, relabelled.
     fn guarded(&mut self, obs: &Observation<'_>, (r, l): (f64, f64), label: Label) -> Command {
         let c = self.config;
         if !c.guard_all {
@@ -240,6 +240,14 @@ impl RouteNavigator {
             }
             _ => self.guard_points.extend(self.recent.points()),
         }
+        let sweep = guard::Sweep {
+            robot: obs.robot,
+            pose: obs.pose,
+            dt: obs.dt,
+            points: &self.guard_points,
+            margin: c.guard_margin,
+            escape: c.guard_escape,
+        };
         let (mut r, mut l) = (r, l);
         let mut label = label;
         let tracked = self.truth.as_ref().map(|truth| truth::Tracked { truth, now: obs.t });
@@ -267,35 +275,14 @@ impl RouteNavigator {
                 c.give_way_margin,
                 c.dash_speed,
                 c.turn_speed,
-                |cmd| {
-                    guard::admissible(
-                        obs.robot,
-                        obs.pose,
-                        cmd,
-                        obs.dt,
-                        &self.guard_points,
-                        c.guard_margin,
-                        c.guard_escape,
-                        |k| self.rear_clear(obs, k),
-                    )
-                },
+                |cmd| sweep.admissible(cmd, |k| self.rear_clear(obs, k)),
             );
             if g == give_way::GaveWay::Replaced {
                 (r, l) = cmd;
                 label = Label { source: "give-way", mode: "give-way", colour: YIELD };
             }
         }
-        let ((r, l), g) = guard::guard(
-            obs.robot,
-            obs.pose,
-            (r, l),
-            obs.dt,
-            &self.guard_points,
-            c.guard_margin,
-            c.guard_escape,
-            c.turn_speed,
-            |cmd| self.rear_clear(obs, cmd),
-        );
+        let ((r, l), g) = sweep.guard((r, l), c.turn_speed, |cmd| self.rear_clear(obs, cmd));
         let label = match g {
             guard::Guarded::Kept => label,
             guard::Guarded::Replaced => Label { source: "guard", mode: "guard", colour: TURN },
