@@ -3,7 +3,7 @@
 
 use crate::core::Float;
 
-use super::{Side, Sums, delta_sums, iterate, switch_count};
+use super::{Guess, Side, Sums, delta_sums, iterate, switch_count};
 
 /// One end of the type-reduced interval by KM iterations.
 ///
@@ -35,7 +35,8 @@ pub fn km_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -
         return F::NAN;
     }
     // The start: weights lo + up (the halving cancels in the ratio).
-    let k = switch_count(x, slx + sux, sl + su);
+    let guess = Guess::of(x);
+    let k = switch_count(x, guess, slx + sux, sl + su);
     // All-lower totals plus the change over the points on the upper side of
     // switch point k: [0, k) on the left end, [k, n) on the right end.
     let (ux, ud) = match side {
@@ -48,6 +49,6 @@ pub fn km_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -
         // the largest weighted point and the answer.
         return (slx + sux) / (sl + su);
     }
-    let (num, den) = iterate(side, x, lo, up, k, num, den);
+    let (num, den) = iterate(side, x, lo, up, k, num, den, guess);
     num / den
 }

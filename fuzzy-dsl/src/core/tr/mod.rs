@@ -315,8 +315,10 @@ pub(crate) fn both<F: Float>(
 ///   until `x_{k−1} · den ≤ num < x_k · den` holds: O(1) steps for the
 ///   samples, where the count was a pass over all of them per KM
 ///   iteration, and never more than `n` steps whatever the points.
+///
+/// `guess` is [`Guess::of`] `x`, made once per reduction.
 #[inline(always)]
-pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
+pub(crate) fn switch_count<F: Float>(x: &[F], guess: Guess<F>, num: F, den: F) -> usize {
     let n = x.len();
     if n <= 16 {
         let mut k = 0;
@@ -325,12 +327,8 @@ pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
         }
         return k;
     }
-    let (Some(&first), Some(&last)) = (x.first(), x.last()) else {
-        return 0;
-    };
-    let span = last - first;
-    let mut k = if span > F::ZERO {
-        let t = (num / den - first) / span * F::lit((n - 1) as f64);
+    let mut k = if guess.per_unit > F::ZERO {
+        let t = (num / den - guess.first) * guess.per_unit;
         // Saturating: negative and NaN guesses give 0, large ones n.
         ((t.to_f64() + 1.0) as usize).min(n)
     } else {
@@ -344,6 +342,31 @@ pub(crate) fn switch_count<F: Float>(x: &[F], num: F, den: F) -> usize {
         k += 1;
     }
     k
+}
+
+/// The linear interpolation that [`switch_count`] starts from over more
+/// than 16 points: the first point and the points per unit of `x`,
+/// `(n − 1) / (x_{n−1} − x_0)` (0 when the points do not spread or are
+/// few). Computed once per reduction, so that each KM iteration divides
+/// once (`num / den`), not twice. Only a starting point: the count is the
+/// same whatever the guess, since it is then moved until exact.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Guess<F> {
+    first: F,
+    per_unit: F,
+}
+
+impl<F: Float> Guess<F> {
+    #[inline(always)]
+    pub(crate) fn of(x: &[F]) -> Guess<F> {
+        let n = x.len();
+        match (x.first(), x.last()) {
+            (Some(&first), Some(&last)) if n > 16 && last - first > F::ZERO => {
+                Guess { first, per_unit: F::lit((n - 1) as f64) / (last - first) }
+            }
+            _ => Guess { first: F::ZERO, per_unit: F::ZERO },
+        }
+    }
 }
 
 /// `(Σ x_i (up_i − lo_i), Σ (up_i − lo_i))` over `i ∈ [from, to)`: what the
@@ -368,7 +391,7 @@ pub(crate) fn delta_sums<F: Float>(x: &[F], lo: &[F], up: &[F], from: usize, to:
 /// (at most `n + 2` rounds). Returns the final `(num, den)`. A configuration
 /// with no weight can only arise on the right end when no point right of the
 /// mean carries weight, and then the mean already is the answer: the last
-/// configuration with weight is kept.
+/// configuration with weight is kept. `guess` is [`Guess::of`] `x`.
 #[inline(always)]
 pub(crate) fn iterate<F: Float>(
     side: Side,
@@ -378,9 +401,10 @@ pub(crate) fn iterate<F: Float>(
     mut k: usize,
     mut num: F,
     mut den: F,
+    guess: Guess<F>,
 ) -> (F, F) {
     for _ in 0..x.len() + 2 {
-        let k_new = switch_count(x, num, den);
+        let k_new = switch_count(x, guess, num, den);
         if k_new == k {
             break;
         }
@@ -451,7 +475,7 @@ mod tests {
                 for den in [1.0, 0.37, 3.0e-9, 1.0e7] {
                     let num = y * den;
                     let plain = x.iter().filter(|&&xi| xi * den <= num).count();
-                    assert_eq!(super::switch_count(x, num, den), plain, "y = {y}, den = {den}");
+                    assert_eq!(super::switch_count(x, super::Guess::of(x), num, den), plain, "y = {y}, den = {den}");
                 }
             }
         }
