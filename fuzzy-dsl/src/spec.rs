@@ -420,9 +420,11 @@ fn reduce_centroid(
     lo.resize(n, 0.0);
     up.clear();
     up.resize(n, 0.0);
-    aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo, up);
+    let hull = aggregate(plan.t_norm, acc, &op.lower, &op.upper, &op.support, lo, up);
     match plan.defuzzifier {
-        Defuzzifier::Centroid => crate::core::tr::reduce_both(plan.algorithm, &op.samples, lo, up),
+        Defuzzifier::Centroid => {
+            crate::core::reduce_centroid(plan.algorithm, &op.samples, lo, up, hull)
+        }
         // Type-1 only (validated): lower = upper.
         d => defuzzify(d, plan.algorithm, &op.samples, up),
     }

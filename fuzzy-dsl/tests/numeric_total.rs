@@ -180,22 +180,38 @@ fn aggregate_by_hand() {
     let upper = [0.5, 1.0, 0.5, /* term 2 */ 0.2, 0.6, 0.9];
     let f = [Interval::new(0.25, 0.5), Interval::new(0.5, 1.0)];
     let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
-    aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (0, 3)], &mut lo, &mut up);
+    let hull = aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (0, 3)], &mut lo, &mut up);
     // L = max(min(LMF_1, 0.25), min(LMF_2, 0.5)); U likewise with 0.5 and 1.
     assert_eq!(lo, [0.0, 0.4, 0.5]);
     assert_eq!(up, [0.5, 0.6, 0.9]);
+    assert_eq!(hull, 0..3);
     // Supports narrowed to where each term is non-zero change nothing; a
     // support that leaves out non-zero samples leaves them out (term 2 on
     // sample 2 only: L(1) = 0.25 from term 1, U(1) = 0.5).
     let (mut lo2, mut up2) = ([0.0; 3], [0.0; 3]);
     aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (1, 3)], &mut lo2, &mut up2);
     assert_eq!((lo2, up2), (lo, up));
+    let (mut lo2, mut up2) = ([0.0; 3], [0.0; 3]);
     aggregate(TNorm::Min, &f, &lower, &upper, &[(0, 3), (2, 3)], &mut lo2, &mut up2);
     assert_eq!(lo2, [0.0, 0.25, 0.5]);
     assert_eq!(up2, [0.5, 0.5, 0.9]);
-    // A table too short for the second term stops after the first.
-    let (mut lo, mut up) = ([9.0; 3], [9.0; 3]);
+    // The hull of the fired terms' supports: term 1 unfired, term 2 on 1..3.
+    let g = [Interval::ZERO, Interval::new(0.5, 1.0)];
+    let (mut lo3, mut up3) = ([0.0; 3], [0.0; 3]);
+    assert_eq!(
+        aggregate(TNorm::Min, &g, &lower, &upper, &[(0, 1), (1, 3)], &mut lo3, &mut up3),
+        1..3
+    );
+    assert_eq!((lo3, up3), ([0.0, 0.4, 0.5], [0.0, 0.6, 0.9]));
+    // Nothing fired: an empty hull, the outputs untouched.
+    let (mut lo3, mut up3) = ([0.0; 3], [0.0; 3]);
+    let none = [Interval::ZERO; 2];
+    assert_eq!(aggregate(TNorm::Min, &none, &lower, &upper, &[], &mut lo3, &mut up3), 0..0);
+    assert_eq!((lo3, up3), ([0.0; 3], [0.0; 3]));
+    // The outputs are raised, not overwritten: values above the terms'
+    // stay. A table too short for the second term stops after the first.
+    let (mut lo, mut up) = ([9.0, 0.0, 0.0], [0.0, 0.0, 9.0]);
     aggregate(TNorm::Min, &f, &lower[..4], &upper[..4], &[], &mut lo, &mut up);
-    assert_eq!(lo, [0.0, 0.25, 0.0]);
-    assert_eq!(up, [0.5, 0.5, 0.5]);
+    assert_eq!(lo, [9.0, 0.25, 0.0]);
+    assert_eq!(up, [0.5, 0.5, 9.0]);
 }

@@ -707,12 +707,15 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
                 ),
             };
             let reduced = match plan.defuzzifier {
-                Defuzzifier::Centroid => {
-                    quote!(fz::finish(fz::tr::reduce_both(#alg, &__Y, &lo, &up), #default))
-                }
+                Defuzzifier::Centroid => quote! {
+                    /// The samples the fired terms can weigh (the hull of their supports).
+                    let __hull = fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &__SUPPORT, &mut lo, &mut up);
+                    fz::finish(fz::reduce_centroid(#alg, &__Y, &lo, &up, __hull), #default)
+                },
                 d => {
                     let d = defuzzifier(d);
                     quote! {
+                        fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &__SUPPORT, &mut lo, &mut up);
                         // A type-1 controller: the aggregated set is `up` (= `lo`).
                         fz::finish(fz::defuzzify(#d, #alg, &__Y, &up), #default)
                     }
@@ -729,7 +732,6 @@ fn output(model: &Model, plan: &Plan, o: usize, op: &OutputPlan, mode: Mode) -> 
                 static __SUPPORT: [(usize, usize); #n_terms] = [#(#support),*];
                 let mut lo: [#ft; #n] = [0.0; #n];
                 let mut up: [#ft; #n] = [0.0; #n];
-                fz::aggregate(__T, &acc, &__LOWER, &__UPPER, &__SUPPORT, &mut lo, &mut up);
                 #reduced
             }
         }

@@ -51,6 +51,12 @@ pub trait Float:
     fn cos(self) -> Self;
     /// `xʸ` (`libm`).
     fn pow(self, y: Self) -> Self;
+    /// The larger of two numbers that are not NaN (IEEE `maxNum`, the
+    /// other one if one is NaN; `+0` or `−0` when they are zeros of both
+    /// signs). Packed, it is a `max` instruction, where a select stored
+    /// back over its operand (`if a > *o { a } else { *o }`) becomes a
+    /// masked store, slow on AMD cores.
+    fn max(self, other: Self) -> Self;
 }
 
 impl Float for f64 {
@@ -85,6 +91,10 @@ impl Float for f64 {
     #[inline(always)]
     fn cos(self) -> f64 {
         libm::cos(self)
+    }
+    #[inline(always)]
+    fn max(self, other: f64) -> f64 {
+        f64::max(self, other)
     }
     #[inline(always)]
     fn pow(self, y: f64) -> f64 {
@@ -124,6 +134,10 @@ impl Float for f32 {
     #[inline(always)]
     fn cos(self) -> f32 {
         libm::cosf(self)
+    }
+    #[inline(always)]
+    fn max(self, other: f32) -> f32 {
+        f32::max(self, other)
     }
     #[inline(always)]
     fn pow(self, y: f32) -> f32 {

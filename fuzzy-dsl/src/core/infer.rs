@@ -61,17 +61,26 @@ pub fn accumulate_max<F: Float>(acc: &mut Interval<F>, f: Interval<F>) {
 /// `support[t] = (start, end)` the samples outside which both sampled MFs of
 /// term `t` are exactly 0 (skipped: `T(0, f) = 0` cannot raise a maximum
 /// that starts at 0; a term without an entry is taken whole);
-/// `out_lo`, `out_up` receive `L` and `U` (length `n`).
+/// `out_lo`, `out_up` (length `n`) are raised to `L` and `U`: pass them
+/// zeroed (as a fresh `[0.0; N]` or a cleared and resized buffer are), and
+/// they hold `L` and `U`. Not zeroed here, because every caller has just
+/// written the zeros (a second pass was a tenth of a centroid inference).
+///
+/// Returns the samples that can carry weight: the hull `start..end` of
+/// the supports of the terms that fired (`0..0` when none did); every
+/// sample outside it is left as it was.
 ///
 /// ```
 /// use fuzzy_dsl::core::{aggregate, Interval, TNorm};
-/// // One term sampled at 3 points, fired at [0.25, 0.5].
-/// let lower = [0.0, 0.8, 0.0];
-/// let upper = [0.5, 1.0, 0.5];
-/// let (mut lo, mut up) = ([0.0; 3], [0.0; 3]);
-/// aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &[(0, 3)], &mut lo, &mut up);
-/// assert_eq!(lo, [0.0, 0.25, 0.0]);
-/// assert_eq!(up, [0.5, 0.5, 0.5]);
+/// // One term sampled at 4 points, fired at [0.25, 0.5], 0 at the last.
+/// let lower = [0.0, 0.8, 0.0, 0.0];
+/// let upper = [0.5, 1.0, 0.5, 0.0];
+/// let (mut lo, mut up) = ([0.0; 4], [0.0; 4]);
+/// let hull =
+///     aggregate(TNorm::Min, &[Interval::new(0.25, 0.5)], &lower, &upper, &[(0, 3)], &mut lo, &mut up);
+/// assert_eq!(lo, [0.0, 0.25, 0.0, 0.0]);
+/// assert_eq!(up, [0.5, 0.5, 0.5, 0.0]);
+/// assert_eq!(hull, 0..3);
 /// ```
 #[inline]
 pub fn aggregate<F: Float>(
@@ -82,7 +91,7 @@ pub fn aggregate<F: Float>(
     support: &[(usize, usize)],
     out_lo: &mut [F],
     out_up: &mut [F],
-) {
+) -> core::ops::Range<usize> {
     // One loop per t-norm, so that the inner loop has no match in it.
     match t {
         TNorm::Min => aggregate_with(
@@ -109,13 +118,12 @@ fn aggregate_with<F: Float>(
     support: &[(usize, usize)],
     out_lo: &mut [F],
     out_up: &mut [F],
-) {
+) -> core::ops::Range<usize> {
     let n = out_lo.len().min(out_up.len());
     let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(..n), out_up.get_mut(..n)) else {
-        return;
+        return 0..0;
     };
-    out_lo.fill(F::ZERO);
-    out_up.fill(F::ZERO);
+    let mut hull = n..0;
     for (ti, f) in term_firing.iter().enumerate() {
         if !(f.hi > F::ZERO) {
             continue;
@@ -127,26 +135,72 @@ fn aggregate_with<F: Float>(
         let (s, e) = (s.min(n), e.min(n).max(s.min(n)));
         let Some(row) = ti.checked_mul(n).and_then(|r| Some(r.checked_add(s)?..r.checked_add(e)?))
         else {
-            return;
+            break;
         };
         let (Some(lo_row), Some(up_row)) = (lower.get(row.clone()), upper.get(row)) else {
-            return;
+            break;
         };
         let (Some(out_lo), Some(out_up)) = (out_lo.get_mut(s..e), out_up.get_mut(s..e)) else {
-            return;
+            break;
         };
-        // The maximum as a select stored every time (not a store under a
-        // branch, which LLVM may not make unconditional, so the loop stayed
-        // scalar): the same value, `max` packed over the samples.
+        if s < e {
+            hull = hull.start.min(s)..hull.end.max(e);
+        }
+        // The maximum by `Float::max`, stored every time: packed `max`
+        // over the samples (a select over the stored value becomes a masked
+        // store; a store under a branch kept the loop scalar). The weights
+        // are never NaN, so this is `if l > o { l } else { o }` except
+        // perhaps for the sign of a zero, which no reduction sees (every
+        // sum starts at +0, and a point's weight is tested as `> 0`, `≠ 0`).
         for (o, &m) in out_lo.iter_mut().zip(lo_row) {
-            let l = t(m, f.lo);
-            *o = if l > *o { l } else { *o };
+            *o = o.max(t(m, f.lo));
         }
         for (o, &m) in out_up.iter_mut().zip(up_row) {
-            let u = t(m, f.hi);
-            *o = if u > *o { u } else { *o };
+            *o = o.max(t(m, f.hi));
         }
     }
+    if hull.start < hull.end { hull } else { 0..0 }
+}
+
+/// Centroid type reduction of an aggregated set: `lo`, `up` over the
+/// samples `y` as [`aggregate`] left them, `hull` the range it returned.
+/// The same bits as [`reduce_both`](super::tr::reduce_both) over all the
+/// samples: KM drops the samples outside the weighted ones itself
+/// (`km_both`), and they all lie within the hull, so KM is given the hull
+/// only and does not scan the rest; the other algorithms see every sample.
+///
+/// ```
+/// use fuzzy_dsl::core::{aggregate, reduce_centroid, tr::reduce_both, Interval, TNorm, TrAlgorithm};
+/// let y = [0.0f64, 0.25, 0.5, 0.75, 1.0];
+/// let lower = [0.0f64, 0.5, 0.0, 0.0, 0.0];
+/// let upper = [0.5f64, 1.0, 0.5, 0.0, 0.0];
+/// let (mut lo, mut up) = ([0.0f64; 5], [0.0f64; 5]);
+/// let hull = aggregate(TNorm::Min, &[Interval::new(0.5, 1.0)], &lower, &upper, &[(0, 3)], &mut lo, &mut up);
+/// for alg in TrAlgorithm::ALL {
+///     let a = reduce_centroid(alg, &y, &lo, &up, hull.clone());
+///     let b = reduce_both(alg, &y, &lo, &up);
+///     assert_eq!((a.lo.to_bits(), a.hi.to_bits()), (b.lo.to_bits(), b.hi.to_bits()));
+/// }
+/// // By hand, KM's left end: the upper weight on 0, the lower ones on 0.25
+/// // and 0.5: (0 · 0.5 + 0.25 · 0.5 + 0.5 · 0) / (0.5 + 0.5 + 0) = 1/8 (the
+/// // switch after 0.25 gives 0.25 / 1.5 = 1/6, none or all 1/4).
+/// let km = reduce_centroid(TrAlgorithm::Km, &y, &lo, &up, hull);
+/// assert!((km.lo - 0.125).abs() < 1e-15);
+/// ```
+#[inline(always)]
+pub fn reduce_centroid<F: Float>(
+    alg: super::TrAlgorithm,
+    y: &[F],
+    lo: &[F],
+    up: &[F],
+    hull: core::ops::Range<usize>,
+) -> Interval<F> {
+    if let (super::TrAlgorithm::Km, Some(y), Some(lo), Some(up)) =
+        (alg, y.get(hull.clone()), lo.get(hull.clone()), up.get(hull))
+    {
+        return super::tr::reduce_both(alg, y, lo, up);
+    }
+    super::tr::reduce_both(alg, y, lo, up)
 }
 
 /// The type-reduced interval, or `[default, default]` when no rule fired

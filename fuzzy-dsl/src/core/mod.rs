@@ -45,7 +45,8 @@ pub use defuzz::{Defuzzifier, defuzzify};
 pub use float::Float;
 pub use hedge::Hedge;
 pub use infer::{
-    accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_interval,
+    accumulate_max, accumulate_sum, activate, aggregate, finish, firing, reduce_centroid,
+    reduce_interval,
 };
 pub use input::{Universe, segment};
 pub use interval::Interval;

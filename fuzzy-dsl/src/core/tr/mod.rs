@@ -475,7 +475,11 @@ mod tests {
                 for den in [1.0, 0.37, 3.0e-9, 1.0e7] {
                     let num = y * den;
                     let plain = x.iter().filter(|&&xi| xi * den <= num).count();
-                    assert_eq!(super::switch_count(x, super::Guess::of(x), num, den), plain, "y = {y}, den = {den}");
+                    assert_eq!(
+                        super::switch_count(x, super::Guess::of(x), num, den),
+                        plain,
+                        "y = {y}, den = {den}"
+                    );
                 }
             }
         }
