@@ -26,6 +26,6 @@ pub fn ekm<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F]) -> F {
         // with sparse firing): KM's start never does.
         return km(side, x, lo, up);
     }
-    let (a, b) = iterate(side, x, lo, up, k, a, b, Guess::of(x));
+    let (a, b) = iterate(side, x, lo, up, (k, a, b), Guess::of(x));
     a / b
 }

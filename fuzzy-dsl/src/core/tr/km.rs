@@ -49,6 +49,6 @@ pub fn km_with<F: Float>(side: Side, x: &[F], lo: &[F], up: &[F], s: &Sums<F>) -
         // the largest weighted point and the answer.
         return (slx + sux) / (sl + su);
     }
-    let (num, den) = iterate(side, x, lo, up, k, num, den, guess);
+    let (num, den) = iterate(side, x, lo, up, (k, num, den), guess);
     num / den
 }

@@ -385,8 +385,8 @@ pub(crate) fn delta_sums<F: Float>(x: &[F], lo: &[F], up: &[F], from: usize, to:
     (a, b)
 }
 
-/// KM-style iterations from switch point `k`, whose sums are `(num, den)`
-/// (`den > 0`): move the switch to where the mean `num / den` falls, update
+/// KM-style iterations from `start = (k, num, den)`: switch point `k`, whose
+/// sums are `(num, den)` (`den > 0`); move the switch to where the mean `num / den` falls, update
 /// the sums over the points that changed side, repeat until the switch stays
 /// (at most `n + 2` rounds). Returns the final `(num, den)`. A configuration
 /// with no weight can only arise on the right end when no point right of the
@@ -398,11 +398,10 @@ pub(crate) fn iterate<F: Float>(
     x: &[F],
     lo: &[F],
     up: &[F],
-    mut k: usize,
-    mut num: F,
-    mut den: F,
+    start: (usize, F, F),
     guess: Guess<F>,
 ) -> (F, F) {
+    let (mut k, mut num, mut den) = start;
     for _ in 0..x.len() + 2 {
         let k_new = switch_count(x, guess, num, den);
         if k_new == k {
