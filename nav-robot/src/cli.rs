@@ -130,7 +130,7 @@ pub struct RunArgs {
     /// Print a JSON array of metrics instead of a table.
     #[arg(long)]
     pub json: bool,
-    /// Directory for `<scenario>.csv` and `<scenario>.svg`.
+    /// Directory for `<scenario>.csv` and `<scenario>.svg` (and `<scenario>-map.svg`, the echo map and route at the end, for `fuzzy-route`).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
     /// Where the controllers come from.
@@ -335,14 +335,29 @@ fn run(args: RunArgs) -> i32 {
             return 2;
         }
     };
-    let results: Vec<Result<(Metrics, String, String), String>> = scenarios
+    // Each run's metrics and files: `<scenario>.csv`, `.svg`, and for a
+    // navigator with a map (`fuzzy-route`) `<scenario>-map.svg`, the map
+    // and route at the end.
+    type Files = Vec<(String, String)>;
+    let results: Vec<Result<(Metrics, Files), String>> = scenarios
         .into_par_iter()
         .map(|sc| {
             let mut sim = Sim::new(sc.clone(), factory.build(&sc));
             let ep = sim.run();
-            let csv = crate::csv::to_csv(&ep);
-            let svg = crate::plot::render_svg(&sc, &ep).map_err(|e| e.to_string())?;
-            Ok((ep.metrics, csv, svg))
+            let name = &ep.metrics.scenario;
+            let mut files = vec![
+                (format!("{name}.csv"), crate::csv::to_csv(&ep)),
+                (
+                    format!("{name}.svg"),
+                    crate::plot::render_svg(&sc, &ep).map_err(|e| e.to_string())?,
+                ),
+            ];
+            if let Some(map) = sim.map_view() {
+                let svg =
+                    crate::map_plot::render_map_svg(&sc, &ep, &map).map_err(|e| e.to_string())?;
+                files.push((format!("{name}-map.svg"), svg));
+            }
+            Ok((ep.metrics, files))
         })
         .collect();
     let mut rows = Vec::new();
@@ -352,9 +367,9 @@ fn run(args: RunArgs) -> i32 {
     }
     for r in results {
         match r {
-            Ok((m, csv, svg)) => {
-                for (ext, body) in [("csv", csv), ("svg", svg)] {
-                    let f = args.out.join(format!("{}.{ext}", m.scenario));
+            Ok((m, files)) => {
+                for (file, body) in files {
+                    let f = args.out.join(file);
                     if let Err(e) = std::fs::write(&f, body) {
                         eprintln!("error: cannot write `{}`: {e}", f.display());
                         code = 2;
