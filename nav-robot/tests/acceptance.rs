@@ -201,5 +201,18 @@ fn cli_exit_codes() {
         assert!(v[0].get(k).is_some(), "missing {k}");
     }
     assert!(dir.join("paper-1.csv").exists() && dir.join("paper-1.svg").exists());
+    // The paper navigator keeps no map: no map plot.
+    assert!(!dir.join("paper-1-map.svg").exists());
+    // `fuzzy-route` does: its map and route at the end, with the scene's
+    // true outlines drawn over it.
+    let out = std::process::Command::new(exe)
+        .args(["run", "--navigator", "fuzzy-route", "--out"])
+        .arg(&dir)
+        .arg(p1)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let map = std::fs::read_to_string(dir.join("paper-1-map.svg")).unwrap();
+    assert!(map.contains("the echo map and route at the end"), "{}", &map[..map.len().min(400)]);
     let _ = std::fs::remove_dir_all(&dir);
 }
