@@ -386,3 +386,35 @@ fn with_perfect_prediction_the_robot_gives_way_to_a_crossing_mover() {
         assert!(m.reached && !m.collision, "phase {phase}: {m:?}");
     }
 }
+
+#[test]
+fn a_door_in_a_long_wall_is_passed_or_gone_round_and_taken_with_perfect_sensing() {
+    // specs/scenarios/door-in-wall.toml: a 1.0 m door on the straight line
+    // to the target 6 m away, the way round either end of the wall about
+    // 16 m. With the sonars the robot reaches the target without collision
+    // on every seed, through the door or round the wall (the jambs' arcs
+    // smear across the door: README, Known gaps). With the perfect-sensing
+    // map of what the front field has seen (`oracle_seen`) it drives
+    // through the door every time: under 6.5 m, against 5.9 m for the
+    // straight line from start to target.
+    let sc = Scenario::from_file(&workspace_specs_dir().join("scenarios/door-in-wall.toml"))
+        .unwrap();
+    let sonar = route(ControllerChoice::default());
+    let seen = nav_robot::navigator::route::RouteConfig {
+        oracle_seen: true,
+        ..Default::default()
+    };
+    let seen = (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
+        route: seen,
+        ..Default::default()
+    })
+    .unwrap();
+    for seed in 1..=4 {
+        let sc = Scenario { seed, ..sc.clone() };
+        let m = Sim::new(sc.clone(), sonar.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "sonar, seed {seed}: {m:?}");
+        let m = Sim::new(sc.clone(), seen.build(&sc)).run().metrics;
+        assert!(m.reached && !m.collision, "perfect sensing, seed {seed}: {m:?}");
+        assert!(m.path_length_m < 6.5, "perfect sensing, seed {seed}: went round, {m:?}");
+    }
+}
