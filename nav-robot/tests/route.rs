@@ -397,24 +397,38 @@ fn a_door_in_a_long_wall_is_passed_or_gone_round_and_taken_with_perfect_sensing(
     // map of what the front field has seen (`oracle_seen`) it drives
     // through the door every time: under 6.5 m, against 5.9 m for the
     // straight line from start to target.
-    let sc = Scenario::from_file(&workspace_specs_dir().join("scenarios/door-in-wall.toml"))
-        .unwrap();
+    let sc =
+        Scenario::from_file(&workspace_specs_dir().join("scenarios/door-in-wall.toml")).unwrap();
     let sonar = route(ControllerChoice::default());
-    let seen = nav_robot::navigator::route::RouteConfig {
-        oracle_seen: true,
-        ..Default::default()
-    };
+    let seen = nav_robot::navigator::route::RouteConfig { oracle_seen: true, ..Default::default() };
     let seen = (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
         route: seen,
         ..Default::default()
     })
     .unwrap();
-    for seed in 1..=4 {
+    // With `claim_occupied` (an echo whose arc meets a mapped cell puts its
+    // evidence there alone) the jambs, once mapped, stop smearing into the
+    // door: 4 of seeds 1-8 go through it, against 1 without.
+    let claim =
+        nav_robot::navigator::route::RouteConfig { claim_occupied: true, ..Default::default() };
+    let claim = (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
+        route: claim,
+        ..Default::default()
+    })
+    .unwrap();
+    let mut through = [0, 0];
+    for seed in 1..=8 {
         let sc = Scenario { seed, ..sc.clone() };
-        let m = Sim::new(sc.clone(), sonar.build(&sc)).run().metrics;
-        assert!(m.reached && !m.collision, "sonar, seed {seed}: {m:?}");
-        let m = Sim::new(sc.clone(), seen.build(&sc)).run().metrics;
-        assert!(m.reached && !m.collision, "perfect sensing, seed {seed}: {m:?}");
-        assert!(m.path_length_m < 6.5, "perfect sensing, seed {seed}: went round, {m:?}");
+        for (k, f) in [&sonar, &claim].into_iter().enumerate() {
+            let m = Sim::new(sc.clone(), f.build(&sc)).run().metrics;
+            assert!(m.reached && !m.collision, "sonar ({k}), seed {seed}: {m:?}");
+            through[k] += usize::from(m.path_length_m < 6.5);
+        }
+        if seed <= 4 {
+            let m = Sim::new(sc.clone(), seen.build(&sc)).run().metrics;
+            assert!(m.reached && !m.collision, "perfect sensing, seed {seed}: {m:?}");
+            assert!(m.path_length_m < 6.5, "perfect sensing, seed {seed}: went round, {m:?}");
+        }
     }
+    assert_eq!(through, [1, 4], "through the door: default, claim_occupied");
 }

@@ -36,6 +36,10 @@ pub struct RouteConfig {
     /// Echoes read nearer than this make their cells *firm*: seen from close
     /// by, where the 30° cone smears little, metres.
     pub firm_range: f64,
+    /// An echo whose arc meets an occupied cell puts its evidence on the
+    /// occupied cells of its arc alone, the reflector already mapped
+    /// ([`echo_map::arc_evidence`](super::echo_map::arc_evidence)).
+    pub claim_occupied: bool,
     /// Within this distance of the robot only firm cells block the route
     /// (0: every occupied cell blocks everywhere), so that a gap closed only
     /// by echoes read from afar (a doorway's jambs smeared across it when
@@ -182,6 +186,7 @@ impl Default for RouteConfig {
             tight_cost: 3.5,
             map_range: 1.76,
             firm_range: 0.6,
+            claim_occupied: false,
             probe_radius: 1.5,
             firm_fade: 1,
             replan_every: 3,

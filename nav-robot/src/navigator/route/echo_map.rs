@@ -28,6 +28,37 @@ const MAX_SCORE: u8 = 12;
 /// Cells per side at most (16.8 M cells, about 200 MB of grids).
 pub const MAX_CELLS: usize = 4096;
 
+/// Which points of an echo's arc get its evidence. With `claim`, when
+/// some points lie on occupied cells, those alone: the echo came from the
+/// reflector already mapped, not from the rest of the cone (a jamb's echo
+/// read obliquely does not smear into the door once the jamb is mapped).
+/// Otherwise the points that the free space does not explain away
+/// ([`EchoMap::explained`]), or all of them when it explains every one.
+///
+/// ```
+/// use nav_robot::navigator::route::echo_map::arc_evidence;
+/// let (t, f) = (true, false);
+/// // The middle point explained away by a ray of this scan: the others.
+/// assert_eq!(arc_evidence([f, f, t, f, f], [f; 5], true), [t, t, f, t, t]);
+/// // Every point explained: all of them (the echo came from somewhere).
+/// assert_eq!(arc_evidence([t; 5], [f; 5], true), [t; 5]);
+/// // The first point on a mapped jamb: it alone, explained or not ...
+/// assert_eq!(arc_evidence([t, f, f, f, f], [t, f, f, f, f], true), [t, f, f, f, f]);
+/// // ... unless claiming is off.
+/// assert_eq!(arc_evidence([t, f, f, f, f], [t, f, f, f, f], false), [f, t, t, t, t]);
+/// ```
+pub fn arc_evidence<const N: usize>(
+    explained: [bool; N],
+    occupied: [bool; N],
+    claim: bool,
+) -> [bool; N] {
+    if claim && occupied.iter().any(|&o| o) {
+        return occupied;
+    }
+    let all = explained.iter().all(|&e| e);
+    explained.map(|e| all || !e)
+}
+
 /// A fixed grid over the region the episode can use.
 #[derive(Debug, Clone)]
 pub struct EchoMap {
@@ -280,6 +311,12 @@ impl EchoMap {
 
     fn is_firm(&self, i: usize) -> bool {
         self.score.get(i).is_some_and(|&s| s >= OCCUPIED) && self.nearest[i] < self.firm_cm
+    }
+
+    /// True when the cell containing `p` is occupied ([`EchoMap::occupied`];
+    /// false outside the grid).
+    pub fn occupied_at(&self, p: Vec2) -> bool {
+        self.cell_of(p).is_some_and(|c| self.occupied(c))
     }
 
     /// True when the cell itself holds enough evidence.

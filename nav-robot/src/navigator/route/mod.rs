@@ -408,9 +408,10 @@ impl RouteNavigator {
                 c.oracle_phantoms && self.truth.as_ref().is_some_and(|t| !t.near_static(q))
             };
             let explained = arc.map(|q| map.explained(q));
-            let all = explained.iter().all(|&e| e);
-            for (q, e) in arc.into_iter().zip(explained) {
-                if (all || !e) && !phantom(q) {
+            let occupied = arc.map(|q| map.occupied_at(q));
+            let to = echo_map::arc_evidence(explained, occupied, c.claim_occupied);
+            for (q, to) in arc.into_iter().zip(to) {
+                if to && !phantom(q) {
                     map.add(q, 1, r);
                 }
             }
