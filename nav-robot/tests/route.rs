@@ -398,7 +398,7 @@ fn a_door_in_a_long_wall_is_passed_or_gone_round_and_taken_with_perfect_sensing(
     // through the door every time: under 6.5 m, against 5.9 m for the
     // straight line from start to target.
     let sc =
-        Scenario::from_file(&workspace_specs_dir().join("scenarios/door-in-wall.toml")).unwrap();
+        Scenario::from_file(workspace_specs_dir().join("scenarios/door-in-wall.toml")).unwrap();
     let sonar = route(ControllerChoice::default());
     let seen = nav_robot::navigator::route::RouteConfig { oracle_seen: true, ..Default::default() };
     let seen = (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
