@@ -391,7 +391,7 @@ fn run(args: RunArgs) -> i32 {
                 code = 2;
             }
         }
-    } else {
+    } else if !rows.is_empty() {
         print!("{}", table(&rows));
     }
     let missed: Vec<String> = rows

@@ -245,6 +245,19 @@ impl Scenario {
                 violation: Violation::StartCollides,
             });
         }
+        for (k, o) in self.obstacles.iter().enumerate() {
+            let depth = buried_depth(&o.vertices, self.target);
+            if depth >= self.tolerance {
+                return Err(validate::Invalid {
+                    key: KeyPath(vec![Key::Field("target")]),
+                    violation: Violation::TargetBuried {
+                        obstacle: k,
+                        depth,
+                        tolerance: self.tolerance,
+                    },
+                });
+            }
+        }
         Ok(())
     }
 
@@ -279,4 +292,37 @@ impl Scenario {
 pub fn paper_scenarios() -> Vec<PathBuf> {
     let dir = crate::controllers::workspace_specs_dir().join("scenarios");
     ["paper-1.toml", "paper-2.toml", "paper-2b.toml"].iter().map(|f| dir.join(f)).collect()
+}
+
+/// How deep `p` lies inside the polygon `vertices`: its distance to the
+/// nearest edge when inside (even-odd rule), 0 outside.
+///
+/// ```
+/// use nav_robot::scenario::buried_depth;
+/// let square = [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+/// assert_eq!(buried_depth(&square, [1.0, 0.5]), 0.5); // nearest edge y = 0
+/// assert_eq!(buried_depth(&square, [3.0, 1.0]), 0.0); // outside
+/// ```
+pub fn buried_depth(vertices: &[Vec2], p: Vec2) -> f64 {
+    let n = vertices.len();
+    let mut inside = false;
+    let mut nearest = f64::INFINITY;
+    for i in 0..n {
+        let (a, b) = (vertices[i], vertices[(i + 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0]
+        {
+            inside = !inside;
+        }
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        let len2 = ex * ex + ey * ey;
+        let t = if len2 > 0.0 {
+            (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let d = (p[0] - a[0] - t * ex).hypot(p[1] - a[1] - t * ey);
+        nearest = nearest.min(d);
+    }
+    if inside { nearest } else { 0.0 }
 }

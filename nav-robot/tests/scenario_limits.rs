@@ -196,3 +196,23 @@ fn absurd_numbers_are_shown_in_exponent_form() {
     let msg = Scenario::from_str_at(&src, Path::new("s.toml")).unwrap_err().to_string();
     assert!(msg.ends_with("got 250.5"), "{msg}");
 }
+
+#[test]
+fn a_target_buried_in_an_obstacle_is_refused_at_the_target() {
+    // The "block right of the target" spans x 3.5–3.9, y 1.4–2.6: a target
+    // at (3.7, 2.0) lies 0.2 m inside its nearest edges (x = 3.5 and 3.9).
+    // With tolerance 0.1 every point within it is inside the block:
+    // refused. With the paper's 0.25 a point 0.05 m outside the block is
+    // within the tolerance, so the loader cannot rule it out: accepted.
+    let src = paper1()
+        .replace("target = [3.0, 2.0]", "target = [3.7, 2.0]")
+        .replace("tolerance = 0.25", "tolerance = 0.1");
+    let (line, col, key, v) = rejected(&src);
+    assert_eq!((line, col), pos(&src, "[3.7, 2.0]"));
+    assert_eq!(key, "target");
+    let Violation::TargetBuried { obstacle, depth, tolerance } = v else { panic!("{v:?}") };
+    assert_eq!((obstacle, tolerance), (3, 0.1));
+    assert!((depth - 0.2).abs() < 1e-12, "{depth}");
+    let src = paper1().replace("target = [3.0, 2.0]", "target = [3.7, 2.0]");
+    assert!(Scenario::from_str_at(&src, Path::new("s.toml")).is_ok());
+}

@@ -164,6 +164,19 @@ pub enum Violation {
     /// The robot's footprint overlaps an obstacle at the start.
     #[error("puts the robot's footprint on an obstacle")]
     StartCollides,
+    /// Every point within `tolerance` of the target lies inside a static
+    /// obstacle, so the robot's centre can never come that near.
+    #[error(
+        "lies inside `obstacles[{obstacle}]`, {depth:.3} m from its edge: every point within `tolerance` = {tolerance} m of it is inside, so it cannot be reached"
+    )]
+    TargetBuried {
+        /// The obstacle's index.
+        obstacle: usize,
+        /// The target's distance to the obstacle's edge, metres.
+        depth: f64,
+        /// The scenario's tolerance, metres.
+        tolerance: f64,
+    },
 }
 
 /// A violation and the key it is about.
