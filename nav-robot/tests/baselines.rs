@@ -190,9 +190,12 @@ fn bug2_leave_rule() {
 
 #[test]
 fn bug2_gives_up_on_an_unreachable_target() {
-    // The target inside a solid block: Bug2 goes round it, comes back to the
-    // hit point without a leave point nearer the target, and stops.
-    let src = "time_limit = 120.0\ntolerance = 0.25\nstart = { x = 0.0, y = 0.0 }\ntarget = [4.0, 0.0]\n\
+    // The target 0.2 m inside a solid block's near face: within `tolerance`
+    // of the face (so the loader cannot rule it out) but out of reach, as
+    // the footprint keeps the centre 0.215 m outside. Bug2 goes round the
+    // block, comes back to the hit point without a leave point nearer the
+    // target, and stops.
+    let src = "time_limit = 120.0\ntolerance = 0.25\nstart = { x = 0.0, y = 0.0 }\ntarget = [3.4, 0.0]\n\
                [[obstacles]]\nvertices = [[3.2, -0.8], [4.8, -0.8], [4.8, 0.8], [3.2, 0.8]]\n";
     let sc = Scenario::from_str_at(src, "enclosed.toml".as_ref()).unwrap();
     let ep = run("bug2", &sc);

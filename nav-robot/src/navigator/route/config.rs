@@ -110,6 +110,10 @@ pub struct RouteConfig {
     pub guard_range: f64,
     /// The guard keeps the footprint this far from every echo point, metres.
     pub guard_margin: f64,
+    /// While an echo closes like a mover, the guard keeps this much more
+    /// clearance, metres (a mover closes in while a turn swings the
+    /// corners).
+    pub mover_margin: f64,
     /// A point the footprint is already within `guard_margin` of stops
     /// only commands that bring the footprint nearer it (`false`: every
     /// command that sweeps within the margin), so that a robot that came
@@ -207,6 +211,7 @@ impl Default for RouteConfig {
             guard_view_tol: 0.35,
             guard_range: 1.5,
             guard_margin: 0.022,
+            mover_margin: 0.05,
             guard_escape: true,
             trail_len: 40,
             guard_all: true,
@@ -278,6 +283,7 @@ impl RouteConfig {
             ("guard_view_tol", self.guard_view_tol, 0.0, 3.15),
             ("guard_range", self.guard_range, 0.0, 10.0),
             ("guard_margin", self.guard_margin, 0.0, 0.5),
+            ("mover_margin", self.mover_margin, 0.0, 1.0),
             ("give_way_horizon", self.give_way_horizon, 0.0, 30.0),
             ("give_way_margin", self.give_way_margin, 0.0, 1.0),
             ("dash_speed", self.dash_speed, 0.0, 2.0),

@@ -168,6 +168,9 @@ pub struct RouteNavigator {
     fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
+    /// An echo closes like a mover this step (any sonar): the guard keeps
+    /// `mover_margin` more.
+    mover_near: bool,
     /// The scene, for the perfect-sensing diagnostics
     /// ([`RouteConfig::reads_scene`]; `None` otherwise).
     truth: Option<truth::Truth>,
@@ -219,6 +222,7 @@ impl RouteNavigator {
             wedge: wedge::Wedge::default(),
             fresh_starts: 0,
             gave_up: false,
+            mover_near: false,
             truth: None,
         }
     }
@@ -245,7 +249,7 @@ impl RouteNavigator {
             pose: obs.pose,
             dt: obs.dt,
             points: &self.guard_points,
-            margin: c.guard_margin,
+            margin: c.guard_margin + if self.mover_near { c.mover_margin } else { 0.0 },
             escape: c.guard_escape,
         };
         let (mut r, mut l) = (r, l);
@@ -572,6 +576,7 @@ impl Navigator for RouteNavigator {
         self.steps += 1;
         self.trail.push(obs.pose, c.trail_len);
         let mover = self.mover(obs, 60f64.to_radians());
+        self.mover_near = c.mover_margin > 0.0 && self.mover(obs, std::f64::consts::PI).is_some();
         if c.give_way {
             let mut echoes = self.moving_echoes(obs);
             echoes.extend(self.novel.iter().copied());
@@ -693,6 +698,7 @@ impl Navigator for RouteNavigator {
         self.fresh_starts = 0;
         self.wedge.clear();
         self.gave_up = false;
+        self.mover_near = false;
     }
 
     fn gave_up(&self) -> bool {
