@@ -295,7 +295,8 @@ pub fn paper_scenarios() -> Vec<PathBuf> {
 }
 
 /// How deep `p` lies inside the polygon `vertices`: its distance to the
-/// nearest edge when inside (even-odd rule), 0 outside.
+/// boundary when inside ([`Polygon::contains`], even-odd), else 0 (also for
+/// fewer than three vertices).
 ///
 /// ```
 /// use nav_robot::scenario::buried_depth;
@@ -304,25 +305,8 @@ pub fn paper_scenarios() -> Vec<PathBuf> {
 /// assert_eq!(buried_depth(&square, [3.0, 1.0]), 0.0); // outside
 /// ```
 pub fn buried_depth(vertices: &[Vec2], p: Vec2) -> f64 {
-    let n = vertices.len();
-    let mut inside = false;
-    let mut nearest = f64::INFINITY;
-    for i in 0..n {
-        let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1])
-            && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0]
-        {
-            inside = !inside;
-        }
-        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-        let len2 = ex * ex + ey * ey;
-        let t = if len2 > 0.0 {
-            (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let d = (p[0] - a[0] - t * ex).hypot(p[1] - a[1] - t * ey);
-        nearest = nearest.min(d);
+    match Polygon::new(vertices.to_vec()) {
+        Some(poly) if poly.contains(p) => poly.boundary_distance(p),
+        _ => 0.0,
     }
-    if inside { nearest } else { 0.0 }
 }
