@@ -168,9 +168,6 @@ pub struct RouteNavigator {
     fresh_starts: usize,
     /// Declared the target unreachable.
     gave_up: bool,
-    /// An echo closes like a mover this step (any sonar): the guard keeps
-    /// `mover_margin` more.
-    mover_near: bool,
     /// The scene, for the perfect-sensing diagnostics
     /// ([`RouteConfig::reads_scene`]; `None` otherwise).
     truth: Option<truth::Truth>,
@@ -222,16 +219,21 @@ impl RouteNavigator {
             wedge: wedge::Wedge::default(),
             fresh_starts: 0,
             gave_up: false,
-            mover_near: false,
             truth: None,
         }
     }
 
     /// The command the wheels get: `(r, l)`, or what giving way to a
     /// forecast of the movers sends instead ([`give_way::give_way`]), when
-    /// its sweep over one period is clear of the recent echoes
+    /// its sweep over one period keeps `margin` from the recent echoes
     /// ([`guard::Sweep::guard`]), else a safe fallback, relabelled.
-    fn guarded(&mut self, obs: &Observation<'_>, (r, l): (f64, f64), label: Label) -> Command {
+    fn guarded(
+        &mut self,
+        obs: &Observation<'_>,
+        (r, l): (f64, f64),
+        label: Label,
+        margin: f64,
+    ) -> Command {
         let c = self.config;
         if !c.guard_all {
             self.last_v = 0.5 * (r + l);
@@ -249,7 +251,7 @@ impl RouteNavigator {
             pose: obs.pose,
             dt: obs.dt,
             points: &self.guard_points,
-            margin: c.guard_margin + if self.mover_near { c.mover_margin } else { 0.0 },
+            margin,
             escape: c.guard_escape,
         };
         let (mut r, mut l) = (r, l);
@@ -412,7 +414,7 @@ impl RouteNavigator {
                 c.oracle_phantoms && self.truth.as_ref().is_some_and(|t| !t.near_static(q))
             };
             let explained = arc.map(|q| map.explained(q));
-            let occupied = arc.map(|q| map.occupied_at(q));
+            let occupied = arc.map(|q| c.claim_occupied && map.occupied_at(q));
             let to = echo_map::arc_evidence(explained, occupied, c.claim_occupied);
             for (q, to) in arc.into_iter().zip(to) {
                 if to && !phantom(q) {
@@ -576,7 +578,10 @@ impl Navigator for RouteNavigator {
         self.steps += 1;
         self.trail.push(obs.pose, c.trail_len);
         let mover = self.mover(obs, 60f64.to_radians());
-        self.mover_near = c.mover_margin > 0.0 && self.mover(obs, std::f64::consts::PI).is_some();
+        // While an echo closes like a mover anywhere on the ring, the guard
+        // keeps `mover_margin` more.
+        let mover_near = c.mover_margin > 0.0 && self.mover(obs, std::f64::consts::PI).is_some();
+        let margin = c.guard_margin + if mover_near { c.mover_margin } else { 0.0 };
         if c.give_way {
             let mut echoes = self.moving_echoes(obs);
             echoes.extend(self.novel.iter().copied());
@@ -619,7 +624,7 @@ impl Navigator for RouteNavigator {
             let (d, th) = target_errors(obs.pose, obs.target);
             let (r, l) = self.controllers.rt.wheel_speeds(d, th);
             let (r, l) = govern(&self.governor, obs.ring, obs.scan, r, l);
-            return self.guarded(obs, (r, l), label("RT", "direct", TRACK));
+            return self.guarded(obs, (r, l), label("RT", "direct", TRACK), margin);
         };
         let (_, bearing) = target_errors(obs.pose, wp);
         let d = if d_target < 0.5 { d_target } else { left };
@@ -680,7 +685,7 @@ impl Navigator for RouteNavigator {
                 lab = label("turn", mode, TURN);
             }
         }
-        self.guarded(obs, (r, l), lab)
+        self.guarded(obs, (r, l), lab, margin)
     }
 
     fn reset(&mut self) {
@@ -698,7 +703,6 @@ impl Navigator for RouteNavigator {
         self.fresh_starts = 0;
         self.wedge.clear();
         self.gave_up = false;
-        self.mover_near = false;
     }
 
     fn gave_up(&self) -> bool {
