@@ -4,7 +4,7 @@
 //! checked against its documented range ([`limits`]) with its `file:line:col`.
 
 pub mod limits;
-mod locate;
+pub(crate) mod locate;
 mod polygon;
 pub mod validate;
 

@@ -50,9 +50,11 @@ impl NavigatorOptions {
             .map_err(|source| NavigatorError::RouteConfigIo { path: path.to_path_buf(), source })?;
         let config: RouteConfig = toml::from_str(&text)
             .map_err(|source| NavigatorError::RouteConfig { path: path.to_path_buf(), source })?;
-        config.check().map_err(|problem| NavigatorError::RouteConfigValue {
-            path: path.to_path_buf(),
-            problem,
+        config.check().map_err(|source| {
+            let key = crate::scenario::KeyPath(vec![crate::scenario::Key::Field(source.name())]);
+            let at = crate::scenario::locate::offset(&text, &key);
+            let (line, col) = crate::scenario::locate::line_col(&text, at);
+            NavigatorError::RouteConfigValue { path: path.to_path_buf(), line, col, source }
         })?;
         Ok(config)
     }
@@ -99,12 +101,17 @@ pub enum NavigatorError {
         source: toml::de::Error,
     },
     /// A route setting is out of range.
-    #[error("route settings {}: {problem}", path.display())]
+    #[error("route settings {}:{line}:{col}", path.display())]
     RouteConfigValue {
         /// The file.
         path: PathBuf,
-        /// What is wrong.
-        problem: String,
+        /// 1-based line of the setting's value (of the file's start when
+        /// the setting is not written: then its default is out of range).
+        line: usize,
+        /// 1-based column of the value.
+        col: usize,
+        /// Which setting, its value and its range.
+        source: crate::navigator::route::SettingOutOfRange,
     },
     /// Its controllers failed to load.
     #[error("navigator `{navigator}`")]

@@ -250,15 +250,19 @@ impl RouteConfig {
 
     /// Checks every setting is finite and in a range where the navigator
     /// works and stays bounded (the map is at most 4096² cells whatever
-    /// the settings); the message names the first bad field.
+    /// the settings); the error names the first bad field.
     ///
     /// ```
-    /// use nav_robot::navigator::route::RouteConfig;
+    /// use nav_robot::navigator::route::{RouteConfig, SettingOutOfRange};
     /// assert!(RouteConfig::default().check().is_ok());
     /// let bad = RouteConfig { cell: f64::NAN, ..RouteConfig::default() };
-    /// assert!(bad.check().unwrap_err().contains("cell"));
+    /// let e = bad.check().unwrap_err();
+    /// assert_eq!(e.name(), "cell");
+    /// assert_eq!(e.to_string(), "`cell` = NaN is outside [0.01, 1]");
+    /// let bad = RouteConfig { replan_every: 0, ..RouteConfig::default() };
+    /// assert!(matches!(bad.check(), Err(SettingOutOfRange::Count { name: "replan_every", value: 0, .. })));
     /// ```
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), SettingOutOfRange> {
         let reals = [
             ("cell", self.cell, 0.01, 1.0),
             ("margin", self.margin, 0.0, 50.0),
@@ -293,7 +297,7 @@ impl RouteConfig {
         ];
         for (name, v, lo, hi) in reals {
             if !(lo..=hi).contains(&v) {
-                return Err(format!("`{name}` = {v} is outside [{lo}, {hi}]"));
+                return Err(SettingOutOfRange::Real { name, value: v, lo, hi });
             }
         }
         let counts = [
@@ -307,9 +311,47 @@ impl RouteConfig {
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {
-                return Err(format!("`{name}` = {v} is outside [{lo}, {hi}]"));
+                return Err(SettingOutOfRange::Count { name, value: v, lo, hi });
             }
         }
         Ok(())
+    }
+}
+
+/// A route setting outside its range ([`RouteConfig::check`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SettingOutOfRange {
+    /// A real-valued setting (NaN and ±∞ are outside every range).
+    #[error("`{name}` = {value} is outside [{lo}, {hi}]")]
+    Real {
+        /// The setting's key.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// The smallest value allowed.
+        lo: f64,
+        /// The largest value allowed.
+        hi: f64,
+    },
+    /// A count.
+    #[error("`{name}` = {value} is outside [{lo}, {hi}]")]
+    Count {
+        /// The setting's key.
+        name: &'static str,
+        /// Its value.
+        value: usize,
+        /// The smallest value allowed.
+        lo: usize,
+        /// The largest value allowed.
+        hi: usize,
+    },
+}
+
+impl SettingOutOfRange {
+    /// The setting's key in the settings file.
+    pub fn name(&self) -> &'static str {
+        match *self {
+            SettingOutOfRange::Real { name, .. } | SettingOutOfRange::Count { name, .. } => name,
+        }
     }
 }

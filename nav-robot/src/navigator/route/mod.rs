@@ -50,7 +50,7 @@ pub mod tracks;
 pub mod truth;
 pub mod wedge;
 
-pub use config::RouteConfig;
+pub use config::{RouteConfig, SettingOutOfRange};
 
 use super::fuzzy::{NavigatorConfig, govern};
 use super::map_view::MapView;
