@@ -167,6 +167,16 @@ pub struct RouteConfig {
     /// their true positions and velocities now, at constant velocity
     /// (perfect tracking, no knowledge of their paths' turns).
     pub oracle_tracks: bool,
+    /// With `oracle_tracks`: only the movers whose centre lies within this
+    /// bearing of the heading (radians; π: all) and within
+    /// `oracle_tracks_range` of the robot are tracked (a tracker that
+    /// sees what the ring's field of view holds).
+    pub oracle_tracks_fov: f64,
+    /// See `oracle_tracks_fov`, metres.
+    pub oracle_tracks_range: f64,
+    /// With `oracle_tracks`: which part of each mover's velocity the
+    /// forecast keeps.
+    pub oracle_tracks_velocity: TrackVelocity,
     /// A diagnostic: the echo map holds the true static outlines that a
     /// perfect range sensor would have seen so far (within `map_range`,
     /// ±105° of the heading like the front ring, in line of sight), never
@@ -224,6 +234,9 @@ impl Default for RouteConfig {
             dash_speed: 0.5,
             oracle_movers: false,
             oracle_tracks: false,
+            oracle_tracks_fov: std::f64::consts::PI,
+            oracle_tracks_range: 1e3,
+            oracle_tracks_velocity: TrackVelocity::Full,
             give_way: false,
             track_memory: 0.9,
             track_max_turn: 0.3,
@@ -294,6 +307,8 @@ impl RouteConfig {
             ("track_memory", self.track_memory, 0.0, 60.0),
             ("track_max_turn", self.track_max_turn, 0.0, 3.15),
             ("novel_rate", self.novel_rate, 0.0, 2.0),
+            ("oracle_tracks_fov", self.oracle_tracks_fov, 0.0, 3.2),
+            ("oracle_tracks_range", self.oracle_tracks_range, 0.0, 1e3),
         ];
         for (name, v, lo, hi) in reals {
             if !(lo..=hi).contains(&v) {
@@ -354,4 +369,17 @@ impl SettingOutOfRange {
             SettingOutOfRange::Real { name, .. } | SettingOutOfRange::Count { name, .. } => name,
         }
     }
+}
+
+/// Which part of a mover's true velocity `oracle_tracks` forecasts with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TrackVelocity {
+    /// All of it.
+    Full,
+    /// Its component along the line from the robot (what range rates
+    /// measure).
+    Radial,
+    /// None: the mover forecast to stand where it is.
+    Zero,
 }

@@ -50,7 +50,7 @@ pub mod tracks;
 pub mod truth;
 pub mod wedge;
 
-pub use config::{RouteConfig, SettingOutOfRange};
+pub use config::{RouteConfig, SettingOutOfRange, TrackVelocity};
 
 use super::fuzzy::{NavigatorConfig, govern};
 use super::map_view::MapView;
@@ -256,7 +256,14 @@ impl RouteNavigator {
         };
         let (mut r, mut l) = (r, l);
         let mut label = label;
-        let tracked = self.truth.as_ref().map(|truth| truth::Tracked { truth, now: obs.t });
+        let tracked = self.truth.as_ref().map(|truth| truth::Tracked {
+            truth,
+            now: obs.t,
+            from: obs.pose,
+            fov: c.oracle_tracks_fov,
+            range: c.oracle_tracks_range,
+            velocity: c.oracle_tracks_velocity,
+        });
         let forecast: Option<&dyn give_way::Forecast> = match (&self.truth, &tracked) {
             (Some(t), _) if c.oracle_movers => Some(t),
             (_, Some(k)) if c.oracle_tracks => Some(k),
