@@ -70,6 +70,11 @@ pub struct RouteConfig {
     /// taken out), over two periods in a row, is a mover (its rate goes to
     /// the blending spec), m/s.
     pub yield_rate: f64,
+    /// The robot's own motion explains the largest closing of a static
+    /// point anywhere in the cone (`v · cos(max(0, |axis| − half cone))`),
+    /// not only of one on the sonar's axis (`v · cos axis`): an off-axis
+    /// echo of something standing closes faster than the axis predicts.
+    pub cone_own_motion: bool,
     /// Movers farther than this are ignored, metres.
     pub yield_range: f64,
     /// Every this many steps the map forgets one point of evidence per cell
@@ -150,6 +155,13 @@ pub struct RouteConfig {
     pub give_way: bool,
     /// A moving echo stays in the forecast this long, seconds.
     pub track_memory: f64,
+    /// An echo closing faster than this (beyond the robot's own motion,
+    /// two periods in a row) goes into the give-way's forecast, m/s.
+    pub track_rate: f64,
+    /// While the heading turns more than `track_max_turn`, an echo closing
+    /// like a mover still counts when its arc lies on cells rays crossed
+    /// within this many scans and none is occupied (0: not while turning).
+    pub track_turn_novel: usize,
     /// Echoes read while the heading changed more than this in one of the
     /// last two periods are not taken for movers, radians.
     pub track_max_turn: f64,
@@ -209,6 +221,7 @@ impl Default for RouteConfig {
             free_radius: 0.4,
             turn_speed: 0.27,
             yield_rate: 0.15,
+            cone_own_motion: true,
             yield_range: 1.5,
             fade_every: 0,
             give_up_after: 30,
@@ -237,10 +250,12 @@ impl Default for RouteConfig {
             oracle_tracks_fov: std::f64::consts::PI,
             oracle_tracks_range: 1e3,
             oracle_tracks_velocity: TrackVelocity::Full,
-            give_way: false,
+            give_way: true,
             track_memory: 0.9,
-            track_max_turn: 0.3,
-            novel_scans: 10,
+            track_rate: 0.1,
+            track_turn_novel: 2,
+            track_max_turn: 0.05,
+            novel_scans: 0,
             novel_rate: 0.3,
         }
     }
@@ -305,6 +320,7 @@ impl RouteConfig {
             ("give_way_margin", self.give_way_margin, 0.0, 1.0),
             ("dash_speed", self.dash_speed, 0.0, 2.0),
             ("track_memory", self.track_memory, 0.0, 60.0),
+            ("track_rate", self.track_rate, 0.0, 10.0),
             ("track_max_turn", self.track_max_turn, 0.0, 3.15),
             ("novel_rate", self.novel_rate, 0.0, 2.0),
             ("oracle_tracks_fov", self.oracle_tracks_fov, 0.0, 3.2),
@@ -323,6 +339,7 @@ impl RouteConfig {
             ("trail_len", self.trail_len, 0, 10_000),
             ("fresh_starts", self.fresh_starts, 0, 1000),
             ("novel_scans", self.novel_scans, 0, 100_000),
+            ("track_turn_novel", self.track_turn_novel, 0, 100_000),
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {

@@ -149,6 +149,9 @@ pub struct RouteNavigator {
     tracks: tracks::Tracks,
     /// This scan's echoes from where rays passed a moment ago.
     novel: Vec<tracks::MovingEcho>,
+    /// Per sonar: its echo's arc lies on cells rays crossed within
+    /// `track_turn_novel` scans, none occupied.
+    arc_novel: Vec<bool>,
     /// Echo points of the last `guard_memory` seconds that no reading has
     /// seen past since, for the guard.
     recent: recall::Recall,
@@ -210,6 +213,7 @@ impl RouteNavigator {
             last_v: 0.0,
             tracks: tracks::Tracks::default(),
             novel: Vec::new(),
+            arc_novel: Vec::new(),
             recent: recall::Recall::default(),
             offsets: cone_offsets(cone_deg, 3),
             guard_points: Vec::new(),
@@ -394,6 +398,21 @@ impl RouteNavigator {
                 }
             }
         }
+        self.arc_novel.clear();
+        if c.give_way && c.track_turn_novel > 0 {
+            let scans = u32::try_from(c.track_turn_novel).unwrap_or(u32::MAX);
+            for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges)
+            {
+                let o = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+                let dir = obs.pose.theta + a;
+                let novel = r < c.yield_range
+                    && ARC.iter().all(|&k| {
+                        let q = ray(o, dir + k * half, r);
+                        map.crossed_within(q, scans) && !map.occupied_at(q)
+                    });
+                self.arc_novel.push(novel);
+            }
+        }
         self.novel.clear();
         if c.give_way && c.novel_scans > 0 {
             // An echo whose whole arc lies where rays passed a moment ago:
@@ -439,7 +458,7 @@ impl RouteNavigator {
     fn mover(&self, obs: &Observation<'_>, half_width: f64) -> Option<f64> {
         obs.ring
             .within(0.0, half_width)
-            .filter_map(|i| self.closing_rate(obs, i))
+            .filter_map(|i| self.closing_rate(obs, i, self.config.yield_rate))
             .fold(None, |best: Option<f64>, r| Some(best.map_or(r, |b| b.max(r))))
     }
 
@@ -447,7 +466,7 @@ impl RouteNavigator {
     /// along its axis: the smaller of the last two periods' rates, when
     /// both exceed `yield_rate` and stay under 1 m/s and the echo is within
     /// `yield_range` (`None` otherwise).
-    fn closing_rate(&self, obs: &Observation<'_>, i: usize) -> Option<f64> {
+    fn closing_rate(&self, obs: &Observation<'_>, i: usize, min_rate: f64) -> Option<f64> {
         let c = self.config;
         let [(r1, v1), (r2, v2)] = &self.history;
         let (&a, &b, &x, axis) =
@@ -455,31 +474,48 @@ impl RouteNavigator {
         if !(x < c.yield_range && b < self.max_range && a < self.max_range) {
             return None;
         }
-        let own = |v: f64| v * axis.cos();
+        let half = self.cone / 2.0;
+        let own = |v: f64| {
+            if !c.cone_own_motion {
+                v * axis.cos()
+            } else if v >= 0.0 {
+                v * (axis.abs() - half).max(0.0).cos()
+            } else {
+                v * (axis.abs() + half).min(std::f64::consts::PI).cos()
+            }
+        };
         let rate1 = (a - b) / obs.dt - own(*v2);
         let rate2 = (b - x) / obs.dt - own(*v1);
-        let plausible = |r: f64| r > c.yield_rate && r < 1.0;
+        let plausible = |r: f64| r > min_rate && r < 1.0;
         (plausible(rate1) && plausible(rate2)).then_some(rate1.min(rate2))
     }
 
     /// The echoes of the whole ring that close like a mover
-    /// ([`Self::closing_rate`]), read while the robot turned less than
-    /// `track_max_turn` a period (a turning beam sweeps onto nearer faces
-    /// of what stands still).
+    /// ([`Self::closing_rate`] above `track_rate`). While the heading turns
+    /// more than `track_max_turn` a period, a turning cone sweeps onto
+    /// nearer faces of what stands still, so such an echo counts only
+    /// where its arc lies on cells rays crossed a moment ago and none is
+    /// occupied (`track_turn_novel` scans; 0: never while turning):
+    /// something has come where nothing stood.
     fn moving_echoes(&self, obs: &Observation<'_>) -> Vec<tracks::MovingEcho> {
         let c = self.config;
         let turned = |a: f64, b: f64| wrap_angle(a - b).abs() > c.track_max_turn;
         let [h1, h2] = self.headings;
-        if turned(obs.pose.theta, h1) || turned(h1, h2) {
+        let turning = turned(obs.pose.theta, h1) || turned(h1, h2);
+        if turning && c.track_turn_novel == 0 {
             return Vec::new();
         }
         let (s, co) = obs.pose.theta.sin_cos();
         let mut out = Vec::new();
         for (i, (m, &axis)) in obs.ring.mounts().iter().zip(obs.ring.axes()).enumerate() {
-            let (Some(rate), Some(&range)) = (self.closing_rate(obs, i), obs.scan.ranges.get(i))
+            let (Some(rate), Some(&range)) =
+                (self.closing_rate(obs, i, c.track_rate), obs.scan.ranges.get(i))
             else {
                 continue;
             };
+            if turning && !self.arc_novel.get(i).copied().unwrap_or(false) {
+                continue;
+            }
             let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
             out.push(tracks::MovingEcho { origin, direction: obs.pose.theta + axis, range, rate });
         }
