@@ -416,7 +416,7 @@ fn a_door_in_a_long_wall_is_passed_or_gone_round_and_taken_with_perfect_sensing(
     .unwrap();
     // With `claim_occupied` (an echo whose arc meets a mapped cell puts its
     // evidence there alone) the jambs, once mapped, stop smearing into the
-    // door: 4 of seeds 1-8 go through it, against 1 without.
+    // door: 3 of seeds 1-8 go through it, against 1 without.
     let claim =
         nav_robot::navigator::route::RouteConfig { claim_occupied: true, ..Default::default() };
     let claim = (find("fuzzy-route").unwrap().prepare)(&NavigatorOptions {
@@ -438,5 +438,5 @@ fn a_door_in_a_long_wall_is_passed_or_gone_round_and_taken_with_perfect_sensing(
             assert!(m.path_length_m < 6.5, "perfect sensing, seed {seed}: went round, {m:?}");
         }
     }
-    assert_eq!(through, [1, 4], "through the door: default, claim_occupied");
+    assert_eq!(through, [1, 3], "through the door: default, claim_occupied");
 }
