@@ -155,21 +155,23 @@ fn route_config_files_are_read_and_bad_ones_refused_with_their_place() {
         err.contains("typo.toml") && err.contains("lookahed") && err.contains("line 2"),
         "{err}"
     );
-    // An absurd value: exit 2, the field named at its line and column
-    // (the value `1e-9` starts at column 10 of line 2).
-    let absurd = dir.join("absurd.toml");
-    std::fs::write(&absurd, "lookahead = 0.5\n  cell = 1e-9\n").unwrap();
-    let o = bench(&absurd);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("absurd.toml:2:10: `cell` = 0.000000001 is outside [0.01, 1]"), "{err}");
-    // A count out of range, on the first line.
-    let count = dir.join("count.toml");
-    std::fs::write(&count, "replan_every = 0\n").unwrap();
-    let o = bench(&count);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("count.toml:1:16: `replan_every` = 0 is outside [1, 1000]"), "{err}");
+    // Out of range: exit 2, the field named at its value's line and column
+    // (`1e-9` starts at column 10 of line 2; `0` at column 16 of line 1).
+    for (name, text, expected) in [
+        (
+            "absurd",
+            "lookahead = 0.5\n  cell = 1e-9\n",
+            "absurd.toml:2:10: `cell` = 0.000000001 is outside [0.01, 1]",
+        ),
+        ("count", "replan_every = 0\n", "count.toml:1:16: `replan_every` = 0 is outside [1, 1000]"),
+    ] {
+        let file = dir.join(format!("{name}.toml"));
+        std::fs::write(&file, text).unwrap();
+        let o = bench(&file);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(expected), "{err}");
+    }
     // A missing file.
     let o = bench(&dir.join("missing.toml"));
     assert_eq!(o.status.code(), Some(2));

@@ -294,47 +294,33 @@ mod tests {
             [x / n, y / n]
         };
         let near = |a: Vec2, b: Vec2| (a[0] - b[0]).abs() < 0.01 && (a[1] - b[1]).abs() < 0.01;
-        // Seen at 1 s (x = 0.5, +0.5 m/s): at 2 s x = 1, as the truth.
-        let k = Tracked {
+        use crate::navigator::route::config::TrackVelocity::{Full, Radial, Zero};
+        let origin = |theta| crate::robot::Pose { x: 0.0, y: 0.0, theta };
+        let seen = |now, from, fov, range, velocity| Tracked {
             truth: &t,
-            now: 1.0,
-            from: crate::robot::Pose { x: 0.0, y: 0.0, theta: 0.0 },
-            fov: 4.0,
-            range: 1e3,
-            velocity: crate::navigator::route::config::TrackVelocity::Full,
+            now,
+            from,
+            fov,
+            range,
+            velocity,
         };
+        // Seen at 1 s (x = 0.5, +0.5 m/s): at 2 s x = 1, as the truth.
+        let k = seen(1.0, origin(0.0), 4.0, 1e3, Full);
         assert!(near(centre(&k, 2.0), [1.0, -0.6]) && near(centre(&t, 2.0), [1.0, -0.6]));
         // Seen at 3.5 s (x = 1.75): at 5 s it runs on to x = 2.5, where
         // the true path has turned back to x = 1.5. (The outline samples
         // are a square's, every third: their mean is within 1 cm of the
         // centre.)
-        let k = Tracked {
-            truth: &t,
-            now: 3.5,
-            from: crate::robot::Pose { x: 0.0, y: 0.0, theta: 0.0 },
-            fov: 4.0,
-            range: 1e3,
-            velocity: crate::navigator::route::config::TrackVelocity::Full,
-        };
+        let k = seen(3.5, origin(0.0), 4.0, 1e3, Full);
         assert!(near(centre(&k, 5.0), [2.5, -0.6]), "{:?}", centre(&k, 5.0));
         assert!(near(centre(&t, 5.0), [1.5, -0.6]), "{:?}", centre(&t, 5.0));
         // Seen at 1 s from the origin: the mover at (0.5, -0.6), 0.781 m
         // away along u = (0.640, -0.768). Its radial velocity is
         // (0.5 · 0.640) u = (0.2049, -0.2459) m/s, so a second on it is at
         // (0.705, -0.846); with no velocity it stays at (0.5, -0.6).
-        let seen = |from, fov, range, velocity| Tracked {
-            truth: &t,
-            now: 1.0,
-            from,
-            fov,
-            range,
-            velocity,
-        };
-        let origin = |theta| crate::robot::Pose { x: 0.0, y: 0.0, theta };
-        use crate::navigator::route::config::TrackVelocity::{Full, Radial, Zero};
-        let radial = seen(origin(0.0), 4.0, 1e3, Radial);
+        let radial = seen(1.0, origin(0.0), 4.0, 1e3, Radial);
         assert!(near(centre(&radial, 2.0), [0.705, -0.846]), "{:?}", centre(&radial, 2.0));
-        let zero = seen(origin(0.0), 4.0, 1e3, Zero);
+        let zero = seen(1.0, origin(0.0), 4.0, 1e3, Zero);
         assert!(near(centre(&zero, 2.0), [0.5, -0.6]), "{:?}", centre(&zero, 2.0));
         // Facing +y the mover is 140° off the heading: outside a 105° field
         // of view (inside 145°); 0.781 m away: beyond a 0.75 m range.
@@ -344,10 +330,10 @@ mod tests {
             out.len()
         };
         let up = std::f64::consts::FRAC_PI_2;
-        assert_eq!(count(&seen(origin(up), 105f64.to_radians(), 1e3, Full)), 0);
-        assert!(count(&seen(origin(up), 145f64.to_radians(), 1e3, Full)) > 0);
-        assert_eq!(count(&seen(origin(0.0), 4.0, 0.75, Full)), 0);
-        assert!(count(&seen(origin(0.0), 4.0, 0.8, Full)) > 0);
+        assert_eq!(count(&seen(1.0, origin(up), 105f64.to_radians(), 1e3, Full)), 0);
+        assert!(count(&seen(1.0, origin(up), 145f64.to_radians(), 1e3, Full)) > 0);
+        assert_eq!(count(&seen(1.0, origin(0.0), 4.0, 0.75, Full)), 0);
+        assert!(count(&seen(1.0, origin(0.0), 4.0, 0.8, Full)) > 0);
     }
 
     #[test]
