@@ -163,7 +163,9 @@ pub struct RouteConfig {
     /// within this many scans and none is occupied (0: not while turning).
     pub track_turn_novel: usize,
     /// Echoes read while the heading changed more than this in one of the
-    /// last two periods are not taken for movers, radians.
+    /// last two periods are taken for movers only as `track_turn_novel`
+    /// says (a turning cone sweeps onto nearer faces of what stands
+    /// still), radians.
     pub track_max_turn: f64,
     /// An echo whose arc lies wholly on cells that rays short of their
     /// echoes crossed within this many scans is a mover too (0: off).
