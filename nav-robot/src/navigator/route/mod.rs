@@ -380,7 +380,7 @@ impl RouteNavigator {
                 .zip(&obs.scan.ranges)
                 .filter(|(_, r)| **r < self.max_range)
                 .map(|((m, a), &r)| {
-                    let o = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+                    let o = mount_origin(obs.pose, (s, co), m);
                     (o, obs.pose.theta + a, r)
                 })
         };
@@ -403,7 +403,7 @@ impl RouteNavigator {
             let scans = u32::try_from(c.track_turn_novel).unwrap_or(u32::MAX);
             for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges)
             {
-                let o = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+                let o = mount_origin(obs.pose, (s, co), m);
                 let dir = obs.pose.theta + a;
                 let novel = r < c.yield_range
                     && ARC.iter().all(|&k| {
@@ -464,8 +464,10 @@ impl RouteNavigator {
 
     /// How fast sonar `i`'s echo closes beyond the robot's own approach
     /// along its axis: the smaller of the last two periods' rates, when
-    /// both exceed `yield_rate` and stay under 1 m/s and the echo is within
-    /// `yield_range` (`None` otherwise).
+    /// both exceed `min_rate` and stay under 1 m/s and the echo is within
+    /// `yield_range` (`None` otherwise). The robot's own approach is
+    /// `v · cos axis`, or with `cone_own_motion` the largest of any point
+    /// in the cone.
     fn closing_rate(&self, obs: &Observation<'_>, i: usize, min_rate: f64) -> Option<f64> {
         let c = self.config;
         let [(r1, v1), (r2, v2)] = &self.history;
@@ -516,7 +518,7 @@ impl RouteNavigator {
             if turning && !self.arc_novel.get(i).copied().unwrap_or(false) {
                 continue;
             }
-            let origin = [obs.pose.x + co * m.x - s * m.y, obs.pose.y + s * m.x + co * m.y];
+            let origin = mount_origin(obs.pose, (s, co), m);
             out.push(tracks::MovingEcho { origin, direction: obs.pose.theta + axis, range, rate });
         }
         out
@@ -784,4 +786,14 @@ impl Navigator for RouteNavigator {
             route: self.route.as_ref().map(|r| r.points.clone()).unwrap_or_default(),
         })
     }
+}
+
+/// Where sonar mount `m` is in the world frame at `pose`, given
+/// `pose.theta`'s sine and cosine.
+fn mount_origin(
+    pose: crate::robot::Pose,
+    (s, co): (f64, f64),
+    m: &crate::sonar::SonarMount,
+) -> Vec2 {
+    [pose.x + co * m.x - s * m.y, pose.y + s * m.x + co * m.y]
 }
