@@ -234,8 +234,8 @@ pub fn render_svg(sc: &Scenario, ep: &Episode) -> Result<String, PlotError> {
 /// The world-frame segment from a sonar's mount along its axis, `range`
 /// long.
 pub fn sonar_segment(pose: Pose, m: &SonarMount, range: f64) -> ((f64, f64), (f64, f64)) {
-    let (s, c) = pose.theta.sin_cos();
-    let o = (pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y);
+    let [ox, oy] = m.origin(pose, pose.theta.sin_cos());
+    let o = (ox, oy);
     let a = pose.theta + m.angle_deg.to_radians();
     (o, (o.0 + range * a.cos(), o.1 + range * a.sin()))
 }

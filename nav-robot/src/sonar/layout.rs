@@ -21,6 +21,26 @@ pub struct SonarMount {
     pub angle_deg: f64,
 }
 
+impl SonarMount {
+    /// Where the sonar is in the world frame with the robot at `pose`,
+    /// given `pose.theta`'s sine and cosine (`pose.theta.sin_cos()`, taken
+    /// once for the whole ring).
+    ///
+    /// ```
+    /// use nav_robot::robot::Pose;
+    /// use nav_robot::sonar::SonarMount;
+    /// let m = SonarMount { x: 0.1, y: 0.2, angle_deg: 0.0 };
+    /// let pose = Pose { x: 1.0, y: 2.0, theta: std::f64::consts::FRAC_PI_2 };
+    /// // Facing +y: forward 0.1 is +y, left 0.2 is -x.
+    /// let [x, y] = m.origin(pose, pose.theta.sin_cos());
+    /// assert!((x - 0.8).abs() < 1e-12 && (y - 2.1).abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn origin(&self, pose: crate::robot::Pose, (s, c): (f64, f64)) -> [f64; 2] {
+        [pose.x + c * self.x - s * self.y, pose.y + s * self.x + c * self.y]
+    }
+}
+
 /// A named ring of the Pioneer 3-DX (ARIA `p3dx.p`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

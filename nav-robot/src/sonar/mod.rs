@@ -145,8 +145,7 @@ impl SonarRing {
         let (Some(m), Some(a)) = (self.layout.mounts().get(i), self.layout.axis(i)) else {
             return c.max_range;
         };
-        let (s, co) = pose.theta.sin_cos();
-        let origin = [pose.x + co * m.x - s * m.y, pose.y + s * m.x + co * m.y];
+        let origin = m.origin(pose, pose.theta.sin_cos());
         let axis = pose.theta + a;
         let mut best = c.max_range;
         for off in &self.offsets {

@@ -380,7 +380,7 @@ impl RouteNavigator {
                 .zip(&obs.scan.ranges)
                 .filter(|(_, r)| **r < self.max_range)
                 .map(|((m, a), &r)| {
-                    let o = mount_origin(obs.pose, (s, co), m);
+                    let o = m.origin(obs.pose, (s, co));
                     (o, obs.pose.theta + a, r)
                 })
         };
@@ -403,7 +403,7 @@ impl RouteNavigator {
             let scans = u32::try_from(c.track_turn_novel).unwrap_or(u32::MAX);
             for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges)
             {
-                let o = mount_origin(obs.pose, (s, co), m);
+                let o = m.origin(obs.pose, (s, co));
                 let dir = obs.pose.theta + a;
                 let novel = r < c.yield_range
                     && ARC.iter().all(|&k| {
@@ -518,7 +518,7 @@ impl RouteNavigator {
             if turning && !self.arc_novel.get(i).copied().unwrap_or(false) {
                 continue;
             }
-            let origin = mount_origin(obs.pose, (s, co), m);
+            let origin = m.origin(obs.pose, (s, co));
             out.push(tracks::MovingEcho { origin, direction: obs.pose.theta + axis, range, rate });
         }
         out
@@ -786,14 +786,4 @@ impl Navigator for RouteNavigator {
             route: self.route.as_ref().map(|r| r.points.clone()).unwrap_or_default(),
         })
     }
-}
-
-/// Where sonar mount `m` is in the world frame at `pose`, given
-/// `pose.theta`'s sine and cosine.
-fn mount_origin(
-    pose: crate::robot::Pose,
-    (s, co): (f64, f64),
-    m: &crate::sonar::SonarMount,
-) -> Vec2 {
-    [pose.x + co * m.x - s * m.y, pose.y + s * m.x + co * m.y]
 }

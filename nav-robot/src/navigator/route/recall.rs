@@ -67,11 +67,13 @@ impl Recall {
         let (s, c) = pose.theta.sin_cos();
         let mut readings = std::mem::take(&mut self.readings);
         readings.clear();
-        readings.extend(ring.mounts().iter().zip(ring.axes()).zip(&scan.ranges).map(
-            |((m, a), &r)| {
-                ([pose.x + c * m.x - s * m.y, pose.y + s * m.x + c * m.y], pose.theta + a, r)
-            },
-        ));
+        readings.extend(
+            ring.mounts()
+                .iter()
+                .zip(ring.axes())
+                .zip(&scan.ranges)
+                .map(|((m, a), &r)| (m.origin(pose, (s, c)), pose.theta + a, r)),
+        );
         self.points.retain(|p| {
             !readings.iter().any(|&(o, axis, r)| {
                 let (dx, dy) = (p.at[0] - o[0], p.at[1] - o[1]);
