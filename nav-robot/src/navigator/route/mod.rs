@@ -398,6 +398,12 @@ impl RouteNavigator {
                 }
             }
         }
+        // Whether an echo's whole arc lies on cells that rays short of
+        // their echoes crossed within `scans` scans and that are not
+        // occupied: something has come where nothing stood.
+        let came = |o: Vec2, dir: f64, r: f64, scans: u32| {
+            ARC.iter().all(|&k| map.crossed_within(ray(o, dir + k * half, r), scans))
+        };
         self.arc_novel.clear();
         if c.give_way && c.track_turn_novel > 0 {
             let scans = u32::try_from(c.track_turn_novel).unwrap_or(u32::MAX);
@@ -405,22 +411,15 @@ impl RouteNavigator {
             {
                 let o = m.origin(obs.pose, (s, co));
                 let dir = obs.pose.theta + a;
-                let novel = r < c.yield_range
-                    && ARC.iter().all(|&k| {
-                        let q = ray(o, dir + k * half, r);
-                        map.crossed_within(q, scans) && !map.occupied_at(q)
-                    });
-                self.arc_novel.push(novel);
+                self.arc_novel.push(r < c.yield_range && came(o, dir, r, scans));
             }
         }
         self.novel.clear();
         if c.give_way && c.novel_scans > 0 {
-            // An echo whose whole arc lies where rays passed a moment ago:
-            // something has come where nothing stood (a mover).
+            // Such an echo is a mover's whatever the rate.
             let scans = u32::try_from(c.novel_scans).unwrap_or(u32::MAX);
             for (o, dir, r) in readings().filter(|r| r.2 < c.yield_range) {
-                let arc = ARC.map(|k| ray(o, dir + k * half, r));
-                if arc.iter().all(|&q| map.crossed_within(q, scans)) {
+                if came(o, dir, r, scans) {
                     let rate = c.novel_rate;
                     self.novel.push(tracks::MovingEcho {
                         origin: o,
