@@ -150,6 +150,12 @@ pub struct RouteConfig {
     pub give_way_margin: f64,
     /// Wheel speed of giving way's dash straight ahead, m/s.
     pub dash_speed: f64,
+    /// Difference of the wheel speeds between two of giving way's arcs,
+    /// m/s ([`Moves`](super::give_way::Moves)).
+    pub give_way_arc: f64,
+    /// Giving way's arcs each way of the dash and of the back-off (0: none;
+    /// at most [`Moves::MAX_ARCS`](super::give_way::Moves::MAX_ARCS)).
+    pub give_way_arcs: usize,
     /// Give way to the movers the sonar ring sees coming
     /// ([`tracks`](super::tracks), [`give_way`](super::give_way)).
     pub give_way: bool,
@@ -247,6 +253,8 @@ impl Default for RouteConfig {
             give_way_horizon: 3.0,
             give_way_margin: 0.05,
             dash_speed: 0.5,
+            give_way_arc: 0.2,
+            give_way_arcs: 1,
             oracle_movers: false,
             oracle_tracks: false,
             oracle_tracks_fov: std::f64::consts::PI,
@@ -321,6 +329,7 @@ impl RouteConfig {
             ("give_way_horizon", self.give_way_horizon, 0.0, 30.0),
             ("give_way_margin", self.give_way_margin, 0.0, 1.0),
             ("dash_speed", self.dash_speed, 0.0, 2.0),
+            ("give_way_arc", self.give_way_arc, 0.0, 2.0),
             ("track_memory", self.track_memory, 0.0, 60.0),
             ("track_rate", self.track_rate, 0.0, 10.0),
             ("track_max_turn", self.track_max_turn, 0.0, 3.15),
@@ -342,6 +351,7 @@ impl RouteConfig {
             ("fresh_starts", self.fresh_starts, 0, 1000),
             ("novel_scans", self.novel_scans, 0, 100_000),
             ("track_turn_novel", self.track_turn_novel, 0, 100_000),
+            ("give_way_arcs", self.give_way_arcs, 0, super::give_way::Moves::MAX_ARCS),
         ];
         for (name, v, lo, hi) in counts {
             if !(lo..=hi).contains(&v) {

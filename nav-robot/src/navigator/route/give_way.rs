@@ -2,7 +2,8 @@
 //! against where the movers are forecast to be, and when it would bring the
 //! footprint into one, the command among a few alternatives (half speed,
 //! stopping, a dash straight ahead, backing straight away, a turn on the
-//! spot) that meets them latest is sent instead. This is the velocity
+//! spot, arcs of the dash and of the back-off: [`Moves`]) that meets them
+//! latest is sent instead. This is the velocity
 //! obstacle's test (Fiorini & Shiller 1998, "Motion planning in dynamic
 //! environments using velocity obstacles") by sampling, with the command
 //! held for the whole horizon; the movers here do not give way, so
@@ -107,12 +108,56 @@ pub enum GaveWay {
     Replaced,
 }
 
+/// The alternatives giving way may send instead of a command.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Moves {
+    /// Wheel speed of the dash straight ahead, m/s.
+    pub dash_speed: f64,
+    /// Wheel speed of backing straight away and of the turns on the spot,
+    /// m/s.
+    pub turn_speed: f64,
+    /// Difference of the wheel speeds between two arcs, m/s.
+    pub arc: f64,
+    /// Arcs each way of the dash and of the back-off: the wheels `arc`,
+    /// `2 arc`, … `arcs × arc` apart (0: none).
+    pub arcs: usize,
+}
+
+impl Moves {
+    /// At most this many arcs each way.
+    pub const MAX_ARCS: usize = 4;
+
+    /// The alternatives in the order tried: half the command's speed,
+    /// stop, the dash, straight back, a turn on the spot either way, then
+    /// the dash's and the back-off's arcs, gentlest first.
+    fn alternatives(&self, cmd: (f64, f64)) -> ([(f64, f64); 6 + 4 * Self::MAX_ARCS], usize) {
+        let (d, t) = (self.dash_speed, self.turn_speed);
+        let mut out = [(0.0, 0.0); 6 + 4 * Self::MAX_ARCS];
+        out[..6].copy_from_slice(&[
+            (0.5 * cmd.0, 0.5 * cmd.1),
+            (0.0, 0.0),
+            (d, d),
+            (-t, -t),
+            (t, -t),
+            (-t, t),
+        ]);
+        let mut n = 6;
+        for k in 1..=self.arcs.min(Self::MAX_ARCS) {
+            let h = 0.5 * k as f64 * self.arc;
+            for (a, b) in [(d + h, d - h), (d - h, d + h), (-t + h, -t - h), (-t - h, -t + h)] {
+                out[n] = (a, b);
+                n += 1;
+            }
+        }
+        (out, n)
+    }
+}
+
 /// The command to send instead of `cmd`: `cmd` itself when its roll-out
 /// meets no mover on the horizon; otherwise, of `cmd` and the alternatives
-/// that `admissible` accepts (the collision guard's test for one period),
-/// the one whose roll-out meets the movers latest, the alternatives tried
-/// in the order: half speed, stop, a dash straight ahead at `dash_speed`,
-/// straight back at `turn_speed`, a turn on the spot either way.
+/// ([`Moves`]) that `admissible` accepts (the collision guard's test for
+/// one period), the one whose roll-out meets the movers latest, the first
+/// tried of those that meet them equally late.
 #[allow(clippy::too_many_arguments)]
 pub fn give_way(
     horizon: &Horizon,
@@ -121,8 +166,7 @@ pub fn give_way(
     cmd: (f64, f64),
     statics: &[Vec2],
     margin: f64,
-    dash_speed: f64,
-    turn_speed: f64,
+    moves: &Moves,
     admissible: impl Fn((f64, f64)) -> bool,
 ) -> ((f64, f64), GaveWay) {
     if horizon.is_empty() {
@@ -133,16 +177,9 @@ pub fn give_way(
     if own.is_infinite() {
         return (cmd, GaveWay::Kept);
     }
-    let alternatives = [
-        (0.5 * cmd.0, 0.5 * cmd.1),
-        (0.0, 0.0),
-        (dash_speed, dash_speed),
-        (-turn_speed, -turn_speed),
-        (turn_speed, -turn_speed),
-        (-turn_speed, turn_speed),
-    ];
+    let (alternatives, n) = moves.alternatives(cmd);
     let mut best = (cmd, own);
-    for c in alternatives {
+    for &c in &alternatives[..n] {
         if best.1.is_infinite() {
             break;
         }
@@ -165,6 +202,7 @@ mod tests {
     const P: RobotParams =
         RobotParams { wheel_separation: 0.33, max_wheel_speed: 1.2, length: 0.51, width: 0.43 };
     const AT: Pose = Pose { x: 0.0, y: 0.0, theta: 0.0 };
+    const M: Moves = Moves { dash_speed: 0.5, turn_speed: 0.27, arc: 0.0, arcs: 0 };
 
     /// A single point mover crossing the x axis at `x0` along +y at
     /// `speed`, at y = `y0` at time 0.
@@ -231,11 +269,11 @@ mod tests {
         // Standing still its gap stays 0.345: never. So: stop.
         let m = Crossing { x0: 0.6, y0: -1.0, speed: 0.5 };
         let hz = horizon(&m, 3.0);
-        let (c, g) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, 0.5, 0.27, |_| true);
+        let (c, g) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, &M, |_| true);
         assert_eq!((c, g), ((0.0, 0.0), GaveWay::Replaced));
         // With standing refused by `admissible`: backing away meets
         // nothing (half speed meets it at 2.0 s, the dash at 1.5 s).
-        let (c, _) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, 0.5, 0.27, |c| c != (0.0, 0.0));
+        let (c, _) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, &M, |c| c != (0.0, 0.0));
         assert_eq!(c, (-0.27, -0.27));
     }
 
@@ -248,15 +286,50 @@ mod tests {
         let m = Crossing { x0: 0.0, y0: -1.2, speed: 0.5 };
         let hz = horizon(&m, 3.0);
         assert!((hz.first_contact(&P, AT, (0.0, 0.0), &[], 0.05) - 1.9).abs() < 1e-9);
-        let (c, g) = give_way(&hz, &P, AT, (0.0, 0.0), &[], 0.05, 0.5, 0.27, |_| true);
+        let (c, g) = give_way(&hz, &P, AT, (0.0, 0.0), &[], 0.05, &M, |_| true);
         assert_eq!((c, g), ((0.5, 0.5), GaveWay::Replaced));
         let no_forward = |c: (f64, f64)| c.0 + c.1 <= 0.0;
-        let (c, _) = give_way(&hz, &P, AT, (0.0, 0.0), &[], 0.05, 0.5, 0.27, no_forward);
+        let (c, _) = give_way(&hz, &P, AT, (0.0, 0.0), &[], 0.05, &M, no_forward);
         assert_eq!(c, (-0.27, -0.27));
         // With no mover near, the command stands.
         let far = Crossing { x0: 0.0, y0: -20.0, speed: 0.5 };
         let hz = horizon(&far, 3.0);
-        let (c, g) = give_way(&hz, &P, AT, (0.2, 0.3), &[], 0.05, 0.5, 0.27, |_| true);
+        let (c, g) = give_way(&hz, &P, AT, (0.2, 0.3), &[], 0.05, &M, |_| true);
         assert_eq!((c, g), ((0.2, 0.3), GaveWay::Kept));
+    }
+
+    /// A single point mover coming down the x axis toward the robot.
+    struct HeadOn {
+        x0: f64,
+        speed: f64,
+    }
+
+    impl Forecast for HeadOn {
+        fn movers_at(&self, t: f64, _: Vec2, _: f64, out: &mut Vec<Vec2>) {
+            out.push([self.x0 - self.speed * t, 0.0]);
+        }
+    }
+
+    #[test]
+    fn an_arc_leaves_a_lane_that_no_straight_move_leaves() {
+        // A point at x = 2 coming down the axis at 0.6 m/s, reverses
+        // refused. Standing, the front face (0.255) plus the margin is
+        // reached at (2 − 0.305) / 0.6 = 2.8 s; a turn on the spot keeps
+        // the footprint (half-diagonal 0.334) on the axis: by 2.8 s; the
+        // dash and half speed meet it sooner. The dash's arc (wheels 0.6
+        // and 0.4: 0.5 m/s on a 0.825 m radius) lifts the body's lowest
+        // corner above y = 0.05 at about 1.65 s, at x = 0.74, while the
+        // point is still ahead of it at x = 1.0, and the body keeps
+        // rising faster than the point nears.
+        let m = HeadOn { x0: 2.0, speed: 0.6 };
+        let hz = horizon(&m, 3.0);
+        let forward = |c: (f64, f64)| c.0 + c.1 >= 0.0;
+        let (c, g) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, &M, forward);
+        assert_eq!(g, GaveWay::Replaced);
+        assert!(hz.first_contact(&P, AT, c, &[], 0.05).is_finite(), "{c:?}");
+        let arcs = Moves { arc: 0.2, arcs: 1, ..M };
+        let (c, g) = give_way(&hz, &P, AT, (0.3, 0.3), &[], 0.05, &arcs, forward);
+        assert_eq!((c, g), ((0.6, 0.4), GaveWay::Replaced));
+        assert!(hz.first_contact(&P, AT, c, &[], 0.05).is_infinite());
     }
 }

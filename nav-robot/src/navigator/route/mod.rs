@@ -290,8 +290,12 @@ impl RouteNavigator {
                 (r, l),
                 &self.guard_points,
                 c.give_way_margin,
-                c.dash_speed,
-                c.turn_speed,
+                &give_way::Moves {
+                    dash_speed: c.dash_speed,
+                    turn_speed: c.turn_speed,
+                    arc: c.give_way_arc,
+                    arcs: c.give_way_arcs,
+                },
                 |cmd| sweep.admissible(cmd, |k| self.rear_clear(obs, k)),
             );
             if g == give_way::GaveWay::Replaced {
