@@ -322,8 +322,17 @@ impl RouteNavigator {
             || self.trail.covers_rear(obs.robot, obs.pose, cmd, obs.dt)
     }
 
+    /// Whether the heading turned more than `track_max_turn` in either of
+    /// the last two periods.
+    fn turning(&self, obs: &Observation<'_>) -> bool {
+        let turned = |a: f64, b: f64| wrap_angle(a - b).abs() > self.config.track_max_turn;
+        let [h1, h2] = self.headings;
+        turned(obs.pose.theta, h1) || turned(h1, h2)
+    }
+
     fn remember(&mut self, obs: &Observation<'_>) {
         let c = self.config;
+        let turning = self.turning(obs);
         let mut fresh = self.map.is_none();
         let map = self.map.get_or_insert_with(|| {
             let (p, t) = ([obs.pose.x, obs.pose.y], obs.target);
@@ -408,8 +417,9 @@ impl RouteNavigator {
         let came = |o: Vec2, dir: f64, r: f64, scans: u32| {
             ARC.iter().all(|&k| map.crossed_within(ray(o, dir + k * half, r), scans))
         };
+        // Read only while turning (`moving_echoes`).
         self.arc_novel.clear();
-        if c.give_way && c.track_turn_novel > 0 {
+        if c.give_way && c.track_turn_novel > 0 && turning {
             let scans = u32::try_from(c.track_turn_novel).unwrap_or(u32::MAX);
             for ((m, a), &r) in obs.ring.mounts().iter().zip(obs.ring.axes()).zip(&obs.scan.ranges)
             {
@@ -453,16 +463,22 @@ impl RouteNavigator {
         }
     }
 
-    /// The closing rate of the fastest-closing echo within `half_width` of
-    /// the heading and within `yield_range`: the rate at which it closes
-    /// beyond what the robot's own speed explains, in each of the last two
-    /// periods (the smaller of the two), m/s. `None`: no echo closes like a
-    /// mover.
-    fn mover(&self, obs: &Observation<'_>, half_width: f64) -> Option<f64> {
-        obs.ring
-            .within(0.0, half_width)
-            .filter_map(|i| self.closing_rate(obs, i, self.config.yield_rate))
-            .fold(None, |best: Option<f64>, r| Some(best.map_or(r, |b| b.max(r))))
+    /// The closing rates of the fastest-closing echoes within `yield_range`,
+    /// within `ahead` of the heading and anywhere on the ring: the rate at
+    /// which each closes beyond what the robot's own speed explains, in
+    /// each of the last two periods (the smaller of the two), m/s. `None`:
+    /// no echo closes like a mover there.
+    fn movers(&self, obs: &Observation<'_>, ahead: f64) -> (Option<f64>, Option<f64>) {
+        let mut fastest = (None, None);
+        for (i, &axis) in obs.ring.axes().iter().enumerate() {
+            let Some(r) = self.closing_rate(obs, i, self.config.yield_rate) else { continue };
+            let max = |b: Option<f64>| Some(b.map_or(r, |b: f64| b.max(r)));
+            if wrap_angle(axis).abs() <= ahead {
+                fastest.0 = max(fastest.0);
+            }
+            fastest.1 = max(fastest.1);
+        }
+        fastest
     }
 
     /// How fast sonar `i`'s echo closes beyond the robot's own approach
@@ -504,9 +520,7 @@ impl RouteNavigator {
     /// something has come where nothing stood.
     fn moving_echoes(&self, obs: &Observation<'_>) -> Vec<tracks::MovingEcho> {
         let c = self.config;
-        let turned = |a: f64, b: f64| wrap_angle(a - b).abs() > c.track_max_turn;
-        let [h1, h2] = self.headings;
-        let turning = turned(obs.pose.theta, h1) || turned(h1, h2);
+        let turning = self.turning(obs);
         if turning && c.track_turn_novel == 0 {
             return Vec::new();
         }
@@ -625,10 +639,10 @@ impl Navigator for RouteNavigator {
         }
         self.steps += 1;
         self.trail.push(obs.pose, c.trail_len);
-        let mover = self.mover(obs, 60f64.to_radians());
+        let (mover, anywhere) = self.movers(obs, 60f64.to_radians());
         // While an echo closes like a mover anywhere on the ring, the guard
         // keeps `mover_margin` more.
-        let mover_near = c.mover_margin > 0.0 && self.mover(obs, std::f64::consts::PI).is_some();
+        let mover_near = c.mover_margin > 0.0 && anywhere.is_some();
         let margin = c.guard_margin + if mover_near { c.mover_margin } else { 0.0 };
         if c.give_way {
             let mut echoes = self.moving_echoes(obs);
