@@ -29,7 +29,7 @@ pub enum Command {
     /// success / collision / timeout rates.
     Sweep(SweepArgs),
     /// List the navigators `--navigator` accepts.
-    Navigators,
+    Navigators(NavigatorsArgs),
     /// Every (navigator, family, episode) of generated scenes: rates with
     /// 95 % intervals, SPL, paired tests; JSON, shards and an HTML report.
     Bench(crate::bench::command::BenchArgs),
@@ -195,6 +195,42 @@ impl ControllerArgs {
     }
 }
 
+/// Arguments of `nav-robot navigators`.
+#[derive(Debug, clap::Args)]
+pub struct NavigatorsArgs {
+    /// Print `fuzzy-route`'s settings with their defaults instead, as the
+    /// TOML file `--route-config` reads (every field; edit a copy).
+    #[arg(long)]
+    pub route_defaults: bool,
+}
+
+/// `nav-robot navigators`: the registry's names and summaries, or the
+/// route navigator's default settings (exit code 0; 2 when they cannot be
+/// written as TOML).
+fn navigators(args: &NavigatorsArgs) -> i32 {
+    if !args.route_defaults {
+        for e in crate::navigator::NAVIGATORS {
+            println!("{:<12} {}", e.name, e.summary);
+        }
+        return 0;
+    }
+    match toml::to_string(&crate::navigator::route::RouteConfig::default()) {
+        Ok(text) => {
+            println!(
+                "# fuzzy-route's settings (RouteConfig), every field at its default;\n\
+                 # pass an edited copy with --route-config FILE (run, sweep, bench).\n\
+                 # Each field is documented in nav-robot/src/navigator/route/config.rs.\n"
+            );
+            print!("{text}");
+            0
+        }
+        Err(e) => {
+            eprintln!("error: the route settings cannot be written as TOML: {e}");
+            2
+        }
+    }
+}
+
 /// Runs the command (its arguments were checked by clap's value parsers:
 /// a bad `--seeds` or `--noise-scale` exits with 2 before this); returns the
 /// process exit code (0 all reached, 1 some
@@ -206,12 +242,7 @@ pub fn main_with(cli: Cli) -> i32 {
         Command::Sweep(args) => sweep(args),
         Command::Bench(args) => crate::bench::command::bench(args),
         Command::BenchMerge(args) => crate::bench::command::bench_merge(args),
-        Command::Navigators => {
-            for e in crate::navigator::NAVIGATORS {
-                println!("{:<12} {}", e.name, e.summary);
-            }
-            0
-        }
+        Command::Navigators(args) => navigators(&args),
         Command::Gen(args) => gen_scenes(args),
         Command::Feasibility(args) => crate::oracle::command::feasibility(args),
         Command::Study(args) => crate::study::command::study(args),

@@ -124,13 +124,25 @@ fn route_config_files_are_read_and_bad_ones_refused_with_their_place() {
             .output()
             .unwrap()
     };
-    // Every default written out: the same table as no file at all.
+    // Every default, as `navigators --route-defaults` writes them out: the
+    // same table as no file at all.
+    let printed = std::process::Command::new(env!("CARGO_BIN_EXE_nav-robot"))
+        .args(["navigators", "--route-defaults"])
+        .output()
+        .unwrap();
+    assert!(printed.status.success());
+    let text = String::from_utf8(printed.stdout).unwrap();
+    // A few of the documented defaults, as the config's docs state them.
+    for line in ["guard_memory = 3.4", "track_memory = 0.9", "give_way_arcs = 1", "give_way = true"]
+    {
+        assert!(text.lines().any(|l| l == line), "{line} missing from:\n{text}");
+    }
+    assert_eq!(
+        toml::from_str::<nav_robot::navigator::route::RouteConfig>(&text).unwrap(),
+        nav_robot::navigator::route::RouteConfig::default()
+    );
     let defaults = dir.join("defaults.toml");
-    std::fs::write(
-        &defaults,
-        toml::to_string(&nav_robot::navigator::route::RouteConfig::default()).unwrap(),
-    )
-    .unwrap();
+    std::fs::write(&defaults, &text).unwrap();
     let with = bench(&defaults);
     let without = std::process::Command::new(env!("CARGO_BIN_EXE_nav-robot"))
         .args(["bench", "--navigators", "fuzzy-route", "--families", "paper", "--episodes", "2"])
