@@ -200,8 +200,9 @@ impl Sim {
             ranges: scan.ranges,
         };
         // What the wheels do: the command of `latency_steps` periods ago,
-        // with wheel noise and slip.
+        // reached at the wheels' acceleration, with wheel noise and slip.
         let (a_r, a_l) = self.disturbances.latency.delay((v_r, v_l));
+        let (a_r, a_l) = self.disturbances.inertia.apply((a_r, a_l), dt);
         let (a_r, a_l) = self.disturbances.actuator.apply(a_r, a_l);
         let next = self.robot.step(self.pose, a_r, a_l, dt);
         let moved = ((next.x - self.pose.x).powi(2) + (next.y - self.pose.y).powi(2)).sqrt();

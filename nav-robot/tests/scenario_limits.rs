@@ -216,3 +216,11 @@ fn a_target_buried_in_an_obstacle_is_refused_at_the_target() {
     let src = paper1().replace("target = [3.0, 2.0]", "target = [3.7, 2.0]");
     assert!(Scenario::from_str_at(&src, Path::new("s.toml")).is_ok());
 }
+
+#[test]
+fn a_negative_wheel_accel_is_refused_at_its_value() {
+    let src = format!("{}\n[uncertainty]\nwheel_accel = -2.5\n", paper1());
+    let (line, col, key, _) = rejected(&src);
+    assert_eq!((line, col), pos(&src, "-2.5"));
+    assert_eq!(key, "uncertainty.wheel_accel");
+}

@@ -158,3 +158,60 @@ fn collisions_say_who_hit_whom() {
     assert!(m.collision, "{m:?}");
     assert_eq!(m.contact, Contact::HitByMover);
 }
+
+#[test]
+fn wheel_accel_ramps_the_wheels_and_is_not_scaled() {
+    // 0.5 m/s² and 0.1 s periods: a wheel gains at most 0.05 m/s per
+    // period, so after k periods of a 0.3 m/s command it turns at
+    // min(0.05 k, 0.3); the robot then covers Σ 0.1 · min(0.05 k, 0.3).
+    let mut d = Disturbances::new(
+        &UncertaintyConfig { wheel_accel: 0.5, ..UncertaintyConfig::combined(0.0) },
+        1,
+        8,
+    );
+    let mut travelled = 0.0;
+    for k in 1..=10 {
+        let (r, l) = d.inertia.apply((0.3, 0.3), 0.1);
+        let expect = (0.05 * k as f64).min(0.3);
+        assert!((r - expect).abs() < 1e-12 && (l - expect).abs() < 1e-12, "{k}: {r}");
+        travelled += 0.1 * r;
+    }
+    // 0.1 · (0.05 + 0.10 + … + 0.30 + 4 · 0.3) = 0.1 · (1.05 + 1.2).
+    assert!((travelled - 0.225).abs() < 1e-12, "{travelled}");
+    // Braking the same way: from 0.3 to 0 takes six periods.
+    let (r, _) = d.inertia.apply((0.0, 0.0), 0.1);
+    assert!((r - 0.25).abs() < 1e-12);
+    let u = UncertaintyConfig { wheel_accel: 0.5, ..UncertaintyConfig::combined(4.0) }.scaled();
+    assert_eq!(u.wheel_accel, 0.5);
+    assert_eq!(
+        UncertaintyConfig { wheel_accel: -1.0, ..Default::default() }.check(),
+        Err("wheel_accel")
+    );
+    // In a run: the paper-1 robot under a 0.5 m/s² limit is nearer its
+    // start after one period than without it (the trace's first row is
+    // the start).
+    let mut sc = Scenario::from_file(&paper_scenarios()[0]).unwrap();
+    let moved = |sc: &Scenario| -> f64 {
+        let csv = nav_robot::csv::to_csv(
+            &Sim::with_controllers(sc.clone(), Controllers::default_pair().unwrap()).run(),
+        );
+        let xy = |row: usize| -> (f64, f64) {
+            let f: Vec<f64> = csv
+                .lines()
+                .nth(row)
+                .unwrap()
+                .split(',')
+                .skip(1)
+                .take(2)
+                .map(|v| v.parse().unwrap())
+                .collect();
+            (f[0], f[1])
+        };
+        let ((x0, y0), (x1, y1)) = (xy(1), xy(2));
+        (x1 - x0).hypot(y1 - y0)
+    };
+    let free = moved(&sc);
+    sc.uncertainty.wheel_accel = 0.5;
+    let limited = moved(&sc);
+    assert!(limited > 0.0 && limited < free, "{free} {limited}");
+}

@@ -72,6 +72,8 @@ pub const PROBABILITY: Range = Range::closed(0.0, 1.0);
 pub const ROBOT_SIZE: Range = Range::positive(10.0);
 /// Robot wheel speed limit, m/s.
 pub const WHEEL_SPEED: Range = Range::positive(100.0);
+/// Wheel acceleration limit (`[uncertainty] wheel_accel`), m/s² (0: none).
+pub const WHEEL_ACCEL: Range = Range::closed(0.0, 1000.0);
 /// Navigator distances (switch_on/off, follow_*, leave_*, slow/stop, …), metres.
 pub const NAV_DISTANCE: Range = Range::closed(0.0, 100.0);
 /// Navigator durations (stuck_time, follow_timeout), seconds.

@@ -324,6 +324,7 @@ fn uncertainty(key: KeyPath, u: &UncertaintyConfig) -> Check {
         sonar_scale,
         heading_drift,
         latency_steps,
+        wheel_accel,
     } = *u;
     num(key.field("level"), level, limits::UNCERTAINTY_LEVEL)?;
     num(key.field("wheel_noise"), wheel_noise, limits::NOISE)?;
@@ -333,6 +334,7 @@ fn uncertainty(key: KeyPath, u: &UncertaintyConfig) -> Check {
     num(key.field("sonar_bias"), sonar_bias, limits::NOISE)?;
     num(key.field("sonar_scale"), sonar_scale, limits::NOISE)?;
     num(key.field("heading_drift"), heading_drift, limits::HEADING_DRIFT)?;
+    num(key.field("wheel_accel"), wheel_accel, limits::WHEEL_ACCEL)?;
     let max = UncertaintyConfig::MAX_LATENCY_STEPS;
     if latency_steps > max {
         return fail(

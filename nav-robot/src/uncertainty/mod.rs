@@ -4,7 +4,8 @@
 //! - [`actuator`]: wheel-speed noise and slip;
 //! - [`calibration`]: a bias and a scale error on each sonar's range;
 //! - [`odometry`]: heading drift in the pose the navigator is given;
-//! - [`latency`]: commands applied one or more control periods late.
+//! - [`latency`]: commands applied one or more control periods late;
+//! - [`inertia`]: wheel speeds that change at a limited acceleration.
 //!
 //! (Sonar range noise and dropouts are the `[sonar]` table's.)
 //!
@@ -16,10 +17,11 @@
 //! BENCH-NOTES), and a source switched off leaves the others' streams alone.
 //!
 //! `level` scales every magnitude at once (0: none; the study's combined
-//! uncertainty axis); `latency_steps` is not scaled.
+//! uncertainty axis); `latency_steps` and `wheel_accel` are not scaled.
 
 pub mod actuator;
 pub mod calibration;
+pub mod inertia;
 pub mod latency;
 pub mod odometry;
 
@@ -51,6 +53,9 @@ pub struct UncertaintyConfig {
     pub heading_drift: f64,
     /// Commands take effect this many control periods late (0–10).
     pub latency_steps: usize,
+    /// Each wheel's speed changes by at most this much per second, m/s²
+    /// (0: at once, the kinematic model's default).
+    pub wheel_accel: f64,
 }
 
 impl Default for UncertaintyConfig {
@@ -63,6 +68,7 @@ impl Default for UncertaintyConfig {
             sonar_scale: 0.0,
             heading_drift: 0.0,
             latency_steps: 0,
+            wheel_accel: 0.0,
         }
     }
 }
@@ -87,6 +93,7 @@ impl UncertaintyConfig {
             sonar_scale: 0.02,
             heading_drift: 0.5f64.to_radians(),
             latency_steps: 0,
+            wheel_accel: 0.0,
         }
     }
 
@@ -101,6 +108,7 @@ impl UncertaintyConfig {
             sonar_scale: k * self.sonar_scale,
             heading_drift: k * self.heading_drift,
             latency_steps: self.latency_steps,
+            wheel_accel: self.wheel_accel,
         }
     }
 
@@ -117,6 +125,7 @@ impl UncertaintyConfig {
             (self.sonar_bias, "sonar_bias"),
             (self.sonar_scale, "sonar_scale"),
             (self.heading_drift, "heading_drift"),
+            (self.wheel_accel, "wheel_accel"),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(key);
@@ -148,6 +157,8 @@ pub struct Disturbances {
     pub odometry: odometry::Odometry,
     /// The command queue.
     pub latency: latency::Latency,
+    /// The wheels' acceleration limit.
+    pub inertia: inertia::Inertia,
 }
 
 impl Disturbances {
@@ -169,6 +180,7 @@ impl Disturbances {
             ),
             odometry: odometry::Odometry::new(c.heading_drift, stream(seed, Source::Odometry)),
             latency: latency::Latency::new(c.latency_steps),
+            inertia: inertia::Inertia::new(c.wheel_accel),
         }
     }
 }
