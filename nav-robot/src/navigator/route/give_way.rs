@@ -127,12 +127,15 @@ impl Moves {
     /// At most this many arcs each way.
     pub const MAX_ARCS: usize = 4;
 
+    /// The six straight moves and turns, and four arcs per step.
+    const MAX_ALTERNATIVES: usize = 6 + 4 * Self::MAX_ARCS;
+
     /// The alternatives in the order tried: half the command's speed,
     /// stop, the dash, straight back, a turn on the spot either way, then
     /// the dash's and the back-off's arcs, gentlest first.
-    fn alternatives(&self, cmd: (f64, f64)) -> ([(f64, f64); 6 + 4 * Self::MAX_ARCS], usize) {
+    fn alternatives(&self, cmd: (f64, f64)) -> ([(f64, f64); Self::MAX_ALTERNATIVES], usize) {
         let (d, t) = (self.dash_speed, self.turn_speed);
-        let mut out = [(0.0, 0.0); 6 + 4 * Self::MAX_ARCS];
+        let mut out = [(0.0, 0.0); Self::MAX_ALTERNATIVES];
         out[..6].copy_from_slice(&[
             (0.5 * cmd.0, 0.5 * cmd.1),
             (0.0, 0.0),
