@@ -161,7 +161,7 @@ impl RingLayout {
         self.axes
             .iter()
             .enumerate()
-            .filter(move |(_, a)| wrap_angle(**a - bearing).abs() <= half_width)
+            .filter(move |(_, a)| axis_within(**a, bearing, half_width))
             .map(|(i, _)| i)
     }
 
@@ -170,6 +170,12 @@ impl RingLayout {
     pub fn field_of_view(&self) -> f64 {
         self.axes.iter().map(|a| wrap_angle(*a).abs()).fold(0.0, f64::max)
     }
+}
+
+/// Is a sonar axis (radians, robot frame) within `half_width` of
+/// `bearing`? The test of [`RingLayout::within`].
+pub fn axis_within(axis: f64, bearing: f64, half_width: f64) -> bool {
+    wrap_angle(axis - bearing).abs() <= half_width
 }
 
 #[cfg(test)]

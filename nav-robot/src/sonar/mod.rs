@@ -14,7 +14,7 @@
 
 mod layout;
 
-pub use layout::{PIONEER_FRONT, PIONEER_REAR, Ring, RingLayout, SonarMount};
+pub use layout::{PIONEER_FRONT, PIONEER_REAR, Ring, RingLayout, SonarMount, axis_within};
 
 use crate::geometry::wrap_angle;
 use crate::robot::Pose;

@@ -473,7 +473,7 @@ impl RouteNavigator {
         for (i, &axis) in obs.ring.axes().iter().enumerate() {
             let Some(r) = self.closing_rate(obs, i, self.config.yield_rate) else { continue };
             let max = |b: Option<f64>| Some(b.map_or(r, |b: f64| b.max(r)));
-            if wrap_angle(axis).abs() <= ahead {
+            if crate::sonar::axis_within(axis, 0.0, ahead) {
                 fastest.0 = max(fastest.0);
             }
             fastest.1 = max(fastest.1);
